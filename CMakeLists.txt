@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(dermadyn VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Explicit FE prediction of open skin injury from ballistic blunt impact")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(DERMADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DERMADYN_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+if(DERMADYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(src/tensor)
+add_subdirectory(src/material)
+add_subdirectory(src/point)
+add_subdirectory(src/io)
+add_subdirectory(apps)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(DERMADYN_BENCH AND NOT DERMADYN_SANITIZE)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+#pragma once
+/// @file commands.hpp
+/// Registration of the dermadyn subcommands on the CLI11 application.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace dermadyn::apps {
+
+/// A subcommand's action, run after parsing; returns the process exit code.
+using Action = std::function<int()>;
+
+/// Adds `dermadyn point`; sets `action` when the subcommand is chosen.
+void add_point_command(CLI::App& app, Action& action);
+/// Adds `dermadyn material list|show|write`.
+void add_material_command(CLI::App& app, Action& action);
+
+} // namespace dermadyn::apps

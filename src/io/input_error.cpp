@@ -1,0 +1,22 @@
+#include "io/input_error.hpp"
+
+#include <fmt/format.h>
+
+namespace dermadyn::io {
+namespace {
+
+std::string message(const std::string& file, int line, const std::string& key,
+                    const std::string& expected, const std::string& found) {
+  const std::string where = line > 0 ? fmt::format("{}:{}", file, line) : file;
+  const std::string what = key.empty() ? std::string() : fmt::format(" key '{}':", key);
+  return fmt::format("{}:{} expected {}, found {}", where, what, expected, found);
+}
+
+} // namespace
+
+InputError::InputError(std::string file, int line, std::string key, std::string expected,
+                       std::string found)
+    : std::runtime_error(message(file, line, key, expected, found)), file_(std::move(file)),
+      line_(line), key_(std::move(key)) {}
+
+} // namespace dermadyn::io

@@ -1,0 +1,229 @@
+#include "io/material_file.hpp"
+
+#include "io/yaml_reader.hpp"
+
+#include <fmt/format.h>
+#include <sstream>
+
+namespace dermadyn::io {
+namespace {
+
+using namespace dermadyn::material;
+
+constexpr double kPerSecondToPerMs = 1.0e-3;
+
+OgdenHillParameters read_ogden(const YamlMap& root) {
+  const YamlMap ogden = root.map("ogden");
+  ogden.allow_only({"mu_MPa", "alpha"});
+  const std::vector<double> mu = ogden.numbers("mu_MPa");
+  const std::vector<double> alpha = ogden.numbers("alpha");
+  if (mu.size() != alpha.size()) {
+    throw InvalidParameter(std::string(ogden_spec::alpha.key),
+                           fmt::format("as many entries as ogden.mu_MPa ({})", mu.size()),
+                           fmt::format("{}", alpha.size()));
+  }
+  OgdenHillParameters p{{}, root.number(ogden_spec::poisson.key)};
+  for (std::size_t j = 0; j < mu.size(); ++j) {
+    p.terms.push_back({mu[j], alpha[j]});
+  }
+  return p;
+}
+
+PronyParameters read_prony(const YamlMap& root) {
+  const YamlMap prony = root.map("prony");
+  prony.allow_only({"g", "beta_per_s"});
+  const std::vector<double> g = prony.numbers("g");
+  const std::vector<double> beta = prony.numbers("beta_per_s");
+  if (g.size() != beta.size()) {
+    throw InvalidParameter(std::string(prony_spec::beta.key),
+                           fmt::format("as many entries as prony.g ({})", g.size()),
+                           fmt::format("{}", beta.size()));
+  }
+  PronyParameters p;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    p.terms.push_back({g[i], beta[i] * kPerSecondToPerMs});
+  }
+  return p;
+}
+
+Material read_skin(const YamlMap& root) {
+  root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden", "prony",
+                   "damage", "switches"});
+  const YamlMap damage = root.map("damage");
+  damage.allow_only({"d1", "d2", "initiation_stretch", "failure_stretch"});
+  const YamlMap switches = root.map("switches");
+  switches.allow_only({"viscoelastic", "damage", "erosion"});
+  QlvOgdenDamageParameters p;
+  p.name = root.text("name");
+  p.source = root.text("source");
+  p.density_g_per_mm3 = root.number(density_spec::density.key);
+  p.ogden = read_ogden(root);
+  p.prony = read_prony(root);
+  p.damage = {damage.number("d1"), damage.number("d2"), damage.number("initiation_stretch"),
+              damage.number("failure_stretch")};
+  p.switches = {switches.boolean("viscoelastic"), switches.boolean("damage"),
+                switches.boolean("erosion")};
+  return QlvOgdenDamage(std::move(p));
+}
+
+Material read_ogden_prony(const YamlMap& root) {
+  root.allow_only(
+      {"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden", "prony"});
+  OgdenPronyParameters p;
+  p.name = root.text("name");
+  p.source = root.text("source");
+  p.density_g_per_mm3 = root.number(density_spec::density.key);
+  p.ogden = read_ogden(root);
+  p.prony = read_prony(root);
+  return OgdenProny(std::move(p));
+}
+
+Material read_linear_viscoelastic(const YamlMap& root) {
+  root.allow_only({"law", "name", "source", "density_g_per_mm3", lve_spec::bulk.key,
+                   lve_spec::g0.key, lve_spec::ginf.key, lve_spec::beta.key});
+  LinearViscoelasticParameters p;
+  p.name = root.text("name");
+  p.source = root.text("source");
+  p.density_g_per_mm3 = root.number(density_spec::density.key);
+  p.bulk_modulus_MPa = root.number(lve_spec::bulk.key);
+  p.short_time_shear_modulus_MPa = root.number(lve_spec::g0.key);
+  p.long_time_shear_modulus_MPa = root.number(lve_spec::ginf.key);
+  p.decay_per_ms = root.number(lve_spec::beta.key) * kPerSecondToPerMs;
+  return LinearViscoelastic(std::move(p));
+}
+
+/// YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string list(const std::vector<double>& values) {
+  std::vector<std::string> text;
+  for (double v : values) {
+    text.push_back(format_number(v));
+  }
+  return fmt::format("[{}]", fmt::join(text, ", "));
+}
+
+std::string comment(const ParamSpec& spec) {
+  return fmt::format("  # {}; {}", spec.meaning, spec.range_text());
+}
+
+void write_header(std::ostringstream& out, const Material& m, const std::string& source,
+                  double density) {
+  out << "# dermadyn material file (units: mm, ms, g, N, MPa; rates as published in 1/s)\n"
+      << "law: " << law_key(m) << "\n"
+      << "name: " << quoted(name(m)) << "\n"
+      << "source: " << quoted(source) << "\n"
+      << "density_g_per_mm3: " << format_number(density) << comment(density_spec::density)
+      << "\n";
+}
+
+void write_ogden_prony(std::ostringstream& out, const OgdenHillParameters& o,
+                       const PronyParameters& pr) {
+  std::vector<double> mu;
+  std::vector<double> alpha;
+  for (const OgdenTerm& t : o.terms) {
+    mu.push_back(t.mu_MPa);
+    alpha.push_back(t.alpha);
+  }
+  std::vector<double> g;
+  std::vector<double> beta;
+  for (const PronyTerm& t : pr.terms) {
+    g.push_back(t.g);
+    beta.push_back(t.beta_per_ms / kPerSecondToPerMs);
+  }
+  out << "poisson_ratio: " << format_number(o.poisson_ratio) << comment(ogden_spec::poisson)
+      << "\n"
+      << "ogden:  # W = sum mu_j/a_j (l1^a_j + l2^a_j + l3^a_j - 3 + (J^(-m a_j) - 1)/m)\n"
+      << "  mu_MPa: " << list(mu) << comment(ogden_spec::mu) << "\n"
+      << "  alpha: " << list(alpha) << comment(ogden_spec::alpha) << "\n"
+      << "prony:  # G(t) = G_inf + sum G_i exp(-beta_i t), G_inf = 1 - sum G_i\n"
+      << "  g: " << list(g) << comment(prony_spec::g) << "\n"
+      << "  beta_per_s: " << list(beta) << comment(prony_spec::beta) << "\n";
+}
+
+} // namespace
+
+Material read_material_file(const std::string& path) {
+  const YamlFile file(path);
+  const YamlMap root = file.root();
+  try {
+    const std::string law = root.text("law");
+    if (law == "qlv-ogden-damage") {
+      return read_skin(root);
+    }
+    if (law == "ogden-prony") {
+      return read_ogden_prony(root);
+    }
+    if (law == "linear-viscoelastic") {
+      return read_linear_viscoelastic(root);
+    }
+    throw InputError(path, file.line_of("law"), "law",
+                     "qlv-ogden-damage, ogden-prony or linear-viscoelastic", "'" + law + "'");
+  } catch (const InvalidParameter& e) {
+    throw InputError(path, file.line_of(e.key()), e.key(), e.expected(), e.found());
+  }
+}
+
+Material resolve_material(const std::string& name_or_file) {
+  const auto ends_with = [&](std::string_view suffix) {
+    return name_or_file.size() >= suffix.size() &&
+           name_or_file.compare(name_or_file.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".yaml") || ends_with(".yml")) {
+    return read_material_file(name_or_file);
+  }
+  try {
+    return builtin(name_or_file);
+  } catch (const std::out_of_range& e) {
+    throw InputError("--material", 0, "", fmt::format("a built-in set ({}) or a .yaml file",
+                                                      fmt::join(builtin_names(), ", ")),
+                     "'" + name_or_file + "'");
+  }
+}
+
+std::string material_yaml(const Material& m) {
+  std::ostringstream out;
+  if (const auto* skin = std::get_if<QlvOgdenDamage>(&m)) {
+    const QlvOgdenDamageParameters& p = skin->parameters();
+    write_header(out, m, p.source, p.density_g_per_mm3);
+    write_ogden_prony(out, p.ogden, p.prony);
+    out << "damage:  # D = d1 (lam - lam*) + d2 (lam - lam*)^2 on the largest stretch so far\n"
+        << "  d1: " << format_number(p.damage.d1) << comment(damage_spec::d1) << "\n"
+        << "  d2: " << format_number(p.damage.d2) << comment(damage_spec::d2) << "\n"
+        << "  initiation_stretch: " << format_number(p.damage.initiation_stretch)
+        << comment(damage_spec::initiation) << "\n"
+        << "  failure_stretch: " << format_number(p.damage.failure_stretch)
+        << comment(damage_spec::failure) << "\n"
+        << "switches:  # as in the published user material\n"
+        << "  viscoelastic: " << (p.switches.viscoelastic ? "true" : "false") << "\n"
+        << "  damage: " << (p.switches.damage ? "true" : "false") << "\n"
+        << "  erosion: " << (p.switches.erosion ? "true" : "false") << "\n";
+  } else if (const auto* sub = std::get_if<OgdenProny>(&m)) {
+    const OgdenPronyParameters& p = sub->parameters();
+    write_header(out, m, p.source, p.density_g_per_mm3);
+    write_ogden_prony(out, p.ogden, p.prony);
+  } else {
+    const LinearViscoelasticParameters& p = std::get<LinearViscoelastic>(m).parameters();
+    write_header(out, m, p.source, p.density_g_per_mm3);
+    out << lve_spec::bulk.key << ": " << format_number(p.bulk_modulus_MPa)
+        << comment(lve_spec::bulk) << "\n"
+        << lve_spec::g0.key << ": " << format_number(p.short_time_shear_modulus_MPa)
+        << comment(lve_spec::g0) << "\n"
+        << lve_spec::ginf.key << ": " << format_number(p.long_time_shear_modulus_MPa)
+        << comment(lve_spec::ginf) << "\n"
+        << lve_spec::beta.key << ": " << format_number(p.decay_per_ms / kPerSecondToPerMs)
+        << comment(lve_spec::beta) << "\n";
+  }
+  return out.str();
+}
+
+} // namespace dermadyn::io

@@ -1,0 +1,36 @@
+#include "io/point_csv.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fstream>
+#include <stdexcept>
+
+namespace dermadyn::io {
+
+std::string point_csv_header() {
+  return "time_ms,stretch,true_stress_MPa,eng_stress_MPa,damage,max_stretch,failed,"
+         "lateral_stretch,J,drucker_stable,lateral_stress_MPa,wave_speed_mm_per_ms";
+}
+
+void write_point_csv(const std::string& path, const std::vector<point::PointRow>& rows) {
+  std::ofstream out(path);
+  if (!out) {
+    throw std::runtime_error(
+        fmt::format("{}: cannot open for writing ({})", path, std::strerror(errno)));
+  }
+  out << point_csv_header() << '\n';
+  for (const point::PointRow& r : rows) {
+    out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:d},{:.10g},{:.10g},{:d},"
+                       "{:.6g},{:.6g}\n",
+                       r.time_ms, r.stretch, r.true_stress_MPa, r.eng_stress_MPa, r.damage,
+                       r.max_stretch, r.failed ? 1 : 0, r.lateral_stretch, r.J,
+                       r.drucker_stable ? 1 : 0, r.lateral_stress_MPa, r.wave_speed_mm_per_ms);
+  }
+  if (!out.flush()) {
+    throw std::runtime_error(fmt::format("{}: write failed", path));
+  }
+}
+
+} // namespace dermadyn::io

@@ -1,0 +1,176 @@
+#include "io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace dermadyn::io {
+namespace {
+
+int line_of_node(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::optional<double> parse_number(const std::string& text) {
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') {
+    ++first;
+  }
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+} // namespace
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) {
+    return "nothing";
+  }
+  if (node.IsSequence()) {
+    return "a list";
+  }
+  if (node.IsMap()) {
+    return "a map";
+  }
+  return fmt::format("'{}'", node.Scalar());
+}
+
+YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
+  if (!std::filesystem::is_regular_file(path_)) {
+    throw InputError(path_, 0, "", "a readable YAML file", "no such file");
+  }
+  try {
+    root_ = YAML::LoadFile(path_);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path_, e.mark.line + 1, "", "well-formed YAML", e.msg);
+  }
+  if (!root_.IsMap()) {
+    throw InputError(path_, line_of_node(root_), "", "a mapping of keys to values",
+                     describe(root_));
+  }
+}
+
+YamlMap YamlFile::root() const { return YamlMap(*this, root_, ""); }
+
+int YamlFile::line_of(std::string_view dotted_key) const {
+  YAML::Node at = root_;
+  int line = line_of_node(root_);
+  std::size_t start = 0;
+  while (start <= dotted_key.size()) {
+    const std::size_t dot = std::min(dotted_key.find('.', start), dotted_key.size());
+    std::string part(dotted_key.substr(start, dot - start));
+    int index = -1;
+    if (const std::size_t bracket = part.find('['); bracket != std::string::npos) {
+      index = std::atoi(part.c_str() + bracket + 1);
+      part.resize(bracket);
+    }
+    if (!at.IsMap() || !at[part]) {
+      return line;
+    }
+    at = at[part];
+    line = line_of_node(at);
+    if (index >= 0 && at.IsSequence() && index < static_cast<int>(at.size())) {
+      at = at[static_cast<std::size_t>(index)];
+      line = line_of_node(at);
+    }
+    start = dot + 1;
+  }
+  return line;
+}
+
+void YamlFile::fail(const YAML::Node& at, const std::string& key, const std::string& expected,
+                    const std::string& found) const {
+  throw InputError(path_, line_of_node(at), key, expected, found);
+}
+
+YamlMap::YamlMap(const YamlFile& file, YAML::Node node, std::string path)
+    : file_(&file), node_(std::move(node)), path_(std::move(path)) {}
+
+std::string YamlMap::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
+}
+
+bool YamlMap::has(std::string_view key) const { return bool(node_[std::string(key)]); }
+
+YAML::Node YamlMap::required(std::string_view key) const {
+  const YAML::Node value = node_[std::string(key)];
+  if (!value) {
+    file_->fail(node_, key_path(key), "this key to be present", "it missing");
+  }
+  return value;
+}
+
+double YamlMap::number(std::string_view key) const {
+  const YAML::Node value = required(key);
+  const auto parsed = value.IsScalar() ? parse_number(value.Scalar()) : std::nullopt;
+  if (!parsed) {
+    file_->fail(value, key_path(key), "a finite number", describe(value));
+  }
+  return *parsed;
+}
+
+std::vector<double> YamlMap::numbers(std::string_view key) const {
+  const YAML::Node value = required(key);
+  if (!value.IsSequence()) {
+    file_->fail(value, key_path(key), "a list of numbers such as [0.4, 1.2]", describe(value));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    const auto parsed = item.IsScalar() ? parse_number(item.Scalar()) : std::nullopt;
+    if (!parsed) {
+      file_->fail(item, fmt::format("{}[{}]", key_path(key), i), "a finite number",
+                  describe(item));
+    }
+    out.push_back(*parsed);
+  }
+  return out;
+}
+
+bool YamlMap::boolean(std::string_view key) const {
+  const YAML::Node value = required(key);
+  if (value.IsScalar()) {
+    const std::string& s = value.Scalar();
+    if (s == "true" || s == "false") {
+      return s == "true";
+    }
+  }
+  file_->fail(value, key_path(key), "true or false", describe(value));
+}
+
+std::string YamlMap::text(std::string_view key) const {
+  const YAML::Node value = required(key);
+  if (!value.IsScalar()) {
+    file_->fail(value, key_path(key), "a text value", describe(value));
+  }
+  return value.Scalar();
+}
+
+YamlMap YamlMap::map(std::string_view key) const {
+  const YAML::Node value = required(key);
+  if (!value.IsMap()) {
+    file_->fail(value, key_path(key), "a map of keys to values", describe(value));
+  }
+  return YamlMap(*file_, value, key_path(key));
+}
+
+void YamlMap::allow_only(std::initializer_list<std::string_view> allowed) const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      file_->fail(entry.first, key_path(key),
+                  fmt::format("one of the keys {}", fmt::join(allowed, ", ")),
+                  fmt::format("unknown key '{}'", key));
+    }
+  }
+}
+
+} // namespace dermadyn::io

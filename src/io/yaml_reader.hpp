@@ -1,0 +1,64 @@
+#pragma once
+/// @file yaml_reader.hpp
+/// Checked reading of YAML input files (yaml-cpp underneath): every failure is an InputError
+/// with file, line, dotted key, expected and found. Unknown keys are refused, never ignored.
+
+#include "io/input_error.hpp"
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+namespace dermadyn::io {
+
+class YamlFile;
+
+/// A mapping node of a file, addressed by its dotted key path ("" for the root).
+class YamlMap {
+public:
+  YamlMap(const YamlFile& file, YAML::Node node, std::string path);
+
+  [[nodiscard]] bool has(std::string_view key) const;
+  [[nodiscard]] double number(std::string_view key) const;
+  [[nodiscard]] std::vector<double> numbers(std::string_view key) const;
+  [[nodiscard]] bool boolean(std::string_view key) const;
+  [[nodiscard]] std::string text(std::string_view key) const;
+  [[nodiscard]] YamlMap map(std::string_view key) const;
+  /// Refuses any key not in `allowed`.
+  void allow_only(std::initializer_list<std::string_view> allowed) const;
+  [[nodiscard]] std::string key_path(std::string_view key) const;
+
+private:
+  [[nodiscard]] YAML::Node required(std::string_view key) const;
+
+  const YamlFile* file_; // not owned; the file outlives its maps
+  YAML::Node node_;
+  std::string path_;
+};
+
+/// A parsed YAML file. Throws InputError for a missing file, malformed YAML (with the line
+/// the parser stopped at) or a document that is not a mapping.
+class YamlFile {
+public:
+  explicit YamlFile(std::string path);
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] YamlMap root() const;
+  /// 1-based line of the node at a dotted key path such as "ogden.mu_MPa[1]" (the nearest
+  /// existing ancestor when the key is absent).
+  [[nodiscard]] int line_of(std::string_view dotted_key) const;
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
+                         const std::string& expected, const std::string& found) const;
+
+private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+/// How a node shows in an error message: its scalar text, or "a list" / "a map" / "nothing".
+[[nodiscard]] std::string describe(const YAML::Node& node);
+
+} // namespace dermadyn::io

@@ -1,0 +1,85 @@
+/// Built-in parameter sets: the three skin sets of the reference data (ch. 5, table 9) with
+/// nu = 0.435 (ch. 6) and failure stretch = lam_UTS, and the same with the compression Ogden
+/// pair of ch. 6, table 10 (suffix -c). Published Prony rates are in 1/s and are converted to
+/// the program's 1/ms here, once (x 1e-3).
+
+#include "material/material.hpp"
+
+#include <array>
+#include <fmt/format.h>
+
+namespace dermadyn::material {
+namespace {
+
+/// Skin density: about 1.1 g/cm^3 (1109 kg/m^3 in the IT'IS tissue properties database);
+/// the source does not tabulate it. 1 g/cm^3 = 1e-3 g/mm^3.
+constexpr double kSkinDensity_g_per_mm3 = 1.1e-3;
+constexpr double kSkinPoisson = 0.435;
+constexpr std::array<double, 5> kBeta_per_s{0.1, 1.0, 10.0, 100.0, 1000.0};
+constexpr double kPerSecondToPerMs = 1.0e-3;
+
+struct SkinRow {
+  std::string_view bound;
+  OgdenTerm tension;
+  std::array<double, 5> g;
+  StretchDamageParameters damage;
+  OgdenTerm compression;
+};
+
+// ch. 5 table 9 (Ogden, Prony, damage) and ch. 6 table 10 (compression pair).
+constexpr std::array<SkinRow, 3> kSkin{{
+    {"average", {0.431, 10.700}, {0.043, 0.314, 0.240, 0.277, 0.000}, {3.189, 0.001, 1.47, 1.61},
+     {-1.089, 1.872}},
+    {"upper", {0.699, 11.073}, {0.028, 0.295, 0.334, 0.000, 0.211}, {2.719, 2.482, 1.41, 1.57},
+     {-1.431, 2.913}},
+    {"lower", {0.362, 10.447}, {0.046, 0.033, 0.000, 0.489, 0.401}, {3.389, 9.198e-4, 1.52, 1.66},
+     {-0.995, 1.685}},
+}};
+
+QlvOgdenDamageParameters skin_parameters(const SkinRow& row, bool compression) {
+  QlvOgdenDamageParameters p;
+  p.name = fmt::format("skin-{}{}", row.bound, compression ? "-c" : "");
+  p.source = fmt::format("human skin, {} set: dissertation ch. 5 table 9 (Ogden, Prony, damage){}; "
+                         "nu = 0.435 (ch. 6); failure stretch = lam_UTS; density 1.1 g/cm^3 "
+                         "(IT'IS database, not in the source)",
+                         row.bound, compression ? " + ch. 6 table 10 (compression term)" : "");
+  p.density_g_per_mm3 = kSkinDensity_g_per_mm3;
+  p.ogden.poisson_ratio = kSkinPoisson;
+  p.ogden.terms.push_back(row.tension);
+  if (compression) {
+    p.ogden.terms.push_back(row.compression);
+  }
+  for (std::size_t i = 0; i < kBeta_per_s.size(); ++i) {
+    p.prony.terms.push_back({row.g[i], kBeta_per_s[i] * kPerSecondToPerMs});
+  }
+  p.damage = row.damage;
+  return p;
+}
+
+} // namespace
+
+std::vector<std::string> builtin_names() {
+  std::vector<std::string> names;
+  for (const bool compression : {false, true}) {
+    for (const SkinRow& row : kSkin) {
+      names.push_back(skin_parameters(row, compression).name);
+    }
+  }
+  return names;
+}
+
+Material builtin(std::string_view name) {
+  for (const bool compression : {false, true}) {
+    for (const SkinRow& row : kSkin) {
+      QlvOgdenDamageParameters p = skin_parameters(row, compression);
+      if (p.name == name) {
+        return QlvOgdenDamage(std::move(p));
+      }
+    }
+  }
+  throw std::out_of_range(fmt::format("unknown material '{}': expected a built-in set ({}) or a "
+                                      "material file ending in .yaml",
+                                      name, fmt::join(builtin_names(), ", ")));
+}
+
+} // namespace dermadyn::material

@@ -1,0 +1,41 @@
+#pragma once
+/// @file material.hpp
+/// The closed set of laws as one value type, and uniform access to them.
+
+#include "material/linear_viscoelastic.hpp"
+#include "material/ogden_prony.hpp"
+#include "material/qlv_ogden_damage.hpp"
+
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace dermadyn::material {
+
+using Material = std::variant<QlvOgdenDamage, OgdenProny, LinearViscoelastic>;
+
+/// The law's key in a material file: qlv-ogden-damage, ogden-prony, linear-viscoelastic.
+[[nodiscard]] std::string_view law_key(const Material& m);
+/// The parameter set's name (e.g. skin-average).
+[[nodiscard]] const std::string& name(const Material& m);
+[[nodiscard]] const StateLayout& state_layout(const Material& m);
+[[nodiscard]] double density_g_per_mm3(const Material& m);
+/// Dispatches to the law's update.
+[[nodiscard]] Response update(const Material& m, const tensor::Mat3& F, double dt_ms,
+                              std::span<const double> state_old, std::span<double> state_new);
+/// A copy of `m` with another Poisson ratio (Ogden laws) — the driver's --poisson override.
+/// Throws InvalidParameter for a law without one or a value out of range.
+[[nodiscard]] Material with_poisson_ratio(const Material& m, double nu);
+
+/// Names of the built-in parameter sets.
+[[nodiscard]] std::vector<std::string> builtin_names();
+/// A built-in set by name; throws std::out_of_range listing the known names.
+[[nodiscard]] Material builtin(std::string_view name);
+
+} // namespace dermadyn::material
+
+namespace dermadyn::material {
+/// True when the law's erosion switch is on (only the skin law has one).
+[[nodiscard]] bool erodes(const Material& m);
+} // namespace dermadyn::material

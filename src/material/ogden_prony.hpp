@@ -1,0 +1,43 @@
+#pragma once
+/// @file ogden_prony.hpp
+/// Sub-tissue law for adipose and muscle (reference data, ch. 7): compressible Ogden inside
+/// QLV with a Prony series, no damage and no failure.
+
+#include "material/qlv_ogden.hpp"
+#include "material/response.hpp"
+
+#include <string>
+
+namespace dermadyn::material {
+
+struct OgdenPronyParameters {
+  std::string name;
+  std::string source;
+  double density_g_per_mm3;
+  OgdenHillParameters ogden;
+  PronyParameters prony;
+};
+
+class OgdenProny {
+public:
+  /// Validates every parameter; throws InvalidParameter naming the key.
+  explicit OgdenProny(OgdenPronyParameters parameters);
+
+  [[nodiscard]] const OgdenPronyParameters& parameters() const { return p_; }
+  [[nodiscard]] const QlvOgden& core() const { return core_; }
+  /// elastic_stress_unrotated_MPa (6), prony_h1..n_MPa (6 each), max_stretch (1).
+  [[nodiscard]] const StateLayout& state_layout() const { return layout_; }
+
+  /// One step to F over dt (ms); same contract as QlvOgdenDamage::update.
+  [[nodiscard]] Response update(const tensor::Mat3& F, double dt_ms,
+                                std::span<const double> state_old,
+                                std::span<double> state_new) const;
+
+private:
+  OgdenPronyParameters p_;
+  QlvOgden core_;
+  StateLayout layout_;
+  std::size_t max_stretch_at_;
+};
+
+} // namespace dermadyn::material

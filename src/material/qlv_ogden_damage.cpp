@@ -1,0 +1,54 @@
+#include "material/qlv_ogden_damage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dermadyn::material {
+
+QlvOgdenDamage::QlvOgdenDamage(QlvOgdenDamageParameters parameters)
+    : p_(std::move(parameters)),
+      core_(OgdenHill(p_.ogden), PronySeries(p_.prony), p_.switches.viscoelastic),
+      damage_(p_.damage) {
+  density_spec::density.check(p_.density_g_per_mm3);
+  core_.describe_state(layout_);
+  max_stretch_at_ = layout_.add("max_stretch", 1, 1.0, true);
+}
+
+template <class FactorOf>
+Response QlvOgdenDamage::step(const tensor::Mat3& F, std::span<const double> state_old,
+                              std::span<double> state_new, FactorOf&& factor_of) const {
+  const PrincipalKinematics k = principal_kinematics(F);
+  const QlvOgdenStress s = core_.stress(k, state_old, state_new, factor_of);
+
+  // Damage acts on the largest principal stretch reached so far (never heals).
+  const double max_stretch =
+      std::max(state_old[max_stretch_at_], std::exp(k.log_stretch.maxCoeff()));
+  state_new[max_stretch_at_] = max_stretch;
+  const double d = p_.switches.damage ? damage_.damage(max_stretch) : 0.0;
+
+  Response r;
+  r.cauchy_MPa = rotate_to_current((1.0 - d) * s.unrotated_cauchy_MPa, k.rotation);
+  // Undamaged instantaneous tangent: an upper bound of the wave speed, safe for the time step.
+  r.wave_speed_mm_per_ms = std::sqrt(s.longitudinal_modulus_MPa / p_.density_g_per_mm3);
+  r.damage = d;
+  r.max_stretch = max_stretch;
+  r.failed = damage_.failed(max_stretch);
+  r.drucker_stable = s.drucker_stable;
+  return r;
+}
+
+Response QlvOgdenDamage::update(const tensor::Mat3& F, double dt_ms,
+                                std::span<const double> state_old,
+                                std::span<double> state_new) const {
+  const PronySeries& prony = core_.prony();
+  return step(F, state_old, state_new, [&](int i) { return prony.factors(i, dt_ms); });
+}
+
+Response QlvOgdenDamage::update(const tensor::Mat3& F, std::span<const PronyFactors> factors,
+                                std::span<const double> state_old,
+                                std::span<double> state_new) const {
+  return step(F, state_old, state_new,
+              [&](int i) { return factors[static_cast<std::size_t>(i)]; });
+}
+
+} // namespace dermadyn::material

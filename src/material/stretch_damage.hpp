@@ -1,0 +1,48 @@
+#pragma once
+/// @file stretch_damage.hpp
+/// Irreversible damage on the largest principal stretch reached so far (reference data, ch. 5):
+///   D = D1 (lam - lam*) + D2 (lam - lam*)^2  for lam > lam*,  0 otherwise,  clamped to [0, 1];
+/// the point fails (the element may be eroded) when lam reaches the failure stretch lam_f.
+
+#include "material/parameter.hpp"
+
+#include <limits>
+
+namespace dermadyn::material {
+
+struct StretchDamageParameters {
+  double d1;
+  double d2;
+  double initiation_stretch;
+  double failure_stretch;
+};
+
+namespace damage_spec {
+inline constexpr double inf = std::numeric_limits<double>::infinity();
+inline constexpr ParamSpec d1{"damage.d1", "-", 0.0, Bound::closed, inf, Bound::open,
+                              "linear damage coefficient D1"};
+inline constexpr ParamSpec d2{"damage.d2", "-", 0.0, Bound::closed, inf, Bound::open,
+                              "quadratic damage coefficient D2"};
+inline constexpr ParamSpec initiation{"damage.initiation_stretch", "-", 1.0, Bound::closed, 10.0,
+                                      Bound::open,
+                                      "damage initiation stretch lam* (max tangent stiffness)"};
+inline constexpr ParamSpec failure{"damage.failure_stretch", "-", 1.0, Bound::open, 10.0,
+                                   Bound::open,
+                                   "failure stretch lam_f (lam_UTS): the element erodes there"};
+} // namespace damage_spec
+
+/// A validated damage function. Immutable after construction.
+class StretchDamage {
+public:
+  /// Throws InvalidParameter for values out of range or lam_f <= lam*.
+  explicit StretchDamage(StretchDamageParameters parameters);
+  [[nodiscard]] const StretchDamageParameters& parameters() const { return p_; }
+  /// D at a largest-stretch-so-far `max_stretch`.
+  [[nodiscard]] double damage(double max_stretch) const;
+  [[nodiscard]] bool failed(double max_stretch) const { return max_stretch >= p_.failure_stretch; }
+
+private:
+  StretchDamageParameters p_;
+};
+
+} // namespace dermadyn::material

@@ -1,0 +1,213 @@
+#include "point/driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace dermadyn::point {
+namespace {
+
+using material::Material;
+using material::Response;
+using tensor::Mat3;
+
+/// Deformation gradient of the path's lateral condition at axial stretch `a`, lateral `x`.
+Mat3 deformation(Lateral lateral, double a, double x) {
+  switch (lateral) {
+  case Lateral::fixed:
+    return Eigen::Vector3d(a, 1.0, 1.0).asDiagonal();
+  case Lateral::free_normal:
+    return Eigen::Vector3d(a, a, x).asDiagonal();
+  default:
+    return Eigen::Vector3d(a, x, x).asDiagonal();
+  }
+}
+
+double lateral_stress(Lateral lateral, const Response& r) {
+  return lateral == Lateral::free_normal ? r.cauchy_MPa(2, 2) : r.cauchy_MPa(1, 1);
+}
+
+/// One increment: finds the lateral stretch that zeroes the lateral stress (Newton with a
+/// bracketing fallback) and leaves the law's state at the end of the step in `state_new`.
+class Increment {
+public:
+  Increment(const Material& m, Lateral lateral, std::span<const double> state_old,
+            std::span<double> state_new)
+      : m_(m), lateral_(lateral), old_(state_old), new_(state_new) {}
+
+  Response at(double axial, double x, double dt) {
+    return material::update(m_, deformation(lateral_, axial, x), dt, old_, new_);
+  }
+
+  /// Lateral stretch on the equilibrium branch through `x0`: damped Newton (at most 10 % of x
+  /// per iteration) with a positive slope at every iterate. nullopt when the branch ends
+  /// (a fold: the slope vanishes or turns negative) or Newton does not converge.
+  std::optional<double> solve(double axial, double x0, double dt) {
+    if (lateral_ == Lateral::fixed) {
+      return 1.0;
+    }
+    // Residual tolerance: 1e-12 of the axial stress, or 1e-12 MPa below 1 MPa.
+    const double tol = 1.0e-12 * std::max(1.0, std::abs(at(axial, x0, dt).cauchy_MPa(0, 0)));
+    double x = x0;
+    for (int it = 0; it < 60; ++it) {
+      const double fx = lateral_stress_at(axial, x, dt);
+      if (std::abs(fx) <= tol) {
+        return x;
+      }
+      const double h = 1.0e-7 * x;
+      const double slope =
+          (lateral_stress_at(axial, x + h, dt) - lateral_stress_at(axial, x - h, dt)) / (2.0 * h);
+      if (!(slope > 0.0)) {
+        return std::nullopt;
+      }
+      const double step = std::clamp(-fx / slope, -0.1 * x, 0.1 * x);
+      x += step;
+      if (std::abs(step) <= 1.0e-14 * x) {
+        return x;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// The root of the lateral stress nearest to `x0` in [0.05, 20] on either side (the other
+  /// branch a fold would snap to), for the message; nullopt when there is none.
+  std::optional<double> nearest_other_root(double axial, double x0, double dt) {
+    constexpr double kGrow = 1.001;
+    const bool positive = lateral_stress_at(axial, x0, dt) > 0.0;
+    for (double up = x0 * kGrow, down = x0 / kGrow; up < 20.0 || down > 0.05;
+         up *= kGrow, down /= kGrow) {
+      for (const double x : {down, up}) {
+        if (x >= 0.05 && x <= 20.0 && (lateral_stress_at(axial, x, dt) > 0.0) != positive) {
+          return x;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+private:
+  double lateral_stress_at(double axial, double x, double dt) {
+    return lateral_stress(lateral_, at(axial, x, dt));
+  }
+
+  const Material& m_;
+  Lateral lateral_;
+  std::span<const double> old_;
+  std::span<double> new_;
+};
+
+PointRow make_row(Lateral lateral, double t, double axial, double x, const Response& r) {
+  const Mat3 F = deformation(lateral, axial, x);
+  const double J = F.determinant();
+  return {t,
+          axial,
+          r.cauchy_MPa(0, 0),
+          r.cauchy_MPa(0, 0) * J / axial,
+          r.damage,
+          r.max_stretch,
+          r.failed,
+          lateral == Lateral::free_normal ? F(2, 2) : F(1, 1),
+          J,
+          r.drucker_stable,
+          lateral == Lateral::fixed ? 0.0 : lateral_stress(lateral, r),
+          r.wave_speed_mm_per_ms};
+}
+
+void update_summary(TensionSummary& s, const PointRow& row) {
+  if (row.eng_stress_MPa > s.uts_eng_MPa) {
+    s.uts_eng_MPa = row.eng_stress_MPa;
+    s.stretch_at_uts = row.stretch;
+  }
+  if (row.failed && !s.failure_stretch) {
+    s.failure_stretch = row.stretch;
+    s.failure_time_ms = row.time_ms;
+  }
+}
+
+} // namespace
+
+PointRun run(const Material& material, const PathOptions& options) {
+  validate(options);
+  const Lateral lateral = lateral_condition(options.kind);
+  const bool erodes = material::erodes(material);
+  std::vector<double> state = material::state_layout(material).initial_state();
+  std::vector<double> next = state;
+
+  PointRun out;
+  out.summary = {0.0, 1.0, std::nullopt, std::nullopt};
+  double t = 0.0;
+  double axial = 1.0;
+  double x = 1.0;
+  {
+    Increment first(material, lateral, state, next);
+    out.rows.push_back(make_row(lateral, t, axial, x, first.at(axial, x, 0.0)));
+  }
+  double last_dt = 0.0;
+  for (const Segment& seg : segments(options)) {
+    if (seg.duration_ms <= 0.0) {
+      continue; // a level equal to the previous one: nothing to ramp
+    }
+    const double from = axial;
+    double elapsed = 0.0;
+    for (const double dt : increments(seg, last_dt)) {
+      elapsed += dt;
+      const double target = seg.geometric
+                                ? seg.stretch
+                                : from + (seg.stretch - from) * std::min(1.0, elapsed /
+                                                                                  seg.duration_ms);
+      Increment inc(material, lateral, state, next);
+      std::optional<double> lateral_stretch;
+      try {
+        lateral_stretch = inc.solve(target, x, dt);
+      } catch (const std::domain_error& e) {
+        out.error = fmt::format("t = {:.6g} ms, stretch {:.6g}: {}", t + dt, target, e.what());
+        return out;
+      }
+      if (!lateral_stretch) {
+        const std::optional<double> other = inc.nearest_other_root(target, x, dt);
+        out.error = fmt::format(
+            "t = {:.6g} ms, stretch {:.6g}: the lateral equilibrium branch from lateral stretch "
+            "{:.6g} ends here (fold: d sigma_lateral / d lambda_lateral <= 0); {}. The law "
+            "cannot follow this path stably (docs/theory.md, 'Stability of the compression "
+            "terms')",
+            t + dt, target, x,
+            other ? fmt::format("the nearest other zero of the lateral stress, at lateral "
+                                "stretch {:.4g}, lies on an unstable branch or across a snap",
+                                *other)
+                  : std::string("no other lateral stretch in [0.05, 20] zeroes it"));
+        return out;
+      }
+      x = *lateral_stretch;
+      const Response r = inc.at(target, x, dt); // leaves the converged state in `next`
+      t += dt;
+      axial = target;
+      last_dt = seg.geometric ? last_dt : dt;
+      state.swap(next);
+      out.rows.push_back(make_row(lateral, t, axial, x, r));
+      update_summary(out.summary, out.rows.back());
+      if (r.failed && erodes) {
+        out.eroded = true;
+        return out;
+      }
+    }
+  }
+  return out;
+}
+
+std::string summary_line(const Material& material, const PathOptions& options,
+                         const PointRun& run) {
+  const TensionSummary& s = run.summary;
+  std::string line = fmt::format("{} {} at {:g} /s: engineering UTS {:.4g} MPa at stretch {:.4g}",
+                                 material::name(material), path_key(options.kind),
+                                 options.rate_per_s, s.uts_eng_MPa, s.stretch_at_uts);
+  if (s.failure_stretch) {
+    line += fmt::format("; failure at stretch {:.4g} (t = {:.4g} ms){}", *s.failure_stretch,
+                        *s.failure_time_ms, run.eroded ? ", eroded" : "");
+  } else {
+    line += "; no failure";
+  }
+  return line;
+}
+
+} // namespace dermadyn::point

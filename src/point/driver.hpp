@@ -1,0 +1,59 @@
+#pragma once
+/// @file driver.hpp
+/// Material-point driver: runs a law through a loading path (point/path.hpp) with the
+/// lateral condition of the path solved at every increment, as a lab test would load a
+/// specimen (cf. serac's runUniaxial, MFront's MTest).
+
+#include "material/material.hpp"
+#include "point/path.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dermadyn::point {
+
+/// One output row. Stretch is axial; stresses are axial components.
+struct PointRow {
+  double time_ms;
+  double stretch;
+  double true_stress_MPa;
+  double eng_stress_MPa; ///< axial force over original area: sigma_11 lambda_2 lambda_3
+  double damage;
+  double max_stretch;
+  bool failed;
+  double lateral_stretch; ///< lambda_2 (uniaxial) or lambda_3 (equibiaxial)
+  double J;
+  bool drucker_stable;
+  double lateral_stress_MPa; ///< residual of the solved lateral condition (0 when fixed)
+  double wave_speed_mm_per_ms;
+};
+
+/// Engineering ultimate strength and failure of a tension path.
+struct TensionSummary {
+  double uts_eng_MPa;
+  double stretch_at_uts;
+  std::optional<double> failure_stretch;
+  std::optional<double> failure_time_ms;
+};
+
+/// A finished or stopped run: the rows computed so far, and why it stopped early if it did.
+struct PointRun {
+  std::vector<PointRow> rows;
+  TensionSummary summary;
+  /// Empty when the path ran to its end (or to failure with erosion on).
+  std::string error;
+  /// The failure stretch was reached with erosion on: the path ends at that row.
+  bool eroded = false;
+};
+
+/// Runs `material` through a validated `options` path. Never throws for a path the law cannot
+/// follow: the run stops and `error` says where and why (e.g. no lateral stretch zeroes the
+/// lateral stress, det F <= 0), keeping the rows so far.
+[[nodiscard]] PointRun run(const material::Material& material, const PathOptions& options);
+
+/// The one-line summary printed for tension paths.
+[[nodiscard]] std::string summary_line(const material::Material& material,
+                                       const PathOptions& options, const PointRun& run);
+
+} // namespace dermadyn::point
