@@ -21,8 +21,7 @@ int list_materials() {
     const auto& skin = std::get<material::QlvOgdenDamage>(m);
     fmt::print("{:<16} {:<18} G = {:.4g} MPa, nu = {:g}, lam* = {:g}, lam_f = {:g}\n", n,
                material::law_key(m), skin.core().elastic().shear_modulus_MPa(),
-               skin.parameters().ogden.poisson_ratio,
-               skin.parameters().damage.initiation_stretch,
+               skin.parameters().ogden.poisson_ratio, skin.parameters().damage.initiation_stretch,
                skin.parameters().damage.failure_stretch);
   }
   return 0;

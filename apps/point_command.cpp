@@ -65,6 +65,9 @@ int run_point(const PointArgs& a) {
     fmt::print("{}\n", point::summary_line(m, options, run));
   }
   fmt::print("wrote {} rows to {}\n", run.rows.size(), a.out);
+  if (const std::string warning = point::stability_warning(m, run); !warning.empty()) {
+    fmt::print(stderr, "dermadyn: {}\n", warning);
+  }
   if (!run.error.empty()) {
     fmt::print(stderr, "dermadyn: error: {}: the path stopped at {}\n", material::name(m),
                run.error);

@@ -1,1 +1,15 @@
+# Unit and verification tests. Label "fast": the default set, also run under ASan+UBSan.
+# Label "slow": long validation runs (ctest -L slow).
+include(GoogleTest)
 
+add_executable(dermadyn_tests
+  tensor_test.cpp ogden_hill_test.cpp prony_test.cpp qlv_ogden_damage_test.cpp
+  qlv_verification_test.cpp other_laws_test.cpp block_test.cpp point_driver_test.cpp
+  material_file_test.cpp)
+target_include_directories(dermadyn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dermadyn_tests PRIVATE dermadyn_io GTest::gtest_main)
+target_compile_definitions(dermadyn_tests PRIVATE
+  DERMADYN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(dermadyn_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+
+include(cli_tests.cmake)

@@ -11,8 +11,7 @@ namespace dermadyn::io {
 class InputError : public std::runtime_error {
 public:
   /// `line` is 1-based; 0 when the whole file is at fault (e.g. it cannot be opened).
-  InputError(std::string file, int line, std::string key, std::string expected,
-             std::string found);
+  InputError(std::string file, int line, std::string key, std::string expected, std::string found);
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
   [[nodiscard]] const std::string& key() const { return key_; }

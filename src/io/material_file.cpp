@@ -122,8 +122,7 @@ void write_header(std::ostringstream& out, const Material& m, const std::string&
       << "law: " << law_key(m) << "\n"
       << "name: " << quoted(name(m)) << "\n"
       << "source: " << quoted(source) << "\n"
-      << "density_g_per_mm3: " << format_number(density) << comment(density_spec::density)
-      << "\n";
+      << "density_g_per_mm3: " << format_number(density) << comment(density_spec::density) << "\n";
 }
 
 void write_ogden_prony(std::ostringstream& out, const OgdenHillParameters& o,
@@ -140,8 +139,7 @@ void write_ogden_prony(std::ostringstream& out, const OgdenHillParameters& o,
     g.push_back(t.g);
     beta.push_back(t.beta_per_ms / kPerSecondToPerMs);
   }
-  out << "poisson_ratio: " << format_number(o.poisson_ratio) << comment(ogden_spec::poisson)
-      << "\n"
+  out << "poisson_ratio: " << format_number(o.poisson_ratio) << comment(ogden_spec::poisson) << "\n"
       << "ogden:  # W = sum mu_j/a_j (l1^a_j + l2^a_j + l3^a_j - 3 + (J^(-m a_j) - 1)/m)\n"
       << "  mu_MPa: " << list(mu) << comment(ogden_spec::mu) << "\n"
       << "  alpha: " << list(alpha) << comment(ogden_spec::alpha) << "\n"
@@ -184,9 +182,10 @@ Material resolve_material(const std::string& name_or_file) {
   try {
     return builtin(name_or_file);
   } catch (const std::out_of_range& e) {
-    throw InputError("--material", 0, "", fmt::format("a built-in set ({}) or a .yaml file",
-                                                      fmt::join(builtin_names(), ", ")),
-                     "'" + name_or_file + "'");
+    throw InputError(
+        "--material", 0, "",
+        fmt::format("a built-in set ({}) or a .yaml file", fmt::join(builtin_names(), ", ")),
+        "'" + name_or_file + "'");
   }
 }
 

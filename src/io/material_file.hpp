@@ -3,6 +3,7 @@
 /// Material files: one law and its parameter set in YAML, keys with units. Any built-in set
 /// can be written out and read back bit for bit (numbers in shortest round-trip form).
 
+#include "io/input_error.hpp"
 #include "material/material.hpp"
 
 #include <string>

@@ -58,7 +58,9 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   }
 }
 
-YamlMap YamlFile::root() const { return YamlMap(*this, root_, ""); }
+YamlMap YamlFile::root() const {
+  return YamlMap(*this, root_, "", 1);
+}
 
 int YamlFile::line_of(std::string_view dotted_key) const {
   YAML::Node at = root_;
@@ -91,19 +93,26 @@ void YamlFile::fail(const YAML::Node& at, const std::string& key, const std::str
   throw InputError(path_, line_of_node(at), key, expected, found);
 }
 
-YamlMap::YamlMap(const YamlFile& file, YAML::Node node, std::string path)
-    : file_(&file), node_(std::move(node)), path_(std::move(path)) {}
+void YamlFile::fail(int line, const std::string& key, const std::string& expected,
+                    const std::string& found) const {
+  throw InputError(path_, line, key, expected, found);
+}
+
+YamlMap::YamlMap(const YamlFile& file, YAML::Node node, std::string path, int line)
+    : file_(&file), node_(std::move(node)), path_(std::move(path)), line_(line) {}
 
 std::string YamlMap::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
 }
 
-bool YamlMap::has(std::string_view key) const { return bool(node_[std::string(key)]); }
+bool YamlMap::has(std::string_view key) const {
+  return bool(node_[std::string(key)]);
+}
 
 YAML::Node YamlMap::required(std::string_view key) const {
   const YAML::Node value = node_[std::string(key)];
   if (!value) {
-    file_->fail(node_, key_path(key), "this key to be present", "it missing");
+    file_->fail(line_, key_path(key), "this key to be present", "it missing");
   }
   return value;
 }
@@ -127,8 +136,7 @@ std::vector<double> YamlMap::numbers(std::string_view key) const {
     const YAML::Node item = value[i];
     const auto parsed = item.IsScalar() ? parse_number(item.Scalar()) : std::nullopt;
     if (!parsed) {
-      file_->fail(item, fmt::format("{}[{}]", key_path(key), i), "a finite number",
-                  describe(item));
+      file_->fail(item, fmt::format("{}[{}]", key_path(key), i), "a finite number", describe(item));
     }
     out.push_back(*parsed);
   }
@@ -159,7 +167,13 @@ YamlMap YamlMap::map(std::string_view key) const {
   if (!value.IsMap()) {
     file_->fail(value, key_path(key), "a map of keys to values", describe(value));
   }
-  return YamlMap(*file_, value, key_path(key));
+  int key_line = line_;
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key) {
+      key_line = line_of_node(entry.first);
+    }
+  }
+  return YamlMap(*file_, value, key_path(key), key_line);
 }
 
 void YamlMap::allow_only(std::initializer_list<std::string_view> allowed) const {

@@ -19,7 +19,8 @@ class YamlFile;
 /// A mapping node of a file, addressed by its dotted key path ("" for the root).
 class YamlMap {
 public:
-  YamlMap(const YamlFile& file, YAML::Node node, std::string path);
+  /// `line` is where the map's key stands (1 for the root), for messages about missing keys.
+  YamlMap(const YamlFile& file, YAML::Node node, std::string path, int line);
 
   [[nodiscard]] bool has(std::string_view key) const;
   [[nodiscard]] double number(std::string_view key) const;
@@ -37,6 +38,7 @@ private:
   const YamlFile* file_; // not owned; the file outlives its maps
   YAML::Node node_;
   std::string path_;
+  int line_;
 };
 
 /// A parsed YAML file. Throws InputError for a missing file, malformed YAML (with the line
@@ -50,8 +52,10 @@ public:
   /// 1-based line of the node at a dotted key path such as "ogden.mu_MPa[1]" (the nearest
   /// existing ancestor when the key is absent).
   [[nodiscard]] int line_of(std::string_view dotted_key) const;
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
-                         const std::string& expected, const std::string& found) const;
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& expected,
+                         const std::string& found) const;
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& expected,
+                         const std::string& found) const;
 
 private:
   std::string path_;

@@ -49,9 +49,8 @@ Response LinearViscoelastic::update(const tensor::Mat3& F, double dt_ms,
 
   Response r;
   r.cauchy_MPa = rotate_to_current(s, k.rotation);
-  r.wave_speed_mm_per_ms =
-      std::sqrt((p_.bulk_modulus_MPa + 4.0 / 3.0 * p_.short_time_shear_modulus_MPa) /
-                p_.density_g_per_mm3);
+  r.wave_speed_mm_per_ms = std::sqrt(
+      (p_.bulk_modulus_MPa + 4.0 / 3.0 * p_.short_time_shear_modulus_MPa) / p_.density_g_per_mm3);
   r.max_stretch = max_stretch;
   return r;
 }

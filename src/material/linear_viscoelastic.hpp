@@ -30,15 +30,17 @@ struct LinearViscoelasticParameters {
 
 namespace lve_spec {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
-inline constexpr ParamSpec bulk{"bulk_modulus_MPa", "MPa", 0.0, Bound::open, inf, Bound::open,
+inline constexpr ParamSpec bulk{"bulk_modulus_MPa",      "MPa", 0.0, Bound::open, inf, Bound::open,
                                 "elastic bulk modulus K"};
-inline constexpr ParamSpec g0{"short_time_shear_modulus_MPa", "MPa", 0.0, Bound::open, inf,
-                              Bound::open, "short-time shear modulus G0"};
-inline constexpr ParamSpec ginf{"long_time_shear_modulus_MPa", "MPa", 0.0, Bound::closed, inf,
-                                Bound::open, "long-time shear modulus G_inf (<= G0)"};
+inline constexpr ParamSpec g0{
+    "short_time_shear_modulus_MPa", "MPa", 0.0, Bound::open, inf, Bound::open,
+    "short-time shear modulus G0"};
+inline constexpr ParamSpec ginf{
+    "long_time_shear_modulus_MPa",          "MPa", 0.0, Bound::closed, inf, Bound::open,
+    "long-time shear modulus G_inf (<= G0)"};
 /// Declared in 1/s; stored in 1/ms.
-inline constexpr ParamSpec beta{"decay_per_s", "1/s", 0.0, Bound::open, inf, Bound::open,
-                                "shear decay constant beta"};
+inline constexpr ParamSpec beta{
+    "decay_per_s", "1/s", 0.0, Bound::open, inf, Bound::open, "shear decay constant beta"};
 } // namespace lve_spec
 
 class LinearViscoelastic {

@@ -5,9 +5,7 @@
 namespace dermadyn::material {
 namespace {
 
-template <class... F> struct Overload : F... {
-  using F::operator()...;
-};
+template <class... F> struct Overload : F... { using F::operator()...; };
 
 } // namespace
 
@@ -19,8 +17,7 @@ std::string_view law_key(const Material& m) {
 }
 
 const std::string& name(const Material& m) {
-  return std::visit([](const auto& law) -> const std::string& { return law.parameters().name; },
-                    m);
+  return std::visit([](const auto& law) -> const std::string& { return law.parameters().name; }, m);
 }
 
 const StateLayout& state_layout(const Material& m) {
@@ -33,24 +30,23 @@ double density_g_per_mm3(const Material& m) {
 
 Response update(const Material& m, const tensor::Mat3& F, double dt_ms,
                 std::span<const double> state_old, std::span<double> state_new) {
-  return std::visit(
-      [&](const auto& law) { return law.update(F, dt_ms, state_old, state_new); }, m);
+  return std::visit([&](const auto& law) { return law.update(F, dt_ms, state_old, state_new); }, m);
 }
 
 Material with_poisson_ratio(const Material& m, double nu) {
-  return std::visit(
-      Overload{[nu](const LinearViscoelastic&) -> Material {
-                 throw InvalidParameter("poisson_ratio",
-                                        "a law with a Poisson ratio (qlv-ogden-damage or "
-                                        "ogden-prony); linear-viscoelastic takes bulk_modulus_MPa",
-                                        format_number(nu));
-               },
-               [nu](const auto& law) -> Material {
-                 auto p = law.parameters();
-                 p.ogden.poisson_ratio = nu;
-                 return std::decay_t<decltype(law)>(std::move(p));
-               }},
-      m);
+  return std::visit(Overload{[nu](const LinearViscoelastic&) -> Material {
+                               throw InvalidParameter(
+                                   "poisson_ratio",
+                                   "a law with a Poisson ratio (qlv-ogden-damage or "
+                                   "ogden-prony); linear-viscoelastic takes bulk_modulus_MPa",
+                                   format_number(nu));
+                             },
+                             [nu](const auto& law) -> Material {
+                               auto p = law.parameters();
+                               p.ogden.poisson_ratio = nu;
+                               return std::decay_t<decltype(law)>(std::move(p));
+                             }},
+                    m);
 }
 
 } // namespace dermadyn::material

@@ -21,8 +21,8 @@ bool drucker_stable(const tensor::Vec3& d, double w, const tensor::Vec3& tau,
   for (int k = 0; k < 3; ++k) {
     const int l = (k + 1) % 3;
     const double gap = log_stretch(k) - log_stretch(l);
-    const double shear = std::abs(gap) > kCoincident ? (tau(k) - tau(l)) / gap
-                                                       : 0.5 * (d(k) + d(l));
+    const double shear =
+        std::abs(gap) > kCoincident ? (tau(k) - tau(l)) / gap : 0.5 * (d(k) + d(l));
     if (!(shear > 0.0)) {
       return false;
     }

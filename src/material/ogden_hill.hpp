@@ -26,11 +26,28 @@ struct OgdenHillParameters {
 };
 
 namespace ogden_spec {
-inline constexpr ParamSpec mu{"ogden.mu_MPa", "MPa", -1.0e4, Bound::open, 1.0e4, Bound::open,
-                              "Ogden modulus mu_j of each term (any sign)", true};
-inline constexpr ParamSpec alpha{"ogden.alpha", "-", -100.0, Bound::closed, 100.0, Bound::closed,
-                                 "Ogden exponent a_j of each term (any sign)", true};
-inline constexpr ParamSpec poisson{"poisson_ratio", "-", 0.0, Bound::open, 0.5, Bound::open,
+inline constexpr ParamSpec mu{"ogden.mu_MPa",
+                              "MPa",
+                              -1.0e4,
+                              Bound::open,
+                              1.0e4,
+                              Bound::open,
+                              "Ogden modulus mu_j of each term (any sign)",
+                              true};
+inline constexpr ParamSpec alpha{"ogden.alpha",
+                                 "-",
+                                 -100.0,
+                                 Bound::closed,
+                                 100.0,
+                                 Bound::closed,
+                                 "Ogden exponent a_j of each term (any sign)",
+                                 true};
+inline constexpr ParamSpec poisson{"poisson_ratio",
+                                   "-",
+                                   0.0,
+                                   Bound::open,
+                                   0.5,
+                                   Bound::open,
                                    "small-strain Poisson ratio nu of the Hill volumetric term"};
 inline constexpr int max_terms = 4;
 } // namespace ogden_spec

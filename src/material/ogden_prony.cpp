@@ -12,8 +12,7 @@ OgdenProny::OgdenProny(OgdenPronyParameters parameters)
   max_stretch_at_ = layout_.add("max_stretch", 1, 1.0, true);
 }
 
-Response OgdenProny::update(const tensor::Mat3& F, double dt_ms,
-                            std::span<const double> state_old,
+Response OgdenProny::update(const tensor::Mat3& F, double dt_ms, std::span<const double> state_old,
                             std::span<double> state_new) const {
   const PrincipalKinematics k = principal_kinematics(F);
   const PronySeries& prony = core_.prony();

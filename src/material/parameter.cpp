@@ -33,11 +33,11 @@ std::string ParamSpec::range_text() const {
   };
   std::string text = fmt::format("{}{}, {}{}", lo_bound == Bound::open ? '(' : '[', end(lo),
                                  end(hi), hi_bound == Bound::open ? ')' : ']');
-  if (nonzero) {
-    text += ", nonzero";
-  }
   if (unit != "-") {
     text += fmt::format(" {}", unit);
+  }
+  if (nonzero) {
+    text += ", nonzero";
   }
   return text;
 }

@@ -28,11 +28,20 @@ struct PronyParameters {
 };
 
 namespace prony_spec {
-inline constexpr ParamSpec g{"prony.g", "-", 0.0, Bound::closed, 1.0, Bound::closed,
+inline constexpr ParamSpec g{"prony.g",
+                             "-",
+                             0.0,
+                             Bound::closed,
+                             1.0,
+                             Bound::closed,
                              "weight G_i of each Prony term of the reduced relaxation function"};
 /// Declared in 1/s as published; stored in 1/ms (1 1/s = 1e-3 1/ms).
-inline constexpr ParamSpec beta{"prony.beta_per_s", "1/s", 0.0, Bound::open,
-                                std::numeric_limits<double>::infinity(), Bound::open,
+inline constexpr ParamSpec beta{"prony.beta_per_s",
+                                "1/s",
+                                0.0,
+                                Bound::open,
+                                std::numeric_limits<double>::infinity(),
+                                Bound::open,
                                 "decay rate beta_i of each Prony term"};
 } // namespace prony_spec
 

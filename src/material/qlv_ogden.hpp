@@ -68,8 +68,13 @@ private:
 
 /// Declared density of every law, g/mm^3 (water 1.0e-3).
 namespace density_spec {
-inline constexpr ParamSpec density{"density_g_per_mm3", "g/mm^3", 0.0, Bound::open, 0.1,
-                                   Bound::closed, "mass density in the reference configuration"};
+inline constexpr ParamSpec density{"density_g_per_mm3",
+                                   "g/mm^3",
+                                   0.0,
+                                   Bound::open,
+                                   0.1,
+                                   Bound::closed,
+                                   "mass density in the reference configuration"};
 }
 
 } // namespace dermadyn::material

@@ -47,8 +47,7 @@ Response QlvOgdenDamage::update(const tensor::Mat3& F, double dt_ms,
 Response QlvOgdenDamage::update(const tensor::Mat3& F, std::span<const PronyFactors> factors,
                                 std::span<const double> state_old,
                                 std::span<double> state_new) const {
-  return step(F, state_old, state_new,
-              [&](int i) { return factors[static_cast<std::size_t>(i)]; });
+  return step(F, state_old, state_new, [&](int i) { return factors[static_cast<std::size_t>(i)]; });
 }
 
 } // namespace dermadyn::material

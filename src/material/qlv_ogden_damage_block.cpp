@@ -23,8 +23,8 @@ QlvOgdenDamageBlock::QlvOgdenDamageBlock(const QlvOgdenDamage& law, std::size_t 
   state_old_.resize(points * state_size_);
   state_new_.resize(points * state_size_);
   for (std::size_t i = 0; i < points; ++i) {
-    law.state_layout().initialise(std::span<double>(state_old_).subspan(i * state_size_,
-                                                                        state_size_));
+    law.state_layout().initialise(
+        std::span<double>(state_old_).subspan(i * state_size_, state_size_));
   }
 }
 
@@ -41,8 +41,8 @@ void QlvOgdenDamageBlock::update(double dt_ms) {
         F(r, c) = deformation_gradient[static_cast<std::size_t>(3 * r + c)][i];
       }
     }
-    const auto old_state = std::span<const double>(state_old_).subspan(i * state_size_,
-                                                                       state_size_);
+    const auto old_state =
+        std::span<const double>(state_old_).subspan(i * state_size_, state_size_);
     const auto new_state = std::span<double>(state_new_).subspan(i * state_size_, state_size_);
     Response r;
     try {

@@ -19,14 +19,22 @@ struct StretchDamageParameters {
 
 namespace damage_spec {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
-inline constexpr ParamSpec d1{"damage.d1", "-", 0.0, Bound::closed, inf, Bound::open,
-                              "linear damage coefficient D1"};
-inline constexpr ParamSpec d2{"damage.d2", "-", 0.0, Bound::closed, inf, Bound::open,
-                              "quadratic damage coefficient D2"};
-inline constexpr ParamSpec initiation{"damage.initiation_stretch", "-", 1.0, Bound::closed, 10.0,
+inline constexpr ParamSpec d1{
+    "damage.d1", "-", 0.0, Bound::closed, inf, Bound::open, "linear damage coefficient D1"};
+inline constexpr ParamSpec d2{
+    "damage.d2", "-", 0.0, Bound::closed, inf, Bound::open, "quadratic damage coefficient D2"};
+inline constexpr ParamSpec initiation{"damage.initiation_stretch",
+                                      "-",
+                                      1.0,
+                                      Bound::closed,
+                                      10.0,
                                       Bound::open,
                                       "damage initiation stretch lam* (max tangent stiffness)"};
-inline constexpr ParamSpec failure{"damage.failure_stretch", "-", 1.0, Bound::open, 10.0,
+inline constexpr ParamSpec failure{"damage.failure_stretch",
+                                   "-",
+                                   1.0,
+                                   Bound::open,
+                                   10.0,
                                    Bound::open,
                                    "failure stretch lam_f (lam_UTS): the element erodes there"};
 } // namespace damage_spec

@@ -40,18 +40,25 @@ public:
     return material::update(m_, deformation(lateral_, axial, x), dt, old_, new_);
   }
 
-  /// Lateral stretch on the equilibrium branch through `x0`: damped Newton (at most 10 % of x
-  /// per iteration) with a positive slope at every iterate. nullopt when the branch ends
-  /// (a fold: the slope vanishes or turns negative) or Newton does not converge.
-  std::optional<double> solve(double axial, double x0, double dt) {
+  /// Lateral stretch on the equilibrium branch through the previous lateral stretch `x0`,
+  /// starting from the predictor `guess`: Newton with a central-difference slope, steps of at
+  /// most 10 % and halved until |sigma_lateral| decreases (the volumetric term of a nearly
+  /// incompressible law is exponential in ln J). nullopt when the branch ends: the slope
+  /// vanishes or turns negative (a fold), or no step reduces the residual.
+  std::optional<double> solve(double axial, double x0, double guess, double dt) {
     if (lateral_ == Lateral::fixed) {
       return 1.0;
     }
     // Residual tolerance: 1e-12 of the axial stress, or 1e-12 MPa below 1 MPa.
-    const double tol = 1.0e-12 * std::max(1.0, std::abs(at(axial, x0, dt).cauchy_MPa(0, 0)));
-    double x = x0;
-    for (int it = 0; it < 60; ++it) {
-      const double fx = lateral_stress_at(axial, x, dt);
+    const double scale = std::max(1.0, std::abs(at(axial, x0, dt).cauchy_MPa(0, 0)));
+    const double tol = 1.0e-12 * scale;
+    double x = guess;
+    double fx = lateral_stress_at(axial, x, dt);
+    if (!std::isfinite(fx)) {
+      x = x0;
+      fx = lateral_stress_at(axial, x, dt);
+    }
+    for (int it = 0; it < 100; ++it) {
       if (std::abs(fx) <= tol) {
         return x;
       }
@@ -61,8 +68,20 @@ public:
       if (!(slope > 0.0)) {
         return std::nullopt;
       }
-      const double step = std::clamp(-fx / slope, -0.1 * x, 0.1 * x);
-      x += step;
+      double step = std::clamp(-fx / slope, -0.1 * x, 0.1 * x);
+      double next = x + step;
+      double f_next = lateral_stress_at(axial, next, dt);
+      for (int halving = 0; halving < 60 && !(std::abs(f_next) < std::abs(fx)); ++halving) {
+        step *= 0.5;
+        next = x + step;
+        f_next = lateral_stress_at(axial, next, dt);
+      }
+      if (!(std::abs(f_next) < std::abs(fx))) {
+        // No descent left: converged to round-off if the residual is negligible.
+        return std::abs(fx) <= 1.0e-8 * scale ? std::optional<double>(x) : std::nullopt;
+      }
+      x = next;
+      fx = f_next;
       if (std::abs(step) <= 1.0e-14 * x) {
         return x;
       }
@@ -144,22 +163,29 @@ PointRun run(const Material& material, const PathOptions& options) {
     out.rows.push_back(make_row(lateral, t, axial, x, first.at(axial, x, 0.0)));
   }
   double last_dt = 0.0;
+  // Incompressible start: l_2 = l^-1/2 (uniaxial), l_3 = l^-2 (equibiaxial).
+  double lateral_exponent = lateral == Lateral::free_normal ? 2.0 : 0.5;
   for (const Segment& seg : segments(options)) {
     if (seg.duration_ms <= 0.0) {
       continue; // a level equal to the previous one: nothing to ramp
     }
     const double from = axial;
-    double elapsed = 0.0;
-    for (const double dt : increments(seg, last_dt)) {
-      elapsed += dt;
-      const double target = seg.geometric
-                                ? seg.stretch
-                                : from + (seg.stretch - from) * std::min(1.0, elapsed /
-                                                                                  seg.duration_ms);
+    const std::vector<double> dts = increments(seg, last_dt);
+    for (std::size_t k = 0; k < dts.size(); ++k) {
+      const double dt = dts[k];
+      // Ramps are uniform in time, so the stretch follows the increment count; the last
+      // increment lands exactly on the level.
+      const double target =
+          seg.geometric || k + 1 == dts.size()
+              ? seg.stretch
+              : from + (seg.stretch - from) * static_cast<double>(k + 1) / seg.steps;
       Increment inc(material, lateral, state, next);
       std::optional<double> lateral_stretch;
+      // Predictor: the lateral stretch follows the axial one with the exponent of the last
+      // increment (l_lat ~ l^-nu), so that J starts near its converged value.
+      const double guess = x * std::pow(target / axial, -lateral_exponent);
       try {
-        lateral_stretch = inc.solve(target, x, dt);
+        lateral_stretch = inc.solve(target, x, guess, dt);
       } catch (const std::domain_error& e) {
         out.error = fmt::format("t = {:.6g} ms, stretch {:.6g}: {}", t + dt, target, e.what());
         return out;
@@ -178,6 +204,10 @@ PointRun run(const Material& material, const PathOptions& options) {
                   : std::string("no other lateral stretch in [0.05, 20] zeroes it"));
         return out;
       }
+      if (std::abs(std::log(target / axial)) > 1.0e-12) {
+        lateral_exponent =
+            std::clamp(-std::log(*lateral_stretch / x) / std::log(target / axial), 0.0, 5.0);
+      }
       x = *lateral_stretch;
       const Response r = inc.at(target, x, dt); // leaves the converged state in `next`
       t += dt;
@@ -186,6 +216,9 @@ PointRun run(const Material& material, const PathOptions& options) {
       state.swap(next);
       out.rows.push_back(make_row(lateral, t, axial, x, r));
       update_summary(out.summary, out.rows.back());
+      if (!r.drucker_stable && !out.first_unstable_stretch) {
+        out.first_unstable_stretch = axial;
+      }
       if (r.failed && erodes) {
         out.eroded = true;
         return out;
@@ -193,6 +226,17 @@ PointRun run(const Material& material, const PathOptions& options) {
     }
   }
   return out;
+}
+
+std::string stability_warning(const Material& material, const PointRun& run) {
+  if (!run.first_unstable_stretch) {
+    return {};
+  }
+  return fmt::format("warning: {} is not Drucker-stable from stretch {:.4g} on (rows with "
+                     "drucker_stable = 0): the tangent of Kirchhoff stress against logarithmic "
+                     "strain is not positive definite, so the response there is unreliable "
+                     "(docs/theory.md, 'Stability of the compression terms')",
+                     material::name(material), *run.first_unstable_stretch);
 }
 
 std::string summary_line(const Material& material, const PathOptions& options,

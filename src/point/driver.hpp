@@ -45,12 +45,19 @@ struct PointRun {
   std::string error;
   /// The failure stretch was reached with erosion on: the path ends at that row.
   bool eroded = false;
+  /// Axial stretch of the first row that is not Drucker-stable (the response is unreliable
+  /// from there on); nullopt when every row is stable.
+  std::optional<double> first_unstable_stretch;
 };
 
 /// Runs `material` through a validated `options` path. Never throws for a path the law cannot
 /// follow: the run stops and `error` says where and why (e.g. no lateral stretch zeroes the
 /// lateral stress, det F <= 0), keeping the rows so far.
 [[nodiscard]] PointRun run(const material::Material& material, const PathOptions& options);
+
+/// The warning printed when some rows are not Drucker-stable; empty when all are.
+[[nodiscard]] std::string stability_warning(const material::Material& material,
+                                            const PointRun& run);
 
 /// The one-line summary printed for tension paths.
 [[nodiscard]] std::string summary_line(const material::Material& material,

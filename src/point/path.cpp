@@ -64,9 +64,8 @@ bool is_tension(PathKind kind) {
 
 void validate(const PathOptions& o) {
   if (!(o.rate_per_s > 0.0) || !std::isfinite(o.rate_per_s)) {
-    throw std::invalid_argument(
-        fmt::format("--rate-per-s: expected a positive strain rate in 1/s, found {}",
-                    o.rate_per_s));
+    throw std::invalid_argument(fmt::format(
+        "--rate-per-s: expected a positive strain rate in 1/s, found {}", o.rate_per_s));
   }
   if (o.stretches.empty()) {
     throw std::invalid_argument("--stretch: expected at least one stretch level, found none");

@@ -48,6 +48,11 @@ Spectral eigen_symmetric(const Mat3& a) {
     Eigen::SelfAdjointEigenSolver<Mat3> solver;
     solver.computeDirect(a);
     v = solver.eigenvectors();
+    // The closed-form vectors can be ~1e-9 from orthonormal near repeated roots: rebuild an
+    // orthonormal basis from them (Gram-Schmidt, third by the cross product) before refining.
+    v.col(0).normalize();
+    v.col(1) = (v.col(1) - v.col(0).dot(v.col(1)) * v.col(0)).normalized();
+    v.col(2) = v.col(0).cross(v.col(1));
     d = v.transpose() * a * v;
     jacobi_refine(d, v);
   }

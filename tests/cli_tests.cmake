@@ -1,0 +1,52 @@
+# End-to-end tests of the dermadyn command: the runs a user makes and the bad inputs they may
+# give. Each checks the exit status and the message (tests/expect.sh).
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+file(MAKE_DIRECTORY ${OUT})
+
+function(cli_test name rc pattern)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${rc} ${pattern} -- $<TARGET_FILE:dermadyn> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS fast)
+endfunction()
+
+# Runs that must work.
+cli_test(point_defaults 0 "skin-average uniaxial at 180 /s: engineering UTS [0-9.]+ MPa at stretch 1\\.61. failure at stretch 1\\.61"
+         point --out ${OUT}/defaults.csv)
+cli_test(point_relaxation 0 "wrote [0-9]+ rows"
+         point --material skin-lower --path relaxation --rate-per-s 2 --stretch 1.1,1.2 --hold-ms 1000 --out ${OUT}/relax.csv)
+cli_test(point_load_unload 0 "load-unload at 180 /s"
+         point --path load-unload --stretch 1.5,1.55 --cycles 2 --out ${OUT}/cycles.csv)
+cli_test(point_equibiaxial_file 0 "test-tissue equibiaxial"
+         point --material ${DATA}/ogden_prony.yaml --path equibiaxial --stretch 1.3 --out ${OUT}/biax.csv)
+cli_test(point_poisson 0 "engineering UTS" point --poisson 0.495 --steps 200 --out ${OUT}/nu.csv)
+cli_test(material_list 0 "skin-upper-c +qlv-ogden-damage +G = 1.786 MPa" material list)
+cli_test(material_write 0 "wrote .*written.yaml" material write skin-upper-c --out ${OUT}/written.yaml)
+cli_test(material_show_file 0 "law: linear-viscoelastic" material show ${DATA}/lve.yaml)
+cli_test(version 0 "dermadyn 0\\.1\\.0" --version)
+
+# A path on which the law is not Drucker-stable runs and says where it becomes unreliable.
+cli_test(point_compression_unstable 0 "skin-average-c is not Drucker-stable from stretch 1\\.2[0-9]*"
+         point --material skin-average-c --out ${OUT}/unstable.csv)
+
+# Bad input: non-zero exit, file, line, key, expected and found.
+cli_test(bad_unknown_material nonzero "--material: expected a built-in set .* found 'skin-medium'"
+         point --material skin-medium --out ${OUT}/x.csv)
+cli_test(bad_missing_file nonzero "nothere.yaml: expected a readable YAML file, found no such file"
+         point --material ${DATA}/nothere.yaml --out ${OUT}/x.csv)
+cli_test(bad_yaml_syntax nonzero "bad_syntax.yaml:[0-9]+: expected well-formed YAML"
+         point --material ${DATA}/bad_syntax.yaml --out ${OUT}/x.csv)
+cli_test(bad_unknown_key nonzero "bad_unknown_key.yaml:7: key 'shear_modulus_MPa': expected one of the keys"
+         point --material ${DATA}/bad_unknown_key.yaml --out ${OUT}/x.csv)
+cli_test(bad_poisson_file nonzero "bad_poisson.yaml:6: key 'poisson_ratio': expected a value in \\(0, 0\\.5\\), found 0\\.5"
+         point --material ${DATA}/bad_poisson.yaml --out ${OUT}/x.csv)
+cli_test(bad_prony_sum nonzero "bad_prony_sum.yaml:11: key 'prony.g': expected sum G_i <= 1"
+         point --material ${DATA}/bad_prony_sum.yaml --out ${OUT}/x.csv)
+cli_test(bad_poisson_flag nonzero "parameter 'poisson_ratio': expected a value in \\(0, 0\\.5\\), found 0\\.5"
+         point --poisson 0.5 --out ${OUT}/x.csv)
+cli_test(bad_rate_flag nonzero "--rate-per-s: expected a positive strain rate"
+         point --rate-per-s -3 --out ${OUT}/x.csv)
+cli_test(bad_path nonzero "unknown path 'shear'" point --path shear --out ${OUT}/x.csv)
+cli_test(missing_out nonzero "--out is required" point)
+cli_test(missing_subcommand nonzero "A subcommand is required" )
+cli_test(bad_out_dir nonzero "cannot open for writing" point --steps 10 --out /nonexistent/dir/x.csv)
