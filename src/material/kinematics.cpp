@@ -1,5 +1,7 @@
 #include "material/kinematics.hpp"
 
+#include "tensor/fast_math.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -17,10 +19,12 @@ PrincipalKinematics principal_kinematics(const tensor::Mat3& F) {
   k.directions = c.vectors;
   tensor::Vec3 inverse_stretch;
   for (int i = 0; i < 3; ++i) {
-    k.log_stretch(i) = 0.5 * std::log(c.values(i));
-    inverse_stretch(i) = std::exp(-k.log_stretch(i));
+    k.log_stretch(i) = 0.5 * tensor::fast_log(c.values(i));
+    inverse_stretch(i) = 1.0 / std::sqrt(c.values(i));
   }
-  k.log_J = std::log(det);
+  k.log_J = k.log_stretch.sum();
+  k.J = det;
+  k.max_stretch = std::sqrt(c.values(2));
   // R = F U^-1 with U^-1 = sum (1 / lambda_k) N_k N_k^T.
   k.rotation = F * tensor::from_principal(inverse_stretch, c.vectors);
   return k;

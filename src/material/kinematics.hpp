@@ -13,7 +13,9 @@ struct PrincipalKinematics {
   tensor::Vec3 log_stretch; ///< ln lambda_k, ascending
   tensor::Mat3 directions;  ///< N_k as columns (Lagrangian principal directions)
   tensor::Mat3 rotation;    ///< R of the polar decomposition F = R U
-  double log_J;             ///< ln det F
+  double log_J;             ///< ln det F (the sum of the log stretches)
+  double J;                 ///< det F
+  double max_stretch;       ///< largest principal stretch
 };
 
 /// Throws std::domain_error when det F <= 0 or F is not finite.

@@ -43,8 +43,7 @@ Response LinearViscoelastic::update(const tensor::Mat3& F, double dt_ms,
 
   Voigt s = 2.0 * p_.long_time_shear_modulus_MPa * e_new + h_new;
   s.head<3>().array() += p_.bulk_modulus_MPa * k.log_J;
-  const double max_stretch =
-      std::max(state_old[max_stretch_at_], std::exp(k.log_stretch.maxCoeff()));
+  const double max_stretch = std::max(state_old[max_stretch_at_], k.max_stretch);
   state_new[max_stretch_at_] = max_stretch;
 
   Response r;

@@ -1,5 +1,7 @@
 #include "material/ogden_hill.hpp"
 
+#include "tensor/fast_math.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 
@@ -75,23 +77,34 @@ OgdenPrincipal OgdenHill::principal(const tensor::Vec3& log_stretch, double log_
   tensor::Vec3 tau = tensor::Vec3::Zero();
   tensor::Vec3 d = tensor::Vec3::Zero();
   tensor::Vec3 wave = tensor::Vec3::Zero();
-  tensor::Vec3 wave_bound = tensor::Vec3::Zero();
   double w = 0.0;
   for (const OgdenTerm& t : p_.terms) {
     const double ma = m_ * t.alpha;
-    const double q = std::exp(-ma * log_J);
+    const double q = tensor::fast_exp(-ma * log_J);
     w += t.mu_MPa * ma * q;
     for (int k = 0; k < 3; ++k) {
-      const double p = std::exp(t.alpha * log_stretch(k));
+      const double p = tensor::fast_exp(t.alpha * log_stretch(k));
       tau(k) += t.mu_MPa * (p - q);
       d(k) += t.mu_MPa * t.alpha * p;
       wave(k) += t.mu_MPa * ((t.alpha - 1.0) * p + (ma + 1.0) * q);
-      wave_bound(k) += std::abs(t.mu_MPa) * (std::abs(t.alpha - 1.0) * p + std::abs(ma + 1.0) * q);
     }
   }
   const double modulus = wave.maxCoeff();
-  return {tau, modulus > 0.0 ? modulus : wave_bound.maxCoeff(),
+  return {tau, modulus > 0.0 ? modulus : wave_modulus_bound(log_stretch, log_J),
           drucker_stable(d, w, tau, log_stretch)};
+}
+
+double OgdenHill::wave_modulus_bound(const tensor::Vec3& log_stretch, double log_J) const {
+  tensor::Vec3 bound = tensor::Vec3::Zero();
+  for (const OgdenTerm& t : p_.terms) {
+    const double ma = m_ * t.alpha;
+    const double q = tensor::fast_exp(-ma * log_J);
+    for (int k = 0; k < 3; ++k) {
+      const double p = tensor::fast_exp(t.alpha * log_stretch(k));
+      bound(k) += std::abs(t.mu_MPa) * (std::abs(t.alpha - 1.0) * p + std::abs(ma + 1.0) * q);
+    }
+  }
+  return bound.maxCoeff();
 }
 
 double OgdenHill::energy_density(const tensor::Vec3& log_stretch, double log_J) const {

@@ -83,6 +83,10 @@ public:
   [[nodiscard]] double energy_density(const tensor::Vec3& log_stretch, double log_J) const;
 
 private:
+  /// Sum of the absolute values of the wave-modulus terms: used where the tangent has lost
+  /// ellipticity, so that the time step stays bounded.
+  [[nodiscard]] double wave_modulus_bound(const tensor::Vec3& log_stretch, double log_J) const;
+
   OgdenHillParameters p_;
   double m_;
 };

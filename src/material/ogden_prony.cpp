@@ -18,8 +18,7 @@ Response OgdenProny::update(const tensor::Mat3& F, double dt_ms, std::span<const
   const PronySeries& prony = core_.prony();
   const QlvOgdenStress s =
       core_.stress(k, state_old, state_new, [&](int i) { return prony.factors(i, dt_ms); });
-  const double max_stretch =
-      std::max(state_old[max_stretch_at_], std::exp(k.log_stretch.maxCoeff()));
+  const double max_stretch = std::max(state_old[max_stretch_at_], k.max_stretch);
   state_new[max_stretch_at_] = max_stretch;
 
   Response r;

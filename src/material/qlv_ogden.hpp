@@ -41,7 +41,7 @@ public:
                                       std::span<const double> state_old,
                                       std::span<double> state_new, FactorOf&& factor_of) const {
     const OgdenPrincipal e = elastic_.principal(k.log_stretch, k.log_J);
-    const tensor::Vec3 cauchy = e.kirchhoff_MPa * std::exp(-k.log_J);
+    const tensor::Vec3 cauchy = e.kirchhoff_MPa / k.J;
     Voigt sigma_e;
     tensor::to_voigt(tensor::from_principal(cauchy, k.directions),
                      std::span<double, 6>(sigma_e.data(), 6));

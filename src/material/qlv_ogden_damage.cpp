@@ -21,8 +21,7 @@ Response QlvOgdenDamage::step(const tensor::Mat3& F, std::span<const double> sta
   const QlvOgdenStress s = core_.stress(k, state_old, state_new, factor_of);
 
   // Damage acts on the largest principal stretch reached so far (never heals).
-  const double max_stretch =
-      std::max(state_old[max_stretch_at_], std::exp(k.log_stretch.maxCoeff()));
+  const double max_stretch = std::max(state_old[max_stretch_at_], k.max_stretch);
   state_new[max_stretch_at_] = max_stretch;
   const double d = p_.switches.damage ? damage_.damage(max_stretch) : 0.0;
 

@@ -1,6 +1,5 @@
 #include "tensor/tensor.hpp"
 
-#include <Eigen/Jacobi>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,60 +7,105 @@
 namespace dermadyn::tensor {
 namespace {
 
-double largest_off_diagonal(const Mat3& a) {
-  return std::max({std::abs(a(0, 1)), std::abs(a(0, 2)), std::abs(a(1, 2))});
+/// Unit eigenvector of symmetric `b` for eigenvalue `mu`: the longest cross product of two
+/// rows of (b - mu I), all of which are orthogonal to the eigenvector.
+Vec3 kernel_vector(const Mat3& b, double mu) {
+  const Vec3 r0(b(0, 0) - mu, b(0, 1), b(0, 2));
+  const Vec3 r1(b(0, 1), b(1, 1) - mu, b(1, 2));
+  const Vec3 r2(b(0, 2), b(1, 2), b(2, 2) - mu);
+  const Vec3 c01 = r0.cross(r1);
+  const Vec3 c02 = r0.cross(r2);
+  const Vec3 c12 = r1.cross(r2);
+  const double n01 = c01.squaredNorm();
+  const double n02 = c02.squaredNorm();
+  const double n12 = c12.squaredNorm();
+  if (n01 >= n02 && n01 >= n12) {
+    return c01 / std::sqrt(n01);
+  }
+  return n02 >= n12 ? Vec3(c02 / std::sqrt(n02)) : Vec3(c12 / std::sqrt(n12));
 }
 
-/// Cyclic Jacobi sweeps on `a` (symmetric), accumulating the rotations into `v`, until the
-/// off-diagonal terms are below round-off of the diagonal. Converges quadratically; from the
-/// closed-form start one sweep is usually enough.
-void jacobi_refine(Mat3& a, Mat3& v) {
-  constexpr int kMaxSweeps = 8;
-  constexpr std::array<std::array<int, 2>, 3> kPairs{{{0, 1}, {0, 2}, {1, 2}}};
-  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-    const double scale = a.diagonal().cwiseAbs().maxCoeff();
-    if (largest_off_diagonal(a) <= 1.0e-17 * scale) {
-      return;
-    }
-    for (const auto& [p, q] : kPairs) {
-      if (a(p, q) == 0.0) {
-        continue;
-      }
-      Eigen::JacobiRotation<double> j;
-      j.makeJacobi(a, p, q);
-      a.applyOnTheLeft(p, q, j.adjoint());
-      a.applyOnTheRight(p, q, j);
-      v.applyOnTheRight(p, q, j);
-    }
-  }
+/// A unit vector orthogonal to unit `v`.
+Vec3 orthogonal_unit(const Vec3& v) {
+  Eigen::Index k = 0;
+  v.cwiseAbs().minCoeff(&k);
+  return v.cross(Vec3::Unit(k)).normalized();
 }
 
 } // namespace
 
 Spectral eigen_symmetric(const Mat3& a) {
-  Mat3 d;
-  Mat3 v;
-  if (largest_off_diagonal(a) == 0.0) {
-    d = a; // already principal (uniaxial and biaxial paths, the reference state)
-    v.setIdentity();
-  } else {
-    Eigen::SelfAdjointEigenSolver<Mat3> solver;
-    solver.computeDirect(a);
-    v = solver.eigenvectors();
-    // The closed-form vectors can be ~1e-9 from orthonormal near repeated roots: rebuild an
-    // orthonormal basis from them (Gram-Schmidt, third by the cross product) before refining.
-    v.col(0).normalize();
-    v.col(1) = (v.col(1) - v.col(0).dot(v.col(1)) * v.col(0)).normalized();
-    v.col(2) = v.col(0).cross(v.col(1));
-    d = v.transpose() * a * v;
-    jacobi_refine(d, v);
-  }
-  std::array<int, 3> order{0, 1, 2};
-  std::sort(order.begin(), order.end(), [&](int i, int j) { return d(i, i) < d(j, j); });
+  // Smith (1961) trigonometric roots of the shifted tensor b = a - q I, then:
+  //  1. the root farthest from the middle one is well separated: its vector is the kernel of
+  //     (b - mu I) by cross products of rows;
+  //  2. the other two live in the orthogonal plane, where a 2x2 symmetric problem is solved
+  //     exactly by one Jacobi rotation, accurate even for equal or nearly equal roots.
+  // Accuracy is relative to the deviatoric part, so F = I + tiny strain keeps its digits.
   Spectral s;
+  const double off = a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2);
+  if (off == 0.0) { // already principal (F = I, principal-axis paths): exact, sorted
+    std::array<int, 3> i{0, 1, 2};
+    std::sort(i.begin(), i.end(), [&](int x, int y) { return a(x, x) < a(y, y); });
+    s.vectors.setZero();
+    for (int k = 0; k < 3; ++k) {
+      s.values(k) = a(i[static_cast<std::size_t>(k)], i[static_cast<std::size_t>(k)]);
+      s.vectors(i[static_cast<std::size_t>(k)], k) = 1.0;
+    }
+    return s;
+  }
+  const double q = a.trace() / 3.0;
+  Mat3 b = a;
+  b.diagonal().array() -= q;
+  const double p2 = b(0, 0) * b(0, 0) + b(1, 1) * b(1, 1) + b(2, 2) * b(2, 2) + 2.0 * off;
+  const double p = std::sqrt(p2 / 6.0);
+  const double r = std::clamp(b.determinant() / (2.0 * p * p * p), -1.0, 1.0);
+  const double phi = std::acos(r) / 3.0;
+  const double high = 2.0 * p * std::cos(phi); // roots of b, high >= mid >= low
+  const double low = 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+  const double mid = -high - low;
+  const bool high_is_apart = high - mid >= mid - low;
+  const double apart = high_is_apart ? high : low;
+
+  const Vec3 v = kernel_vector(b, apart);
+  const Vec3 u = orthogonal_unit(v);
+  const Vec3 w = v.cross(u);
+  // 2x2 problem [[uBu, uBw], [uBw, wBw]] in the plane (u, w).
+  const Vec3 bu = b * u;
+  const Vec3 bw = b * w;
+  const double duu = u.dot(bu);
+  const double dww = w.dot(bw);
+  const double duw = u.dot(bw);
+  double c = 1.0;
+  double t = 0.0;
+  if (duw != 0.0) {
+    const double tau = (dww - duu) / (2.0 * duw);
+    t = (tau >= 0.0 ? 1.0 : -1.0) / (std::abs(tau) + std::sqrt(1.0 + tau * tau));
+    c = 1.0 / std::sqrt(1.0 + t * t);
+  }
+  const double sn = t * c;
+  const Vec3 e1 = c * u - sn * w;
+  const Vec3 e2 = sn * u + c * w;
+  const double l1 = duu - t * duw;
+  const double l2 = dww + t * duw;
+  const double la = v.dot(b * v); // Rayleigh quotient: the separated root to round-off
+
+  // Ascending order by a three-element sorting network on indices.
+  const std::array<double, 3> root{la, l1, l2};
+  const std::array<const Vec3*, 3> vec{&v, &e1, &e2};
+  std::array<int, 3> i{0, 1, 2};
+  const auto order = [&](int x, int y) {
+    if (root[static_cast<std::size_t>(i[static_cast<std::size_t>(y)])] <
+        root[static_cast<std::size_t>(i[static_cast<std::size_t>(x)])]) {
+      std::swap(i[static_cast<std::size_t>(x)], i[static_cast<std::size_t>(y)]);
+    }
+  };
+  order(0, 1);
+  order(1, 2);
+  order(0, 1);
   for (int k = 0; k < 3; ++k) {
-    s.values(k) = d(order[k], order[k]);
-    s.vectors.col(k) = v.col(order[k]);
+    const auto at = static_cast<std::size_t>(i[static_cast<std::size_t>(k)]);
+    s.values(k) = root[at] + q;
+    s.vectors.col(k) = *vec[at];
   }
   return s;
 }

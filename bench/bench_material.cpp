@@ -1,0 +1,103 @@
+// Speed of the skin law: one point update and a structure-of-arrays block update of
+// QlvOgdenDamage with 2 Ogden terms (skin-average-c), 5 Prony terms and damage on.
+// Target (issue 2): <= 250 ns per point update on one core of the 2-core dev machine.
+//
+//   build/release/bench/dermadyn_bench --benchmark_filter=Qlv
+
+#include "material/material.hpp"
+#include "material/qlv_ogden_damage_block.hpp"
+
+#include <benchmark/benchmark.h>
+#include <random>
+
+namespace {
+
+using dermadyn::material::QlvOgdenDamage;
+using dermadyn::tensor::Mat3;
+
+/// Deformation gradients of a loaded skin point: stretch to ~1.5 with shear and rotation.
+std::vector<Mat3> deformations(std::size_t n) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  std::vector<Mat3> f(n);
+  for (Mat3& F : f) {
+    F = Mat3::Identity();
+    F(0, 0) = 1.3 + 2.0 * u(rng);
+    F(1, 1) = 0.9 + u(rng);
+    F(2, 2) = 0.95 + u(rng);
+    F(0, 1) = u(rng);
+    F(1, 2) = u(rng);
+    F(2, 0) = u(rng);
+  }
+  return f;
+}
+
+void BM_QlvOgdenDamagePointUpdate(benchmark::State& state) {
+  const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
+  const auto& law = std::get<QlvOgdenDamage>(m);
+  const std::vector<Mat3> f = deformations(64);
+  std::vector<double> a = law.state_layout().initial_state();
+  std::vector<double> b = a;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = law.update(f[i % f.size()], 1.0e-4, a, b);
+    benchmark::DoNotOptimize(r);
+    a.swap(b);
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_QlvOgdenDamagePointUpdate);
+
+/// The same update with the Prony factors of dt computed once, as the solver does per cycle.
+void BM_QlvOgdenDamagePointUpdateSharedDt(benchmark::State& state) {
+  const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
+  const auto& law = std::get<QlvOgdenDamage>(m);
+  const std::vector<Mat3> f = deformations(64);
+  const auto factors = law.core().prony().all_factors(1.0e-4);
+  std::vector<double> a = law.state_layout().initial_state();
+  std::vector<double> b = a;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = law.update(f[i % f.size()], factors, a, b);
+    benchmark::DoNotOptimize(r);
+    a.swap(b);
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_QlvOgdenDamagePointUpdateSharedDt);
+
+/// The eigen-decomposition of C alone.
+void BM_EigenSymmetric(benchmark::State& state) {
+  const std::vector<Mat3> f = deformations(64);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Mat3& F = f[i++ % f.size()];
+    benchmark::DoNotOptimize(dermadyn::tensor::eigen_symmetric(F.transpose() * F));
+  }
+}
+BENCHMARK(BM_EigenSymmetric);
+
+void BM_QlvOgdenDamageBlockUpdate(benchmark::State& state) {
+  const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
+  const auto& law = std::get<QlvOgdenDamage>(m);
+  const auto points = static_cast<std::size_t>(state.range(0));
+  dermadyn::material::QlvOgdenDamageBlock block(law, points);
+  const std::vector<Mat3> f = deformations(points);
+  for (std::size_t p = 0; p < points; ++p) {
+    for (int k = 0; k < 9; ++k) {
+      block.deformation_gradient[static_cast<std::size_t>(k)][p] = f[p](k / 3, k % 3);
+    }
+  }
+  for (auto _ : state) {
+    block.update(1.0e-4);
+    benchmark::DoNotOptimize(block.cauchy_MPa[0].data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points));
+}
+BENCHMARK(BM_QlvOgdenDamageBlockUpdate)->Arg(1024)->Arg(16384);
+
+} // namespace
+
+BENCHMARK_MAIN();
