@@ -56,10 +56,12 @@ TEST_P(EnergyCheck, StressIsTheDerivativeOfTheEnergy) {
       q * Vec3(1.2, 1.2, 0.9).asDiagonal() * q.transpose(), // two repeated stretches, rotated
       q * Vec3(1.3, 0.85, 0.95).asDiagonal(),               // distinct stretches with rotation
       (Mat3() << 1.1, 0.2, 0.0, 0.05, 0.95, 0.1, 0.0, -0.1, 1.02).finished()};
+  test::Worst worst(std::string(GetParam()) + " |P - dW/dF| / max(1, |P|), 5 states incl. F = I");
   for (const Mat3& F : states) {
     const Mat3 exact = piola(law, F);
     const Mat3 difference = piola_by_difference(law, F, 1.0e-6);
     const double scale = std::max(1.0, exact.norm());
+    worst.add((exact - difference).norm() / scale);
     EXPECT_LE((exact - difference).norm() / scale, 2.0e-7) << "F =\n" << F;
   }
 }
@@ -104,6 +106,8 @@ TEST(OgdenHill, PublishedShearModuliBySimpleShear) {
     Mat3 F = Mat3::Identity();
     F(0, 1) = gamma;
     const double shear = piola(law, F)(0, 1) / gamma;
+    test::Worst published(std::string(s.set) + " shear modulus vs table 9");
+    published.relative(shear, s.shear_modulus_MPa);
     EXPECT_NEAR(shear, law.shear_modulus_MPa(), 1.0e-5 * shear) << s.set;
     EXPECT_NEAR(shear, s.shear_modulus_MPa, 0.002 * s.shear_modulus_MPa) << s.set;
   }

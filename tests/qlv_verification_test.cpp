@@ -3,6 +3,7 @@
 #include "point/driver.hpp"
 #include "test_support.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace dermadyn {
@@ -43,8 +44,12 @@ TEST(SkinVerification, ElasticNearIncompressibleMatchesTheClosedForm) {
     const point::PointRun run =
         point::run(Material(law), ramp(point::PathKind::uniaxial, 180.0, 1.6, 300));
     ASSERT_TRUE(run.error.empty()) << run.error;
+    test::Worst worst(std::string(set) + " elastic nu = 0.4999 uniaxial vs sum mu(l^a - l^-a/2)");
     for (const point::PointRow& r : run.rows) {
       const double exact = test::incompressible_uniaxial(law.parameters().ogden, r.stretch);
+      if (r.stretch > 1.0) {
+        worst.relative(r.true_stress_MPa, exact);
+      }
       EXPECT_NEAR(r.true_stress_MPa, exact, 0.005 * std::abs(exact) + 1e-9)
           << set << " at stretch " << r.stretch;
     }
@@ -64,9 +69,11 @@ TEST_P(RampQuadrature, UniaxialTensionEqualsTheOneDimensionalHereditaryIntegral)
   const auto elastic = [&](double l) {
     return test::incompressible_uniaxial(law.parameters().ogden, l);
   };
+  test::Worst worst(fmt::format("QLV uniaxial ramp vs hereditary quadrature at {:g} /s", rate));
   for (std::size_t i = 100; i < run.rows.size(); i += 100) {
     const point::PointRow& r = run.rows[i];
     const double q = hereditary(law.core().prony(), elastic, rate * 1e-3, r.time_ms);
+    worst.relative(r.true_stress_MPa, q);
     EXPECT_NEAR(r.true_stress_MPa, q, 1.0e-3 * q) << "rate " << rate << " stretch " << r.stretch;
   }
 }
@@ -85,9 +92,12 @@ TEST_P(RampQuadrature, UniaxialStrainEqualsTheHereditaryIntegralAtPublishedPoiss
     }
     return s / l;
   };
+  test::Worst worst(
+      fmt::format("QLV uniaxial-strain ramp vs hereditary quadrature at {:g} /s", rate));
   for (std::size_t i = 100; i < run.rows.size(); i += 100) {
     const point::PointRow& r = run.rows[i];
     const double q = hereditary(law.core().prony(), elastic, rate * 1e-3, r.time_ms);
+    worst.relative(r.true_stress_MPa, q);
     EXPECT_NEAR(r.true_stress_MPa, q, 1.0e-3 * q) << "rate " << rate << " stretch " << r.stretch;
   }
 }
@@ -111,9 +121,11 @@ TEST(SkinVerification, StepHoldRelaxationFollowsTheReducedRelaxationFunction) {
             .update(tensor::Vec3(1.1, peak.lateral_stretch, peak.lateral_stretch).asDiagonal(), 0.0,
                     dummy, next)
             .cauchy_MPa(0, 0);
+    test::Worst worst(std::string("step-hold 60 s vs G(t), ") + std::string(point::path_key(kind)));
     for (std::size_t i = 201; i < run.rows.size(); i += 7) {
       const point::PointRow& r = run.rows[i];
       const double g = law.core().prony().relaxation(r.time_ms - 0.5 * ramp_ms);
+      worst.relative(r.true_stress_MPa / sigma_e, g);
       EXPECT_NEAR(r.true_stress_MPa / sigma_e, g, 1.0e-3 * g) << "t = " << r.time_ms;
     }
   }

@@ -4,6 +4,8 @@
 #include "material/material.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace dermadyn::test {
 
@@ -30,5 +32,24 @@ inline double incompressible_uniaxial(const material::OgdenHillParameters& p, do
   }
   return s;
 }
+
+/// The largest error a verification test saw, printed as "measured: <what>: <value>" when the
+/// test ends, for the README's verification table.
+class Worst {
+public:
+  explicit Worst(std::string what) : what_(std::move(what)) {}
+  Worst(const Worst&) = delete;
+  Worst& operator=(const Worst&) = delete;
+  ~Worst() { std::printf("measured: %s: %.3g\n", what_.c_str(), worst_); }
+  void add(double error) { worst_ = std::max(worst_, error); }
+  /// Relative error |value - reference| / |reference|.
+  void relative(double value, double reference) {
+    add(std::abs(value - reference) / std::abs(reference));
+  }
+
+private:
+  std::string what_;
+  double worst_ = 0.0;
+};
 
 } // namespace dermadyn::test

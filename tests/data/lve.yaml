@@ -4,7 +4,7 @@ law: linear-viscoelastic
 name: skin-average-lve
 source: "small-strain equivalent of skin-average (test data)"
 density_g_per_mm3: 1.1e-3
-bulk_modulus_MPa: 11.17
+bulk_modulus_MPa: 16.95
 short_time_shear_modulus_MPa: 2.303
 long_time_shear_modulus_MPa: 0.292
 decay_per_s: 100

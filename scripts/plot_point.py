@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Plots of `dermadyn point` CSV files: tension stress-stretch curves against the experiment's
+UTS and lambda_UTS (reference data, ch. 3 table 4, 180 /s) and relaxation histories.
+
+Run with Debian's interpreter (it sees python3-matplotlib):
+  /usr/bin/python3 scripts/plot_point.py --out DIR --tension a.csv b.csv --relaxation c.csv
+"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+# Engineering UTS (MPa) and stretch at UTS, mean and SD, 180 /s (reference data, table 4).
+EXPERIMENT_180 = {
+    "parallel": {"uts": (25.5, 5.4), "lam_uts": (1.59, 0.09)},
+    "perpendicular": {"uts": (20.4, 4.7), "lam_uts": (1.61, 0.05)},
+}
+REQUIRED = ["time_ms", "stretch", "true_stress_MPa", "eng_stress_MPa", "failed"]
+
+
+def read(path):
+    """Columns of a point CSV as lists of floats; exits with file and line on bad input."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        sys.exit(f"{path}: empty file, expected a dermadyn point CSV")
+    header = rows[0]
+    missing = [c for c in REQUIRED if c not in header]
+    if missing:
+        sys.exit(f"{path}:1: missing columns {missing}, found {header}")
+    cols = {name: [] for name in header}
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            sys.exit(f"{path}:{line}: expected {len(header)} values, found {len(row)}")
+        for name, value in zip(header, row):
+            try:
+                cols[name].append(float(value))
+            except ValueError:
+                sys.exit(f"{path}:{line}: column {name}: expected a number, found {value!r}")
+    return cols
+
+
+def label(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def tension_plot(paths, out):
+    fig, (ax_true, ax_eng) = plt.subplots(1, 2, figsize=(11, 4.5))
+    print(f"{'curve':<28} {'eng UTS MPa':>11} {'lam_UTS':>8} {'lam_fail':>8}")
+    for path in paths:
+        c = read(path)
+        ax_true.plot(c["stretch"], c["true_stress_MPa"], label=label(path))
+        ax_eng.plot(c["stretch"], c["eng_stress_MPa"], label=label(path))
+        i = max(range(len(c["eng_stress_MPa"])), key=c["eng_stress_MPa"].__getitem__)
+        failed = [s for s, f in zip(c["stretch"], c["failed"]) if f > 0.5]
+        fail = f"{failed[0]:.3f}" if failed else "-"
+        print(f"{label(path):<28} {c['eng_stress_MPa'][i]:11.2f} {c['stretch'][i]:8.3f} {fail:>8}")
+    for name, e in EXPERIMENT_180.items():
+        (uts, uts_sd), (lam, lam_sd) = e["uts"], e["lam_uts"]
+        print(f"{'experiment 180/s ' + name:<28} {uts:8.1f}+-{uts_sd:<3} {lam:5.2f}+-{lam_sd}")
+        box = Rectangle((lam - lam_sd, uts - uts_sd), 2 * lam_sd, 2 * uts_sd, fill=False,
+                        linestyle="--" if name == "parallel" else ":", color="k",
+                        label=f"experiment 180/s {name}: UTS and lam_UTS, mean +- 1 SD")
+        ax_eng.add_patch(box)
+        ax_eng.plot([lam], [uts], "ko")
+    ax_true.set(xlabel="stretch [-]", ylabel="true stress [MPa]", title="Uniaxial tension")
+    ax_eng.set(xlabel="stretch [-]", ylabel="engineering stress [MPa]",
+               title="Engineering stress vs experiment (table 4)")
+    ax_true.legend(fontsize=7, loc="upper left")
+    ax_eng.legend(fontsize=7, loc="center left")
+    for ax in (ax_true, ax_eng):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    target = os.path.join(out, "tension.png")
+    fig.savefig(target, dpi=120)
+    print(f"wrote {target}")
+
+
+def relaxation_plot(paths, out):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for path in paths:
+        c = read(path)
+        t = [x * 1e-3 for x in c["time_ms"]]  # s
+        ax.plot(t, c["true_stress_MPa"], label=label(path))
+    ax.set(xlabel="time [s]", ylabel="true stress [MPa]",
+           title="Step-hold relaxation (2 /s to 10, 15, 20, 30 % strain, 60 s holds)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    target = os.path.join(out, "relaxation.png")
+    fig.savefig(target, dpi=120)
+    print(f"wrote {target}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True, help="folder for the PNG files")
+    parser.add_argument("--tension", nargs="*", default=[], help="tension CSV files")
+    parser.add_argument("--relaxation", nargs="*", default=[], help="relaxation CSV files")
+    args = parser.parse_args()
+    if not args.tension and not args.relaxation:
+        parser.error("give --tension and/or --relaxation CSV files")
+    os.makedirs(args.out, exist_ok=True)
+    if args.tension:
+        tension_plot(args.tension, args.out)
+    if args.relaxation:
+        relaxation_plot(args.relaxation, args.out)
+
+
+if __name__ == "__main__":
+    main()

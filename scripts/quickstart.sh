@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The main job on built-in defaults: install, build, then run the three published skin sets
+# through dynamic tension at 180 /s to failure and through the source's stress-relaxation
+# protocol (about 2 /s to 10, 15, 20, 30 % strain with 60 s holds), write CSVs and plots to
+# out/quickstart/, and print the comparison with the experiment (table 4, 180 /s, parallel).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/quickstart}
+
+bash scripts/install-deps.sh
+cmake --preset release > /dev/null
+cmake --build --preset release
+bin=build/release/apps/dermadyn
+mkdir -p "$out"
+
+for set in skin-average skin-upper skin-lower; do
+  "$bin" point --material "$set" --path uniaxial --rate-per-s 180 --stretch 1.7 \
+    --out "$out/tension-180-$set.csv" | tee "$out/tension-180-$set.txt"
+  "$bin" point --material "$set" --path relaxation --rate-per-s 2 \
+    --stretch 1.1,1.15,1.2,1.3 --hold-ms 60000 --out "$out/relaxation-$set.csv"
+done
+/usr/bin/python3 scripts/plot_point.py --out "$out" \
+  --tension "$out"/tension-180-skin-{average,upper,lower}.csv \
+  --relaxation "$out"/relaxation-skin-{average,upper,lower}.csv

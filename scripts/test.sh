@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Install the dependencies, build, and run the tests: the optimised build runs the default
+# (fast) set, then an ASan+UBSan build runs the same set again. `--all` also runs the slow
+# validation runs (ctest -L slow). This is the README's test command and what CI runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+labels=(-L fast)
+if [ "${1:-}" = "--all" ]; then labels=(); fi
+
+bash scripts/install-deps.sh
+cmake --preset release
+cmake --build --preset release
+ctest --preset release "${labels[@]}"
+
+cmake --preset sanitize
+cmake --build --preset sanitize
+ctest --preset sanitize
