@@ -14,6 +14,8 @@ option(DERMADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(DERMADYN_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+# The code never reads errno: let sqrt and friends compile to single instructions.
+add_compile_options(-fno-math-errno)
 if(DERMADYN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

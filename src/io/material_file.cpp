@@ -14,9 +14,9 @@ constexpr double kPerSecondToPerMs = 1.0e-3;
 
 OgdenHillParameters read_ogden(const YamlMap& root) {
   const YamlMap ogden = root.map("ogden");
-  ogden.allow_only({"mu_MPa", "alpha"});
-  const std::vector<double> mu = ogden.numbers("mu_MPa");
-  const std::vector<double> alpha = ogden.numbers("alpha");
+  ogden.allow_only({ogden_spec::mu.leaf(), ogden_spec::alpha.leaf()});
+  const std::vector<double> mu = ogden.numbers(ogden_spec::mu.leaf());
+  const std::vector<double> alpha = ogden.numbers(ogden_spec::alpha.leaf());
   if (mu.size() != alpha.size()) {
     throw InvalidParameter(std::string(ogden_spec::alpha.key),
                            fmt::format("as many entries as ogden.mu_MPa ({})", mu.size()),
@@ -31,9 +31,9 @@ OgdenHillParameters read_ogden(const YamlMap& root) {
 
 PronyParameters read_prony(const YamlMap& root) {
   const YamlMap prony = root.map("prony");
-  prony.allow_only({"g", "beta_per_s"});
-  const std::vector<double> g = prony.numbers("g");
-  const std::vector<double> beta = prony.numbers("beta_per_s");
+  prony.allow_only({prony_spec::g.leaf(), prony_spec::beta.leaf()});
+  const std::vector<double> g = prony.numbers(prony_spec::g.leaf());
+  const std::vector<double> beta = prony.numbers(prony_spec::beta.leaf());
   if (g.size() != beta.size()) {
     throw InvalidParameter(std::string(prony_spec::beta.key),
                            fmt::format("as many entries as prony.g ({})", g.size()),
@@ -50,7 +50,8 @@ Material read_skin(const YamlMap& root) {
   root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden", "prony",
                    "damage", "switches"});
   const YamlMap damage = root.map("damage");
-  damage.allow_only({"d1", "d2", "initiation_stretch", "failure_stretch"});
+  damage.allow_only({damage_spec::d1.leaf(), damage_spec::d2.leaf(), damage_spec::initiation.leaf(),
+                     damage_spec::failure.leaf()});
   const YamlMap switches = root.map("switches");
   switches.allow_only({"viscoelastic", "damage", "erosion"});
   QlvOgdenDamageParameters p;
@@ -59,8 +60,9 @@ Material read_skin(const YamlMap& root) {
   p.density_g_per_mm3 = root.number(density_spec::density.key);
   p.ogden = read_ogden(root);
   p.prony = read_prony(root);
-  p.damage = {damage.number("d1"), damage.number("d2"), damage.number("initiation_stretch"),
-              damage.number("failure_stretch")};
+  p.damage = {damage.number(damage_spec::d1.leaf()), damage.number(damage_spec::d2.leaf()),
+              damage.number(damage_spec::initiation.leaf()),
+              damage.number(damage_spec::failure.leaf())};
   p.switches = {switches.boolean("viscoelastic"), switches.boolean("damage"),
                 switches.boolean("erosion")};
   return QlvOgdenDamage(std::move(p));
@@ -141,11 +143,12 @@ void write_ogden_prony(std::ostringstream& out, const OgdenHillParameters& o,
   }
   out << "poisson_ratio: " << format_number(o.poisson_ratio) << comment(ogden_spec::poisson) << "\n"
       << "ogden:  # W = sum mu_j/a_j (l1^a_j + l2^a_j + l3^a_j - 3 + (J^(-m a_j) - 1)/m)\n"
-      << "  mu_MPa: " << list(mu) << comment(ogden_spec::mu) << "\n"
-      << "  alpha: " << list(alpha) << comment(ogden_spec::alpha) << "\n"
+      << "  " << ogden_spec::mu.leaf() << ": " << list(mu) << comment(ogden_spec::mu) << "\n"
+      << "  " << ogden_spec::alpha.leaf() << ": " << list(alpha) << comment(ogden_spec::alpha)
+      << "\n"
       << "prony:  # G(t) = G_inf + sum G_i exp(-beta_i t), G_inf = 1 - sum G_i\n"
-      << "  g: " << list(g) << comment(prony_spec::g) << "\n"
-      << "  beta_per_s: " << list(beta) << comment(prony_spec::beta) << "\n";
+      << "  " << prony_spec::g.leaf() << ": " << list(g) << comment(prony_spec::g) << "\n"
+      << "  " << prony_spec::beta.leaf() << ": " << list(beta) << comment(prony_spec::beta) << "\n";
 }
 
 } // namespace
@@ -196,11 +199,13 @@ std::string material_yaml(const Material& m) {
     write_header(out, m, p.source, p.density_g_per_mm3);
     write_ogden_prony(out, p.ogden, p.prony);
     out << "damage:  # D = d1 (lam - lam*) + d2 (lam - lam*)^2 on the largest stretch so far\n"
-        << "  d1: " << format_number(p.damage.d1) << comment(damage_spec::d1) << "\n"
-        << "  d2: " << format_number(p.damage.d2) << comment(damage_spec::d2) << "\n"
-        << "  initiation_stretch: " << format_number(p.damage.initiation_stretch)
-        << comment(damage_spec::initiation) << "\n"
-        << "  failure_stretch: " << format_number(p.damage.failure_stretch)
+        << "  " << damage_spec::d1.leaf() << ": " << format_number(p.damage.d1)
+        << comment(damage_spec::d1) << "\n"
+        << "  " << damage_spec::d2.leaf() << ": " << format_number(p.damage.d2)
+        << comment(damage_spec::d2) << "\n"
+        << "  " << damage_spec::initiation.leaf() << ": "
+        << format_number(p.damage.initiation_stretch) << comment(damage_spec::initiation) << "\n"
+        << "  " << damage_spec::failure.leaf() << ": " << format_number(p.damage.failure_stretch)
         << comment(damage_spec::failure) << "\n"
         << "switches:  # as in the published user material\n"
         << "  viscoelastic: " << (p.switches.viscoelastic ? "true" : "false") << "\n"

@@ -39,6 +39,11 @@ struct ParamSpec {
   std::string_view meaning;
   bool nonzero = false;
 
+  /// The last part of the dotted key: the name inside its YAML map ("mu_MPa" of "ogden.mu_MPa").
+  [[nodiscard]] constexpr std::string_view leaf() const {
+    const auto dot = key.rfind('.');
+    return dot == std::string_view::npos ? key : key.substr(dot + 1);
+  }
   /// "(0, 0.5) -" style text of the valid range with the unit.
   [[nodiscard]] std::string range_text() const;
   /// Throws InvalidParameter unless `value` is finite and in range. `index` >= 0 names a list

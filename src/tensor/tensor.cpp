@@ -60,8 +60,11 @@ Spectral eigen_symmetric(const Mat3& a) {
   const double p = std::sqrt(p2 / 6.0);
   const double r = std::clamp(b.determinant() / (2.0 * p * p * p), -1.0, 1.0);
   const double phi = std::acos(r) / 3.0;
-  const double high = 2.0 * p * std::cos(phi); // roots of b, high >= mid >= low
-  const double low = 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+  // Roots of b, high >= mid >= low; cos(phi + 2 pi/3) = -cos(phi)/2 - sin(phi) sqrt(3)/2.
+  const double cos_phi = std::cos(phi);
+  const double sin_phi = std::sin(phi);
+  const double high = 2.0 * p * cos_phi;
+  const double low = -p * (cos_phi + std::sqrt(3.0) * sin_phi);
   const double mid = -high - low;
   const bool high_is_apart = high - mid >= mid - low;
   const double apart = high_is_apart ? high : low;
