@@ -12,36 +12,39 @@ using namespace dermadyn::material;
 
 constexpr double kPerSecondToPerMs = 1.0e-3;
 
-OgdenHillParameters read_ogden(const YamlMap& root) {
-  const YamlMap ogden = root.map("ogden");
-  ogden.allow_only({ogden_spec::mu.leaf(), ogden_spec::alpha.leaf()});
-  const std::vector<double> mu = ogden.numbers(ogden_spec::mu.leaf());
-  const std::vector<double> alpha = ogden.numbers(ogden_spec::alpha.leaf());
-  if (mu.size() != alpha.size()) {
-    throw InvalidParameter(std::string(ogden_spec::alpha.key),
-                           fmt::format("as many entries as ogden.mu_MPa ({})", mu.size()),
-                           fmt::format("{}", alpha.size()));
+/// The two equally long lists `first` and `second` of the map `name` (the Ogden or Prony
+/// terms), as (first[i], second[i]) pairs.
+std::vector<std::pair<double, double>> paired_lists(const YamlMap& root, std::string_view name,
+                                                    const ParamSpec& first,
+                                                    const ParamSpec& second) {
+  const YamlMap map = root.map(name);
+  map.allow_only({first.leaf(), second.leaf()});
+  const std::vector<double> a = map.numbers(first.leaf());
+  const std::vector<double> b = map.numbers(second.leaf());
+  if (a.size() != b.size()) {
+    throw InvalidParameter(std::string(second.key),
+                           fmt::format("as many entries as {} ({})", first.key, a.size()),
+                           fmt::format("{}", b.size()));
   }
+  std::vector<std::pair<double, double>> pairs;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    pairs.emplace_back(a[i], b[i]);
+  }
+  return pairs;
+}
+
+OgdenHillParameters read_ogden(const YamlMap& root) {
   OgdenHillParameters p{{}, root.number(ogden_spec::poisson.key)};
-  for (std::size_t j = 0; j < mu.size(); ++j) {
-    p.terms.push_back({mu[j], alpha[j]});
+  for (const auto& [mu, alpha] : paired_lists(root, "ogden", ogden_spec::mu, ogden_spec::alpha)) {
+    p.terms.push_back({mu, alpha});
   }
   return p;
 }
 
 PronyParameters read_prony(const YamlMap& root) {
-  const YamlMap prony = root.map("prony");
-  prony.allow_only({prony_spec::g.leaf(), prony_spec::beta.leaf()});
-  const std::vector<double> g = prony.numbers(prony_spec::g.leaf());
-  const std::vector<double> beta = prony.numbers(prony_spec::beta.leaf());
-  if (g.size() != beta.size()) {
-    throw InvalidParameter(std::string(prony_spec::beta.key),
-                           fmt::format("as many entries as prony.g ({})", g.size()),
-                           fmt::format("{}", beta.size()));
-  }
   PronyParameters p;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    p.terms.push_back({g[i], beta[i] * kPerSecondToPerMs});
+  for (const auto& [g, beta] : paired_lists(root, "prony", prony_spec::g, prony_spec::beta)) {
+    p.terms.push_back({g, beta * kPerSecondToPerMs});
   }
   return p;
 }
