@@ -35,6 +35,12 @@ TEST(FastMath, ExpWithinTwoUlp) {
   EXPECT_TRUE(std::isnan(fast_exp(std::nan(""))));
 }
 
+TEST(FastMath, TableIsExp2) {
+  for (int j = 0; j < 64; ++j) {
+    EXPECT_EQ(detail::kExp2Table[static_cast<std::size_t>(j)], std::exp2(j / 64.0)) << j;
+  }
+}
+
 TEST(FastMath, LogWithinTwoUlp) {
   std::mt19937 rng(6);
   double worst = 0.0;

@@ -14,17 +14,72 @@
 namespace dermadyn::tensor {
 namespace detail {
 
-/// 2^(j/64), j = 0..63, from std::exp2 (correctly rounded in glibc).
-inline const std::array<double, 64>& exp2_table() {
-  static const std::array<double, 64> table = [] {
-    std::array<double, 64> t{};
-    for (int j = 0; j < 64; ++j) {
-      t[static_cast<std::size_t>(j)] = std::exp2(j / 64.0);
-    }
-    return t;
-  }();
-  return table;
-}
+/// 2^(j/64), j = 0..63, as printed (%a) from glibc's std::exp2, which rounds correctly; the
+/// test checks every entry against std::exp2.
+inline constexpr std::array<double, 64> kExp2Table{0x1p+0,
+                                                   0x1.02c9a3e778061p+0,
+                                                   0x1.059b0d3158574p+0,
+                                                   0x1.0874518759bc8p+0,
+                                                   0x1.0b5586cf9890fp+0,
+                                                   0x1.0e3ec32d3d1a2p+0,
+                                                   0x1.11301d0125b51p+0,
+                                                   0x1.1429aaea92dep+0,
+                                                   0x1.172b83c7d517bp+0,
+                                                   0x1.1a35beb6fcb75p+0,
+                                                   0x1.1d4873168b9aap+0,
+                                                   0x1.2063b88628cd6p+0,
+                                                   0x1.2387a6e756238p+0,
+                                                   0x1.26b4565e27cddp+0,
+                                                   0x1.29e9df51fdee1p+0,
+                                                   0x1.2d285a6e4030bp+0,
+                                                   0x1.306fe0a31b715p+0,
+                                                   0x1.33c08b26416ffp+0,
+                                                   0x1.371a7373aa9cbp+0,
+                                                   0x1.3a7db34e59ff7p+0,
+                                                   0x1.3dea64c123422p+0,
+                                                   0x1.4160a21f72e2ap+0,
+                                                   0x1.44e086061892dp+0,
+                                                   0x1.486a2b5c13cdp+0,
+                                                   0x1.4bfdad5362a27p+0,
+                                                   0x1.4f9b2769d2ca7p+0,
+                                                   0x1.5342b569d4f82p+0,
+                                                   0x1.56f4736b527dap+0,
+                                                   0x1.5ab07dd485429p+0,
+                                                   0x1.5e76f15ad2148p+0,
+                                                   0x1.6247eb03a5585p+0,
+                                                   0x1.6623882552225p+0,
+                                                   0x1.6a09e667f3bcdp+0,
+                                                   0x1.6dfb23c651a2fp+0,
+                                                   0x1.71f75e8ec5f74p+0,
+                                                   0x1.75feb564267c9p+0,
+                                                   0x1.7a11473eb0187p+0,
+                                                   0x1.7e2f336cf4e62p+0,
+                                                   0x1.82589994cce13p+0,
+                                                   0x1.868d99b4492edp+0,
+                                                   0x1.8ace5422aa0dbp+0,
+                                                   0x1.8f1ae99157736p+0,
+                                                   0x1.93737b0cdc5e5p+0,
+                                                   0x1.97d829fde4e5p+0,
+                                                   0x1.9c49182a3f09p+0,
+                                                   0x1.a0c667b5de565p+0,
+                                                   0x1.a5503b23e255dp+0,
+                                                   0x1.a9e6b5579fdbfp+0,
+                                                   0x1.ae89f995ad3adp+0,
+                                                   0x1.b33a2b84f15fbp+0,
+                                                   0x1.b7f76f2fb5e47p+0,
+                                                   0x1.bcc1e904bc1d2p+0,
+                                                   0x1.c199bdd85529cp+0,
+                                                   0x1.c67f12e57d14bp+0,
+                                                   0x1.cb720dcef9069p+0,
+                                                   0x1.d072d4a07897cp+0,
+                                                   0x1.d5818dcfba487p+0,
+                                                   0x1.da9e603db3285p+0,
+                                                   0x1.dfc97337b9b5fp+0,
+                                                   0x1.e502ee78b3ff6p+0,
+                                                   0x1.ea4afa2a490dap+0,
+                                                   0x1.efa1bee615a27p+0,
+                                                   0x1.f50765b6e454p+0,
+                                                   0x1.fa7c1819e90d8p+0};
 
 } // namespace detail
 
@@ -49,9 +104,12 @@ inline double fast_exp(double x) {
       r + r * r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720)))));
   const std::int64_t j = k & 63;
   const std::int64_t m = (k - j) / 64;
-  const double t = detail::exp2_table()[static_cast<std::size_t>(j)];
+  const double t = detail::kExp2Table[static_cast<std::size_t>(j)];
   const double mantissa = t + t * p;
-  // Scale by 2^m in two halves so that subnormal and large results stay exact.
+  if (m > -1020) { // normal result: one exact scaling by 2^m
+    return mantissa * std::bit_cast<double>(static_cast<std::uint64_t>(m + 1023) << 52);
+  }
+  // Subnormal result: scale in two halves so that neither factor underflows.
   const std::int64_t m1 = m / 2;
   const std::int64_t m2 = m - m1;
   const double s1 = std::bit_cast<double>(static_cast<std::uint64_t>(m1 + 1023) << 52);

@@ -66,6 +66,18 @@ Spectral eigen_symmetric(const Mat3& a) {
   const double high = 2.0 * p * cos_phi;
   const double low = -p * (cos_phi + std::sqrt(3.0) * sin_phi);
   const double mid = -high - low;
+  // Well separated roots (both gaps above p / 8): the kernels of (b - high I) and (b - low I)
+  // are accurate to ~8 eps, and the middle vector is their cross product.
+  if (std::min(high - mid, mid - low) > 0.125 * p) {
+    const Vec3 v_low = kernel_vector(b, low);
+    Vec3 v_high = kernel_vector(b, high);
+    v_high = (v_high - v_high.dot(v_low) * v_low).normalized();
+    s.values = Vec3(low + q, mid + q, high + q);
+    s.vectors.col(0) = v_low;
+    s.vectors.col(1) = v_high.cross(v_low);
+    s.vectors.col(2) = v_high;
+    return s;
+  }
   const bool high_is_apart = high - mid >= mid - low;
   const double apart = high_is_apart ? high : low;
 
