@@ -63,6 +63,18 @@ TEST(EigenSymmetric, RecoversKnownValuesOfRotatedTensor) {
   EXPECT_NEAR(std::abs(s.vectors.col(2).dot(q.col(0))), 1.0, 1.0e-14);
 }
 
+TEST(Voigt, PrincipalToVoigtEqualsTheSpectralSum) {
+  const Mat3 q = rotation(Vec3(0.3, -1.0, 0.2), 1.1);
+  const Vec3 values(0.5, -2.0, 3.0);
+  std::array<double, 6> direct{};
+  std::array<double, 6> reference{};
+  principal_to_voigt(values, q, direct);
+  to_voigt(from_principal(values, q), reference);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(direct[c], reference[c], 1e-15);
+  }
+}
+
 TEST(Voigt, RoundTrip) {
   Mat3 a;
   a << 1, 6, 5, 6, 2, 4, 5, 4, 3;

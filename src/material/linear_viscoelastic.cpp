@@ -30,8 +30,7 @@ Response LinearViscoelastic::update(const tensor::Mat3& F, double dt_ms,
   const PrincipalKinematics k = principal_kinematics(F);
   const tensor::Vec3 deviatoric_log = k.log_stretch.array() - k.log_J / 3.0;
   Voigt e_new;
-  tensor::to_voigt(tensor::from_principal(deviatoric_log, k.directions),
-                   std::span<double, 6>(e_new.data(), 6));
+  tensor::principal_to_voigt(deviatoric_log, k.directions, std::span<double, 6>(e_new.data(), 6));
   Eigen::Map<const Voigt> e_old(state_old.data());
   Eigen::Map<const Voigt> h_old(state_old.data() + 6);
   const double x = p_.decay_per_ms * dt_ms;

@@ -43,8 +43,7 @@ public:
     const OgdenPrincipal e = elastic_.principal(k.log_stretch, k.log_J);
     const tensor::Vec3 cauchy = e.kirchhoff_MPa / k.J;
     Voigt sigma_e;
-    tensor::to_voigt(tensor::from_principal(cauchy, k.directions),
-                     std::span<double, 6>(sigma_e.data(), 6));
+    tensor::principal_to_voigt(cauchy, k.directions, std::span<double, 6>(sigma_e.data(), 6));
     Eigen::Map<const Voigt> sigma_e_old(state_old.data());
     Eigen::Map<Voigt>(state_new.data()) = sigma_e;
     const auto h_old = state_old.subspan(6);

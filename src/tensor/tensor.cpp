@@ -129,6 +129,18 @@ Mat3 from_principal(const Vec3& values, const Mat3& vectors) {
   return vectors * values.asDiagonal() * vectors.transpose();
 }
 
+void principal_to_voigt(const Vec3& values, const Mat3& vectors,
+                        std::span<double, kVoigtSize> out) {
+  constexpr std::array<std::array<int, 2>, kVoigtSize> kIndex{
+      {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}}};
+  for (int c = 0; c < kVoigtSize; ++c) {
+    const auto [i, j] = kIndex[static_cast<std::size_t>(c)];
+    out[static_cast<std::size_t>(c)] = values(0) * vectors(i, 0) * vectors(j, 0) +
+                                       values(1) * vectors(i, 1) * vectors(j, 1) +
+                                       values(2) * vectors(i, 2) * vectors(j, 2);
+  }
+}
+
 void to_voigt(const Mat3& a, std::span<double, kVoigtSize> out) {
   out[0] = a(0, 0);
   out[1] = a(1, 1);

@@ -33,6 +33,9 @@ struct Spectral {
 /// sum_k values(k) * n_k n_k^T.
 [[nodiscard]] Mat3 from_principal(const Vec3& values, const Mat3& vectors);
 
+/// sum_k values(k) n_k n_k^T directly in Voigt order (xx, yy, zz, yz, xz, xy).
+void principal_to_voigt(const Vec3& values, const Mat3& vectors, std::span<double, kVoigtSize> out);
+
 /// Stores the symmetric part of `a` as (xx, yy, zz, yz, xz, xy) in `out`.
 void to_voigt(const Mat3& a, std::span<double, kVoigtSize> out);
 
