@@ -30,6 +30,8 @@ find_package(fmt REQUIRED)
 add_subdirectory(src/tensor)
 add_subdirectory(src/material)
 add_subdirectory(src/point)
+add_subdirectory(src/mesh)
+add_subdirectory(src/solver)
 add_subdirectory(src/io)
 add_subdirectory(apps)
 

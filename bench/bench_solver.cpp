@@ -1,0 +1,43 @@
+// Element-cycles per second of the explicit solver on a >= 50 000-element block of the skin
+// law pulled at one end (issue 3 target: >= 2.5 M element-cycles/s per thread on the 2-core dev
+// machine). One thread so far.
+//
+//   build/release/bench/dermadyn_bench_solver
+
+#include "mesh/block_generator.hpp"
+#include "solver/explicit_solver.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace dermadyn;
+
+void BM_SolverElementCycles(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  solver::Model m;
+  m.mesh = mesh::block_mesh({tensor::Vec3::Zero(), tensor::Vec3(n, n, 32), {n, n, 32}, 0, "b"});
+  m.materials.push_back(material::builtin("skin-average"));
+  m.fixed = {{"z_min", {true, true, true}}};
+  m.velocities = {{"z_max", 2, solver::Curve({{0.0, 1.0}})}};
+  m.controls.end_time_ms = 1.0e6;
+  m.controls.end_cycle = 20;
+  m.controls.history_interval_ms = 1.0e6;
+  const double elements = m.mesh.element_count();
+  double element_cycles = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    solver::ExplicitSolver s(m);
+    state.ResumeTiming();
+    s.run([](const solver::HistoryRow&) {});
+    element_cycles += elements * static_cast<double>(s.cycles() + 1); // + the t = 0 forces
+  }
+  state.counters["elements"] = elements;
+  state.counters["element_cycles_per_s"] =
+      benchmark::Counter(element_cycles, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SolverElementCycles)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();

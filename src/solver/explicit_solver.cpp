@@ -1,0 +1,393 @@
+#include "solver/explicit_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace dermadyn::solver {
+namespace {
+
+using tensor::Mat3;
+using tensor::Vec3;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+} // namespace
+
+double Energy::balance_error() const {
+  const double scale = std::max({std::abs(kinetic), std::abs(internal), std::abs(hourglass),
+                                 std::abs(bulk_viscous), std::abs(external_work), 1.0e-30});
+  return std::abs(kinetic + internal + hourglass + bulk_viscous + eroded - external_work) / scale;
+}
+
+ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
+  const mesh::Mesh& m = model_.mesh;
+  m.validate();
+  const int nodes = m.node_count();
+  for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+    const mesh::ElementBlock& block = m.blocks[b];
+    if (block.material < 0 || block.material >= static_cast<int>(model_.materials.size())) {
+      throw std::invalid_argument(fmt::format("block {}: material index {} out of range [0, {})",
+                                              block.name, block.material, model_.materials.size()));
+    }
+    for (const mesh::Hex8& e : block.elements) {
+      elements_.push_back({static_cast<int>(b), block.material, e});
+    }
+  }
+  const std::size_t ne = elements_.size();
+  x_ = m.coordinates_mm;
+  u_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  v_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  mass_.assign(static_cast<std::size_t>(nodes), 0.0);
+  force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  reaction_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  element_force_.resize(ne);
+  element_hourglass_power_.assign(ne, 0.0);
+  element_bulk_power_.assign(ne, 0.0);
+  element_energy_.assign(ne, 0.0);
+  hourglass_stress_.assign(ne, {});
+  stress_.assign(ne, Mat3::Zero());
+  damage_.assign(ne, 0.0);
+  max_stretch_.assign(ne, 1.0);
+  eroded_.assign(ne, 0);
+
+  // Reference gradients, lumped mass (an eighth of the element mass per node), state offsets.
+  std::size_t offset = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const material::Material& mat =
+        model_.materials[static_cast<std::size_t>(elements_[e].material)];
+    Nodes8 x;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = x_[static_cast<std::size_t>(elements_[e].nodes[a])];
+    }
+    reference_.push_back(hex8_gradient(x));
+    density_.push_back(material::density_g_per_mm3(mat));
+    for (const int n : elements_[e].nodes) {
+      mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
+    }
+    state_offset_.push_back(offset);
+    offset += material::state_layout(mat).size();
+  }
+  state_old_.resize(offset);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto& layout =
+        material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
+    layout.initialise(std::span<double>(state_old_).subspan(state_offset_[e], layout.size()));
+  }
+  state_new_ = state_old_;
+
+  // Node-to-element incidence in element order: the fixed order of the force gather.
+  std::vector<int> count(static_cast<std::size_t>(nodes) + 1, 0);
+  for (const ElementRef& e : elements_) {
+    for (const int n : e.nodes) {
+      ++count[static_cast<std::size_t>(n) + 1];
+    }
+  }
+  for (int n = 0; n < nodes; ++n) {
+    count[static_cast<std::size_t>(n) + 1] += count[static_cast<std::size_t>(n)];
+  }
+  incidence_start_ = count;
+  incidence_.resize(static_cast<std::size_t>(count.back()));
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (std::size_t e = 0; e < ne; ++e) {
+    for (int a = 0; a < 8; ++a) {
+      const auto n = static_cast<std::size_t>(elements_[e].nodes[static_cast<std::size_t>(a)]);
+      incidence_[static_cast<std::size_t>(fill[n]++)] = {static_cast<int>(e), a};
+    }
+  }
+
+  constrained_.assign(static_cast<std::size_t>(nodes), {false, false, false});
+  for (const FixedBc& bc : model_.fixed) {
+    for (const int n : m.node_set(bc.node_set).nodes) {
+      for (int d = 0; d < 3; ++d) {
+        constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(d)] |=
+            bc.dofs[static_cast<std::size_t>(d)];
+      }
+    }
+  }
+  for (const VelocityBc& bc : model_.velocities) {
+    if (bc.dof < 0 || bc.dof > 2) {
+      throw std::invalid_argument(
+          fmt::format("velocity on {}: expected dof 0, 1 or 2, found {}", bc.node_set, bc.dof));
+    }
+    for (const int n : m.node_set(bc.node_set).nodes) {
+      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(bc.dof)] = true;
+    }
+  }
+}
+
+double ExplicitSolver::element_forces(double material_dt_ms) {
+  const Controls& c = model_.controls;
+  double stable = kInf;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    element_force_[e].fill(Vec3::Zero());
+    element_hourglass_power_[e] = 0.0;
+    element_bulk_power_[e] = 0.0;
+    if (eroded_[e] != 0) {
+      continue;
+    }
+    const ElementRef& ref = elements_[e];
+    const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
+    Nodes8 x;
+    Nodes8 v;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = x_[static_cast<std::size_t>(ref.nodes[a])];
+      v[a] = v_[static_cast<std::size_t>(ref.nodes[a])];
+    }
+    const Hex8Gradient g = hex8_gradient(x);
+    if (!(g.volume_mm3 > 0.0)) {
+      failure_ = fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} "
+                             "ms; hint: refine the mesh, raise the hourglass coefficient or lower "
+                             "the time-step safety factor",
+                             e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
+                             g.volume_mm3, t_);
+      return 0.0;
+    }
+    const std::size_t size = material::state_layout(mat).size();
+    material::Response r;
+    try {
+      r = material::update(mat, deformation_gradient(x, reference_[e]), material_dt_ms,
+                           std::span<const double>(state_old_).subspan(state_offset_[e], size),
+                           std::span<double>(state_new_).subspan(state_offset_[e], size));
+    } catch (const std::domain_error& err) {
+      failure_ = fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
+      return 0.0;
+    }
+    if (!r.cauchy_MPa.allFinite()) {
+      failure_ = fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time "
+                             "step may be too large for this material",
+                             e, t_);
+      return 0.0;
+    }
+    // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
+    double divergence = 0.0;
+    for (std::size_t a = 0; a < 8; ++a) {
+      divergence += v[a].dot(g.b[a]);
+    }
+    divergence /= g.volume_mm3;
+    const double length = characteristic_length(x, g.volume_mm3);
+    const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
+    const double wave = r.wave_speed_mm_per_ms;
+    double q = 0.0;
+    double q_speed = 0.0;
+    if (divergence < 0.0) {
+      q = rho * length *
+          (c.bulk_viscosity_quadratic * length * divergence * divergence -
+           c.bulk_viscosity_linear * wave * divergence);
+      q_speed = c.bulk_viscosity_linear * wave +
+                c.bulk_viscosity_quadratic * length * std::abs(divergence);
+    }
+    const Mat3 sigma = r.cauchy_MPa - q * Mat3::Identity();
+    double stress_power = 0.0;
+    for (std::size_t a = 0; a < 8; ++a) {
+      element_force_[e][a] = sigma * g.b[a];
+      stress_power += v[a].dot(r.cauchy_MPa * g.b[a]);
+    }
+    element_bulk_power_[e] = q * -divergence * g.volume_mm3;
+
+    // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha.
+    const std::array<Nodal8, 4> gamma = hourglass_shapes(x, g);
+    const double viscous =
+        c.hourglass_coefficient * rho * wave * std::cbrt(g.volume_mm3 * g.volume_mm3) / 4.0;
+    double bb = 0.0;
+    for (const Vec3& b : g.b) {
+      bb += b.squaredNorm();
+    }
+    const double stiffness =
+        c.hourglass_coefficient * rho * wave * wave * bb / (8.0 * g.volume_mm3);
+    for (std::size_t m = 0; m < 4; ++m) {
+      Vec3 modal = Vec3::Zero();
+      for (std::size_t a = 0; a < 8; ++a) {
+        modal += gamma[m][a] * v[a];
+      }
+      Vec3 resisting;
+      if (c.hourglass_form == HourglassForm::viscous) {
+        resisting = viscous * modal;
+      } else {
+        for (int d = 0; d < 3; ++d) {
+          hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)] +=
+              stiffness * material_dt_ms * modal(d);
+          resisting(d) = hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)];
+        }
+      }
+      for (std::size_t a = 0; a < 8; ++a) {
+        const Vec3 f = gamma[m][a] * resisting;
+        element_force_[e][a] += f;
+        element_hourglass_power_[e] += v[a].dot(f);
+      }
+    }
+    element_energy_[e] += material_dt_ms * stress_power;
+    stress_[e] = r.cauchy_MPa;
+    damage_[e] = r.damage;
+    max_stretch_[e] = r.max_stretch;
+    if (r.failed && material::erodes(mat)) {
+      eroded_[e] = 1;
+      element_force_[e].fill(Vec3::Zero());
+      energy_.eroded += element_energy_[e];
+      continue;
+    }
+    stable = std::min(stable, length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave)));
+  }
+  return stable;
+}
+
+void ExplicitSolver::gather_forces() {
+  for (std::size_t n = 0; n < force_.size(); ++n) {
+    Vec3 f = Vec3::Zero();
+    for (int k = incidence_start_[n]; k < incidence_start_[n + 1]; ++k) {
+      const auto [e, a] = incidence_[static_cast<std::size_t>(k)];
+      f += element_force_[static_cast<std::size_t>(e)][static_cast<std::size_t>(a)];
+    }
+    force_[n] = f;
+  }
+}
+
+HistoryRow ExplicitSolver::history_row() const {
+  HistoryRow row{t_, dt_, cycle_, energy_, {}, 0, 0.0};
+  // Work of the element forces, less what hourglass control, bulk viscosity and eroded
+  // elements took.
+  row.energy.internal = element_work_ - energy_.hourglass - energy_.bulk_viscous - energy_.eroded;
+  const auto sum = [&](const std::string& set) {
+    Vec3 total = Vec3::Zero();
+    for (const int n : model_.mesh.node_set(set).nodes) {
+      total += reaction_[static_cast<std::size_t>(n)];
+    }
+    return total;
+  };
+  for (const FixedBc& bc : model_.fixed) {
+    row.reaction_N.push_back(sum(bc.node_set));
+  }
+  for (const VelocityBc& bc : model_.velocities) {
+    row.reaction_N.push_back(sum(bc.node_set));
+  }
+  for (std::size_t e = 0; e < eroded_.size(); ++e) {
+    row.eroded_elements += eroded_[e];
+    row.max_damage = std::max(row.max_damage, damage_[e]);
+  }
+  return row;
+}
+
+RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history) {
+  const Controls& c = model_.controls;
+  const auto fail = [&] { return RunEnd{RunEnd::Reason::failed, *failure_}; };
+  double stable = element_forces(0.0);
+  if (failure_) {
+    return fail();
+  }
+  state_old_.swap(state_new_);
+  gather_forces();
+  for (std::size_t n = 0; n < force_.size(); ++n) {
+    reaction_[n] = Vec3::Zero();
+    for (int d = 0; d < 3; ++d) {
+      if (constrained_[n][static_cast<std::size_t>(d)]) {
+        reaction_[n](d) = force_[n](d);
+      }
+    }
+  }
+  double dt_half = c.time_step_safety * stable;
+  double dt_previous = 0.0;
+  dt_ = dt_half;
+  on_history(history_row());
+  double next_history = c.history_interval_ms;
+  const auto eroded_count = [&] {
+    return std::count(eroded_.begin(), eroded_.end(), std::uint8_t{1});
+  };
+
+  std::vector<Vec3> v_before(v_.size());
+  bool emitted = true;
+  while (t_ < c.end_time_ms * (1.0 - 1.0e-12) && (c.end_cycle == 0 || cycle_ < c.end_cycle)) {
+    if (!(dt_half >= c.min_time_step_ms)) {
+      failure_ = fmt::format("stable time step {:.3g} ms below the floor {:.3g} ms at t = {:.6g} "
+                             "ms (cycle {}); hint: a badly distorted or nearly failed element",
+                             dt_half, c.min_time_step_ms, t_, cycle_);
+      on_history(history_row());
+      return fail();
+    }
+    dt_half = std::min(dt_half, c.end_time_ms - t_);
+    const double dt_n = cycle_ == 0 ? 0.5 * dt_half : 0.5 * (dt_previous + dt_half);
+    // 1. v(n+1/2) = v(n-1/2) - dt(n) f_int / m, then the boundary conditions.
+    for (std::size_t n = 0; n < v_.size(); ++n) {
+      v_before[n] = v_[n];
+      v_[n] -= (dt_n / mass_[n]) * force_[n];
+      for (int d = 0; d < 3; ++d) {
+        if (constrained_[n][static_cast<std::size_t>(d)]) {
+          v_[n](d) = 0.0;
+        }
+      }
+    }
+    for (const VelocityBc& bc : model_.velocities) {
+      const double value = bc.velocity_mm_per_ms.at(t_ + 0.5 * dt_half);
+      for (const int n : model_.mesh.node_set(bc.node_set).nodes) {
+        v_[static_cast<std::size_t>(n)](bc.dof) = value;
+      }
+    }
+    // 2. Reactions R = m a + f_int on constrained dofs; energies at t(n) with v(n) the mean of
+    //    the two half-step velocities (trapezoidal work, second order).
+    double kinetic = 0.0;
+    double internal_power = 0.0;
+    double external_power = 0.0;
+    for (std::size_t n = 0; n < v_.size(); ++n) {
+      reaction_[n] = Vec3::Zero();
+      for (int d = 0; d < 3; ++d) {
+        if (constrained_[n][static_cast<std::size_t>(d)]) {
+          reaction_[n](d) = mass_[n] * (v_[n](d) - v_before[n](d)) / dt_n + force_[n](d);
+        }
+      }
+      const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
+      kinetic += 0.5 * mass_[n] * v_mean.squaredNorm();
+      internal_power += force_[n].dot(v_mean);
+      external_power += reaction_[n].dot(v_mean);
+    }
+    double hourglass_power = 0.0;
+    double bulk_power = 0.0;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      hourglass_power += element_hourglass_power_[e];
+      bulk_power += element_bulk_power_[e];
+    }
+    energy_.kinetic = kinetic;
+    element_work_ += dt_n * internal_power;
+    energy_.external_work += dt_n * external_power;
+    energy_.hourglass += dt_n * hourglass_power;
+    energy_.bulk_viscous += dt_n * bulk_power;
+    // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2).
+    for (std::size_t n = 0; n < x_.size(); ++n) {
+      u_[n] += dt_half * v_[n];
+      x_[n] = model_.mesh.coordinates_mm[n] + u_[n];
+    }
+    t_ += dt_half;
+    dt_previous = dt_half;
+    ++cycle_;
+    // 4. Forces at t(n+1) and the next stable step.
+    const long eroded_before = eroded_count();
+    stable = element_forces(dt_half);
+    if (failure_) {
+      on_history(history_row());
+      return fail();
+    }
+    state_old_.swap(state_new_);
+    gather_forces();
+    dt_half = c.time_step_safety * stable;
+    dt_ = dt_half;
+    emitted = false;
+    if (t_ >= next_history * (1.0 - 1.0e-12)) {
+      on_history(history_row());
+      emitted = true;
+      while (next_history <= t_ * (1.0 + 1.0e-12)) {
+        next_history += c.history_interval_ms;
+      }
+    }
+    if (c.end_at_first_erosion && eroded_count() > eroded_before) {
+      if (!emitted) {
+        on_history(history_row());
+      }
+      return {RunEnd::Reason::first_erosion, {}};
+    }
+  }
+  if (!emitted) {
+    on_history(history_row());
+  }
+  return {RunEnd::Reason::end_time, {}};
+}
+
+} // namespace dermadyn::solver

@@ -1,0 +1,115 @@
+#pragma once
+/// @file explicit_solver.hpp
+/// Explicit central-difference solver (Belytschko, Liu & Moran 2000, box 6.1) with lumped mass,
+/// one-point hex8 with Flanagan-Belytschko hourglass control, linear + quadratic bulk viscosity,
+/// a stable step from each element's length and its material's wave speed every cycle, erosion,
+/// and an energy balance. Element forces are gathered to nodes in a fixed order (node-to-element
+/// incidence), so results do not depend on how the element loop is split.
+
+#include "solver/hex8.hpp"
+#include "solver/model.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dermadyn::solver {
+
+/// Energies in mJ since the start.
+struct Energy {
+  double kinetic = 0.0;
+  double internal = 0.0; ///< stress work, without hourglass and bulk viscosity
+  double hourglass = 0.0;
+  double bulk_viscous = 0.0;
+  double external_work = 0.0; ///< work of the boundary conditions' reaction forces
+  double eroded = 0.0;        ///< internal energy of eroded elements when they eroded
+  /// |kinetic + internal + hourglass + bulk_viscous - external_work| / max of the terms.
+  [[nodiscard]] double balance_error() const;
+};
+
+/// One row of the history.
+struct HistoryRow {
+  double time_ms;
+  double time_step_ms;
+  long cycle;
+  Energy energy;
+  /// Sum of the reaction forces (N) on each boundary condition's node set, in the order
+  /// fixed BCs then velocity BCs.
+  std::vector<tensor::Vec3> reaction_N;
+  int eroded_elements;
+  double max_damage;
+};
+
+/// How a run ended.
+struct RunEnd {
+  enum class Reason { end_time, first_erosion, failed } reason;
+  std::string message; ///< for `failed`: element, time and a hint
+};
+
+class ExplicitSolver {
+public:
+  /// Validates the mesh and the boundary conditions' node sets (std::invalid_argument).
+  explicit ExplicitSolver(Model model);
+
+  /// Runs to the end time (or the first erosion); `on_history` receives a row at t = 0, every
+  /// history interval, and at the end.
+  RunEnd run(const std::function<void(const HistoryRow&)>& on_history);
+
+  [[nodiscard]] const Model& model() const { return model_; }
+  [[nodiscard]] const std::vector<tensor::Vec3>& displacement_mm() const { return u_; }
+  [[nodiscard]] const std::vector<tensor::Vec3>& velocity_mm_per_ms() const { return v_; }
+  [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
+  [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
+  [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
+  [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
+  [[nodiscard]] double time_ms() const { return t_; }
+  [[nodiscard]] long cycles() const { return cycle_; }
+
+private:
+  struct ElementRef {
+    int block;
+    int material;
+    mesh::Hex8 nodes;
+  };
+  /// Element forces at the current positions and half-step velocities; returns the stable
+  /// step, or sets `failure_` and returns 0.
+  double element_forces(double material_dt_ms);
+  void gather_forces();
+  [[nodiscard]] HistoryRow history_row() const;
+
+  Model model_;
+  std::vector<ElementRef> elements_;
+  std::vector<Hex8Gradient> reference_;
+  std::vector<double> density_;
+  std::vector<std::size_t> state_offset_;
+  std::vector<double> state_old_;
+  std::vector<double> state_new_;
+  std::vector<tensor::Vec3> x_;
+  std::vector<tensor::Vec3> u_;
+  std::vector<tensor::Vec3> v_;
+  std::vector<double> mass_;
+  std::vector<tensor::Vec3> force_; ///< internal nodal forces (stress + hourglass + bulk)
+  std::vector<std::array<tensor::Vec3, 8>> element_force_;
+  std::vector<double> element_hourglass_power_;
+  std::vector<double> element_bulk_power_;
+  std::vector<double> element_energy_;
+  std::vector<std::array<double, 12>> hourglass_stress_;
+  std::vector<int> incidence_start_;
+  std::vector<std::pair<int, int>> incidence_; ///< (element, local node), by node
+  std::vector<std::array<bool, 3>> constrained_;
+  std::vector<tensor::Mat3> stress_;
+  std::vector<double> damage_;
+  std::vector<double> max_stretch_;
+  std::vector<std::uint8_t> eroded_;
+  std::vector<tensor::Vec3> reaction_;
+  Energy energy_;             ///< all but `internal`, which history_row() derives
+  double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
+  double t_ = 0.0;
+  long cycle_ = 0;
+  double dt_ = 0.0;
+  std::optional<std::string> failure_;
+};
+
+} // namespace dermadyn::solver

@@ -1,0 +1,52 @@
+#pragma once
+/// @file hex8.hpp
+/// The one-point hex8 of Flanagan & Belytschko (1981, Int. J. Numer. Meth. Eng. 17:679): the
+/// mean (uniform) gradient operator, the deformation gradient, nodal internal forces, the
+/// hourglass shape vectors gamma and the characteristic length for the time step.
+/// Node order as in mesh/mesh.hpp; natural coordinates of node a are (XI[a], ETA[a], ZETA[a]).
+
+#include "tensor/tensor.hpp"
+
+#include <array>
+
+namespace dermadyn::solver {
+
+using Nodes8 = std::array<tensor::Vec3, 8>;
+/// Eight nodal values of one component.
+using Nodal8 = std::array<double, 8>;
+
+inline constexpr Nodal8 kXi{-1, 1, 1, -1, -1, 1, 1, -1};
+inline constexpr Nodal8 kEta{-1, -1, 1, 1, -1, -1, 1, 1};
+inline constexpr Nodal8 kZeta{-1, -1, -1, -1, 1, 1, 1, 1};
+
+/// Hourglass base vectors Gamma (FB 1981 table 1): eta zeta, zeta xi, xi eta, xi eta zeta.
+inline constexpr std::array<Nodal8, 4> kGamma{{{1, 1, -1, -1, -1, -1, 1, 1},
+                                               {1, -1, -1, 1, -1, 1, 1, -1},
+                                               {1, -1, 1, -1, 1, -1, 1, -1},
+                                               {-1, 1, -1, 1, 1, -1, 1, -1}}};
+
+/// Volume and b_a = int dN_a/dx dV = dV/dx_a (FB eq. 15-16); B_a = b_a / V.
+struct Hex8Gradient {
+  double volume_mm3;
+  std::array<tensor::Vec3, 8> b;
+};
+
+/// Exact for any trilinear hexahedron: 2x2x2 Gauss quadrature of cof(J) dN/dxi, whose degree
+/// is at most 3 in each natural coordinate. Volume <= 0 means an inverted element.
+[[nodiscard]] Hex8Gradient hex8_gradient(const Nodes8& x);
+
+/// F = sum_a x_a (x) B0_a with B0 the reference mean gradient: exact for linear fields.
+[[nodiscard]] tensor::Mat3 deformation_gradient(const Nodes8& x, const Hex8Gradient& reference);
+
+/// Internal nodal forces f_a = sigma b_a (b in the current configuration), N.
+[[nodiscard]] std::array<tensor::Vec3, 8> internal_forces(const tensor::Mat3& cauchy_MPa,
+                                                          const Hex8Gradient& current);
+
+/// FB hourglass shape vectors gamma_alpha = Gamma_alpha - (sum_b Gamma_alpha,b x_b) . B_a:
+/// orthogonal to every linear field, so they leave uniform strain and rigid motion alone.
+[[nodiscard]] std::array<Nodal8, 4> hourglass_shapes(const Nodes8& x, const Hex8Gradient& g);
+
+/// Volume over the largest face area (LS-DYNA's default length for solids), mm.
+[[nodiscard]] double characteristic_length(const Nodes8& x, double volume_mm3);
+
+} // namespace dermadyn::solver

@@ -1,0 +1,35 @@
+#include "solver/model.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace dermadyn::solver {
+
+Curve::Curve(std::vector<std::pair<double, double>> points) : points_(std::move(points)) {
+  if (points_.empty()) {
+    throw std::invalid_argument("curve: expected at least one (time_ms, value) point, found none");
+  }
+  for (std::size_t i = 1; i < points_.size(); ++i) {
+    if (!(points_[i].first > points_[i - 1].first)) {
+      throw std::invalid_argument("curve: expected increasing times, found " +
+                                  std::to_string(points_[i - 1].first) + " then " +
+                                  std::to_string(points_[i].first));
+    }
+  }
+}
+
+double Curve::at(double time_ms) const {
+  if (time_ms <= points_.front().first) {
+    return points_.front().second;
+  }
+  if (time_ms >= points_.back().first) {
+    return points_.back().second;
+  }
+  const auto upper = std::upper_bound(points_.begin(), points_.end(), time_ms,
+                                      [](double t, const auto& p) { return t < p.first; });
+  const auto lower = upper - 1;
+  const double s = (time_ms - lower->first) / (upper->first - lower->first);
+  return lower->second + s * (upper->second - lower->second);
+}
+
+} // namespace dermadyn::solver

@@ -1,0 +1,64 @@
+#pragma once
+/// @file model.hpp
+/// What the explicit solver runs: a mesh, its materials, boundary conditions and controls.
+
+#include "material/material.hpp"
+#include "mesh/mesh.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dermadyn::solver {
+
+/// Piecewise-linear table value(time_ms); constant beyond its ends.
+class Curve {
+public:
+  Curve() = default;
+  /// Throws std::invalid_argument for no points or times that do not increase.
+  explicit Curve(std::vector<std::pair<double, double>> points);
+  [[nodiscard]] double at(double time_ms) const;
+
+private:
+  std::vector<std::pair<double, double>> points_;
+};
+
+enum class HourglassForm { viscous, stiffness };
+
+/// Degrees of freedom held at zero velocity (fixed supports, symmetry planes).
+struct FixedBc {
+  std::string node_set;
+  std::array<bool, 3> dofs;
+};
+
+/// A prescribed velocity (mm/ms) on one degree of freedom of a node set.
+struct VelocityBc {
+  std::string node_set;
+  int dof;
+  Curve velocity_mm_per_ms;
+};
+
+struct Controls {
+  double end_time_ms = 1.0;
+  double time_step_safety = 0.9;
+  double hourglass_coefficient = 0.1;
+  HourglassForm hourglass_form = HourglassForm::viscous;
+  double bulk_viscosity_linear = 0.06;
+  double bulk_viscosity_quadratic = 1.5;
+  /// A stable step below this stops the run (time-step collapse), ms.
+  double min_time_step_ms = 1.0e-9;
+  double history_interval_ms = 0.01;
+  bool end_at_first_erosion = false;
+  /// Stop after this many cycles (0: no limit), as LS-DYNA's ENDCYC.
+  long end_cycle = 0;
+};
+
+struct Model {
+  mesh::Mesh mesh;
+  std::vector<material::Material> materials;
+  std::vector<FixedBc> fixed;
+  std::vector<VelocityBc> velocities;
+  Controls controls;
+};
+
+} // namespace dermadyn::solver

@@ -1,0 +1,145 @@
+// The explicit solver: one skin element against the point driver (appendix A of the source),
+// the dilatational wave speed in a bar, and the energy balance.
+#include "mesh/block_generator.hpp"
+#include "point/driver.hpp"
+#include "solver/explicit_solver.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace dermadyn::solver {
+namespace {
+
+using tensor::Vec3;
+
+/// Unit cube, symmetry on x_min, y_min, z_min, top face pulled along z at `rate_per_s`.
+Model single_element(material::Material law, double rate_per_s, double end_ms) {
+  Model m;
+  m.mesh = mesh::block_mesh({});
+  m.materials.push_back(std::move(law));
+  m.fixed = {{"x_min", {true, false, false}},
+             {"y_min", {false, true, false}},
+             {"z_min", {false, false, true}}};
+  const double v = rate_per_s * 1.0e-3; // mm/ms on a 1 mm element
+  m.velocities = {{"z_max", 2, Curve({{0.0, v}})}};
+  m.controls.end_time_ms = end_ms;
+  m.controls.history_interval_ms = end_ms / 200.0;
+  return m;
+}
+
+/// Axial true stress of the driver at `stretch`, by linear interpolation of its rows.
+double driver_stress(const std::vector<point::PointRow>& rows, double stretch) {
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].stretch >= stretch) {
+      const double s = (stretch - rows[i - 1].stretch) / (rows[i].stretch - rows[i - 1].stretch);
+      return rows[i - 1].true_stress_MPa +
+             s * (rows[i].true_stress_MPa - rows[i - 1].true_stress_MPa);
+    }
+  }
+  return rows.back().true_stress_MPa;
+}
+
+TEST(ExplicitSolver, SingleSkinElementFollowsThePointDriverAndErodesAtFailure) {
+  const material::Material law = material::builtin("skin-average");
+  point::PathOptions path;
+  path.rate_per_s = 180.0;
+  path.stretches = {1.7};
+  path.steps = 20000;
+  const point::PointRun reference = point::run(law, path);
+  ASSERT_TRUE(reference.eroded);
+
+  Model model = single_element(law, 180.0, 5.0);
+  model.controls.end_at_first_erosion = true;
+  ExplicitSolver solver(model);
+  std::vector<HistoryRow> rows;
+  std::vector<double> stretch;
+  std::vector<double> stress;
+  const RunEnd end = solver.run([&](const HistoryRow& r) {
+    rows.push_back(r);
+    stretch.push_back(1.0 + solver.displacement_mm()[7](2));
+    stress.push_back(solver.cauchy_MPa()[0](2, 2));
+  });
+  ASSERT_EQ(end.reason, RunEnd::Reason::first_erosion) << end.message;
+  test::Worst worst("single element sigma_zz vs point driver, stretch 1.1 to erosion");
+  for (std::size_t i = 0; i + 1 < stretch.size(); ++i) {
+    if (stretch[i] >= 1.1) {
+      const double expected = driver_stress(reference.rows, stretch[i]);
+      EXPECT_NEAR(stress[i], expected, 0.005 * expected) << "stretch " << stretch[i];
+      worst.relative(stress[i], expected);
+    }
+  }
+  const double failure =
+      std::get<material::QlvOgdenDamage>(law).parameters().damage.failure_stretch;
+  EXPECT_EQ(solver.eroded()[0], 1);
+  EXPECT_GE(stretch.back(), failure);
+  EXPECT_LT(stretch.back(), failure + 0.002);
+  EXPECT_LT(rows.back().energy.balance_error(), 0.01);
+}
+
+TEST(ExplicitSolver, DilatationalWaveArrivesAtTheMaterialWaveSpeed) {
+  // A 1 x 1 x 60 mm bar in uniaxial strain (lateral dofs fixed), linear elastic; the far end
+  // feels the pulse after L / c, c = sqrt((K + 4/3 G) / rho).
+  const double K = 20.0;
+  const double G = 1.0;
+  const double rho = 1.0e-3;
+  const material::Material law =
+      material::LinearViscoelastic({"elastic", "test", rho, K, G, G, 1.0e-3});
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(1, 1, 60), {1, 1, 240}, 0, "bar"});
+  m.materials.push_back(law);
+  m.fixed = {{"all", {true, true, false}}};
+  m.velocities = {{"z_min", 2, Curve({{0.0, 0.01}})}};
+  const double c = std::sqrt((K + 4.0 / 3.0 * G) / rho);
+  const double length = 50.0;
+  m.controls.end_time_ms = 1.3 * length / c;
+  m.controls.history_interval_ms = 1.0e-4;
+  ExplicitSolver solver(m);
+  // First time the node plane at z = 50 mm moves at half the imposed velocity.
+  const int probe = 4 * 200; // node (0, 0, k = 200), z = 50 mm
+  double arrival = -1.0;
+  const RunEnd end = solver.run([&](const HistoryRow& r) {
+    if (arrival < 0.0 && solver.velocity_mm_per_ms()[probe](2) >= 0.005) {
+      arrival = r.time_ms;
+    }
+  });
+  ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+  ASSERT_GT(arrival, 0.0);
+  const double measured = length / arrival;
+  test::Worst worst("bar wave speed vs sqrt(M / rho)");
+  worst.relative(measured, c);
+  EXPECT_NEAR(measured, c, 0.02 * c);
+}
+
+TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {
+  // A 2 x 2 x 2 block of skin, pulled at 180 /s to about 1.3: kinetic + internal + hourglass +
+  // bulk-viscous energy equals the work of the boundary forces.
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 2), {2, 2, 2}, 0, "block"});
+  m.materials.push_back(material::builtin("skin-average"));
+  m.fixed = {{"x_min", {true, false, false}},
+             {"y_min", {false, true, false}},
+             {"z_min", {false, false, true}}};
+  m.velocities = {{"z_max", 2, Curve({{0.0, 0.36}})}};
+  m.controls.end_time_ms = 1.6;
+  ExplicitSolver solver(m);
+  HistoryRow last{};
+  const RunEnd end = solver.run([&](const HistoryRow& r) { last = r; });
+  ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+  EXPECT_GT(last.energy.external_work, 0.0);
+  test::Worst worst("energy balance error, stretched skin block");
+  worst.add(last.energy.balance_error());
+  EXPECT_LT(last.energy.balance_error(), 0.01);
+  EXPECT_LT(last.energy.hourglass, 0.1 * last.energy.internal);
+}
+
+TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {
+  Model m = single_element(material::builtin("skin-average"), 180.0, 1.0);
+  m.fixed.push_back({"no_such_set", {true, true, true}});
+  EXPECT_THROW(ExplicitSolver{m}, std::out_of_range);
+  Model bad = single_element(material::builtin("skin-average"), 180.0, 1.0);
+  bad.mesh.blocks[0].material = 3;
+  EXPECT_THROW(ExplicitSolver{bad}, std::invalid_argument);
+}
+
+} // namespace
+} // namespace dermadyn::solver
