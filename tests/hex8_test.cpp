@@ -72,6 +72,25 @@ TEST(Hex8, MeanGradientIsExactForLinearFieldsOnADistortedHex) {
   }
 }
 
+TEST(Hex8, ClosedFormEqualsExactQuadratureOnDistortedHexes) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  for (int trial = 0; trial < 200; ++trial) {
+    Nodes8 x;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = Vec3(0.5 * (kXi[a] + 1) + u(rng), 0.5 * (kEta[a] + 1) + u(rng),
+                  0.5 * (kZeta[a] + 1) + u(rng)) *
+             (1.0 + trial * 0.01);
+    }
+    const Hex8Gradient closed = hex8_gradient(x);
+    const Hex8Gradient exact = hex8_gradient_by_quadrature(x);
+    EXPECT_NEAR(closed.volume_mm3, exact.volume_mm3, 1e-13 * exact.volume_mm3);
+    for (std::size_t a = 0; a < 8; ++a) {
+      EXPECT_LE((closed.b[a] - exact.b[a]).norm(), 1e-13 * exact.b[a].norm());
+    }
+  }
+}
+
 TEST(Hex8, HourglassShapesAreOrthogonalToLinearFields) {
   const Nodes8 x = distorted_hex();
   const Hex8Gradient g = hex8_gradient(x);

@@ -12,9 +12,71 @@ double face_area(const Nodes8& x, int a, int b, int c, int d) {
   return 0.5 * (at(c) - at(a)).cross(at(d) - at(b)).norm();
 }
 
+/// Node of the cube reached from node k by flipping the natural axes on which node a is +1.
+constexpr int reflected(int a, int k) {
+  const auto flip = [&](const Nodal8& s) {
+    return s[static_cast<std::size_t>(a)] > 0 ? -s[static_cast<std::size_t>(k)]
+                                              : s[static_cast<std::size_t>(k)];
+  };
+  const double xi = flip(kXi);
+  const double eta = flip(kEta);
+  const double zeta = flip(kZeta);
+  for (int n = 0; n < 8; ++n) {
+    if (kXi[static_cast<std::size_t>(n)] == xi && kEta[static_cast<std::size_t>(n)] == eta &&
+        kZeta[static_cast<std::size_t>(n)] == zeta) {
+      return n;
+    }
+  }
+  return -1;
+}
+
+constexpr std::array<std::array<int, 8>, 8> make_reflections() {
+  std::array<std::array<int, 8>, 8> table{};
+  for (int a = 0; a < 8; ++a) {
+    for (int k = 0; k < 8; ++k) {
+      table[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] = reflected(a, k);
+    }
+  }
+  return table;
+}
+
+/// kReflection[a][k]: the node that plays node k's part when node a plays node 0's.
+constexpr std::array<std::array<int, 8>, 8> kReflection = make_reflections();
+
+/// FB 1981 eq. 79: the x component of b for node 1 (here 0) from the y and z coordinates of
+/// the nodes in the order 1..8 (here 0..7).
+double fb_component(const Nodal8& y, const Nodal8& z) {
+  return (y[1] * ((z[5] - z[2]) - (z[3] - z[4])) + y[2] * (z[1] - z[3]) +
+          y[3] * ((z[2] - z[7]) - (z[4] - z[1])) + y[4] * ((z[7] - z[5]) - (z[1] - z[3])) +
+          y[5] * (z[4] - z[1]) + y[7] * (z[3] - z[4])) /
+         12.0;
+}
+
 } // namespace
 
 Hex8Gradient hex8_gradient(const Nodes8& x) {
+  Hex8Gradient out{0.0, {}};
+  for (std::size_t a = 0; a < 8; ++a) {
+    const auto& order = kReflection[a];
+    Nodal8 px;
+    Nodal8 py;
+    Nodal8 pz;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const tensor::Vec3& p = x[static_cast<std::size_t>(order[k])];
+      px[k] = p(0);
+      py[k] = p(1);
+      pz[k] = p(2);
+    }
+    // An odd number of flipped axes reverses the orientation and the sign of V.
+    const double sign = kXi[a] * kEta[a] * kZeta[a] < 0 ? 1.0 : -1.0;
+    out.b[a] =
+        sign * tensor::Vec3(fb_component(py, pz), fb_component(pz, px), fb_component(px, py));
+    out.volume_mm3 += x[a].dot(out.b[a]) / 3.0;
+  }
+  return out;
+}
+
+Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x) {
   const double g = 1.0 / std::sqrt(3.0);
   Hex8Gradient out{0.0, {}};
   out.b.fill(tensor::Vec3::Zero());

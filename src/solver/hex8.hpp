@@ -31,9 +31,14 @@ struct Hex8Gradient {
   std::array<tensor::Vec3, 8> b;
 };
 
-/// Exact for any trilinear hexahedron: 2x2x2 Gauss quadrature of cof(J) dN/dxi, whose degree
-/// is at most 3 in each natural coordinate. Volume <= 0 means an inverted element.
+/// Closed form of FB 1981 (eq. 79 for node 1, the other nodes by the reflections of the cube
+/// that carry node 1 onto them, with the sign of the reflection); V = (1/3) sum_a x_a . b_a
+/// (V is homogeneous of degree 3). Volume <= 0 means an inverted element.
 [[nodiscard]] Hex8Gradient hex8_gradient(const Nodes8& x);
+
+/// The same by 2x2x2 Gauss quadrature of cof(J) dN/dxi (degree <= 3 in each natural
+/// coordinate, so exact): the independent check of the closed form.
+[[nodiscard]] Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x);
 
 /// F = sum_a x_a (x) B0_a with B0 the reference mean gradient: exact for linear fields.
 [[nodiscard]] tensor::Mat3 deformation_gradient(const Nodes8& x, const Hex8Gradient& reference);
