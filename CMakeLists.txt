@@ -26,6 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED)
 
 add_subdirectory(src/tensor)
 add_subdirectory(src/material)

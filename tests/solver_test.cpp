@@ -6,6 +6,7 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 namespace dermadyn::solver {
 namespace {
@@ -130,6 +131,37 @@ TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {
   worst.add(last.energy.balance_error());
   EXPECT_LT(last.energy.balance_error(), 0.01);
   EXPECT_LT(last.energy.hourglass, 0.1 * last.energy.internal);
+}
+
+/// History and final fields of a 4 x 4 x 4 skin block pulled at 180 /s on `threads` threads.
+std::pair<std::vector<HistoryRow>, std::vector<Vec3>> run_block(int threads) {
+  omp_set_num_threads(threads);
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(4, 4, 4), {4, 4, 4}, 0, "block"});
+  m.materials.push_back(material::builtin("skin-average"));
+  m.fixed = {{"z_min", {true, true, true}}};
+  m.velocities = {{"z_max", 2, Curve({{0.0, 0.72}})}};
+  m.controls.end_time_ms = 0.5;
+  ExplicitSolver solver(m);
+  std::vector<HistoryRow> rows;
+  solver.run([&](const HistoryRow& r) { rows.push_back(r); });
+  omp_set_num_threads(1);
+  return {rows, solver.displacement_mm()};
+}
+
+TEST(ExplicitSolver, BitwiseIdenticalOnOneAndTwoThreads) {
+  const auto [rows1, u1] = run_block(1);
+  const auto [rows2, u2] = run_block(2);
+  ASSERT_EQ(rows1.size(), rows2.size());
+  for (std::size_t i = 0; i < rows1.size(); ++i) {
+    EXPECT_EQ(rows1[i].time_ms, rows2[i].time_ms);
+    EXPECT_EQ(rows1[i].energy.internal, rows2[i].energy.internal);
+    EXPECT_EQ(rows1[i].energy.kinetic, rows2[i].energy.kinetic);
+    EXPECT_EQ(rows1[i].reaction_N[0], rows2[i].reaction_N[0]);
+  }
+  for (std::size_t n = 0; n < u1.size(); ++n) {
+    EXPECT_EQ(u1[n], u2[n]);
+  }
 }
 
 TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {

@@ -118,14 +118,48 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
 }
 
 double ExplicitSolver::element_forces(double material_dt_ms) {
-  const Controls& c = model_.controls;
+  const auto count = static_cast<std::ptrdiff_t>(elements_.size());
   double stable = kInf;
+  std::ptrdiff_t first_bad = count;
+  std::string message;
+  // Every element writes only its own entries; the lowest failing element is reported.
+#pragma omp parallel for schedule(static) reduction(min : stable)
+  for (std::ptrdiff_t e = 0; e < count; ++e) {
+    double element_stable = kInf;
+    std::optional<std::string> error =
+        element_force(static_cast<std::size_t>(e), material_dt_ms, element_stable);
+    if (error) {
+#pragma omp critical(dermadyn_element_error)
+      if (e < first_bad) {
+        first_bad = e;
+        message = std::move(*error);
+      }
+    }
+    stable = std::min(stable, element_stable);
+  }
+  if (first_bad < count) {
+    failure_ = message;
+    return 0.0;
+  }
+  // Energy of the elements that eroded in this cycle, summed in element order.
   for (std::size_t e = 0; e < elements_.size(); ++e) {
+    if (eroded_[e] == 2) {
+      eroded_[e] = 1;
+      energy_.eroded += element_energy_[e];
+    }
+  }
+  return stable;
+}
+
+std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double material_dt_ms,
+                                                         double& stable) {
+  const Controls& c = model_.controls;
+  {
     element_force_[e].fill(Vec3::Zero());
     element_hourglass_power_[e] = 0.0;
     element_bulk_power_[e] = 0.0;
     if (eroded_[e] != 0) {
-      continue;
+      return std::nullopt;
     }
     const ElementRef& ref = elements_[e];
     const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
@@ -137,12 +171,11 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     }
     const Hex8Gradient g = hex8_gradient(x);
     if (!(g.volume_mm3 > 0.0)) {
-      failure_ = fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} "
-                             "ms; hint: refine the mesh, raise the hourglass coefficient or lower "
-                             "the time-step safety factor",
-                             e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
-                             g.volume_mm3, t_);
-      return 0.0;
+      return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
+                         "hint: refine the mesh, raise the hourglass coefficient or lower the "
+                         "time-step safety factor",
+                         e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
+                         g.volume_mm3, t_);
     }
     const std::size_t size = material::state_layout(mat).size();
     material::Response r;
@@ -151,14 +184,12 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
                            std::span<const double>(state_old_).subspan(state_offset_[e], size),
                            std::span<double>(state_new_).subspan(state_offset_[e], size));
     } catch (const std::domain_error& err) {
-      failure_ = fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
-      return 0.0;
+      return fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
     }
     if (!r.cauchy_MPa.allFinite()) {
-      failure_ = fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time "
-                             "step may be too large for this material",
-                             e, t_);
-      return 0.0;
+      return fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time step "
+                         "may be too large for this material",
+                         e, t_);
     }
     // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
     double divergence = 0.0;
@@ -222,18 +253,20 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     damage_[e] = r.damage;
     max_stretch_[e] = r.max_stretch;
     if (r.failed && material::erodes(mat)) {
-      eroded_[e] = 1;
+      eroded_[e] = 2; // eroded in this cycle: its energy is booked after the loop
       element_force_[e].fill(Vec3::Zero());
-      energy_.eroded += element_energy_[e];
-      continue;
+      return std::nullopt;
     }
-    stable = std::min(stable, length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave)));
+    stable = length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
   }
-  return stable;
+  return std::nullopt;
 }
 
 void ExplicitSolver::gather_forces() {
-  for (std::size_t n = 0; n < force_.size(); ++n) {
+  const auto count = static_cast<std::ptrdiff_t>(force_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    const auto n = static_cast<std::size_t>(i);
     Vec3 f = Vec3::Zero();
     for (int k = incidence_start_[n]; k < incidence_start_[n + 1]; ++k) {
       const auto [e, a] = incidence_[static_cast<std::size_t>(k)];
@@ -307,7 +340,10 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     dt_half = std::min(dt_half, c.end_time_ms - t_);
     const double dt_n = cycle_ == 0 ? 0.5 * dt_half : 0.5 * (dt_previous + dt_half);
     // 1. v(n+1/2) = v(n-1/2) - dt(n) f_int / m, then the boundary conditions.
-    for (std::size_t n = 0; n < v_.size(); ++n) {
+    const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < node_count; ++i) {
+      const auto n = static_cast<std::size_t>(i);
       v_before[n] = v_[n];
       v_[n] -= (dt_n / mass_[n]) * force_[n];
       for (int d = 0; d < 3; ++d) {
@@ -323,7 +359,8 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       }
     }
     // 2. Reactions R = m a + f_int on constrained dofs; energies at t(n) with v(n) the mean of
-    //    the two half-step velocities (trapezoidal work, second order).
+    //    the two half-step velocities (trapezoidal work, second order). Serial: the sums keep
+    //    one order whatever the thread count.
     double kinetic = 0.0;
     double internal_power = 0.0;
     double external_power = 0.0;
@@ -351,7 +388,9 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     energy_.hourglass += dt_n * hourglass_power;
     energy_.bulk_viscous += dt_n * bulk_power;
     // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2).
-    for (std::size_t n = 0; n < x_.size(); ++n) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < node_count; ++i) {
+      const auto n = static_cast<std::size_t>(i);
       u_[n] += dt_half * v_[n];
       x_[n] = model_.mesh.coordinates_mm[n] + u_[n];
     }

@@ -62,6 +62,7 @@ public:
   [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
+  /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
   [[nodiscard]] double time_ms() const { return t_; }
@@ -76,6 +77,9 @@ private:
   /// Element forces at the current positions and half-step velocities; returns the stable
   /// step, or sets `failure_` and returns 0.
   double element_forces(double material_dt_ms);
+  /// One element's forces; sets `stable` to its stable step; returns an error message for an
+  /// inverted element, a failed material update or a non-finite stress.
+  std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable);
   void gather_forces();
   [[nodiscard]] HistoryRow history_row() const;
 
