@@ -33,6 +33,7 @@ add_subdirectory(src/material)
 add_subdirectory(src/point)
 add_subdirectory(src/mesh)
 add_subdirectory(src/solver)
+add_subdirectory(src/setups)
 add_subdirectory(src/io)
 add_subdirectory(apps)
 

@@ -14,5 +14,9 @@ using Action = std::function<int()>;
 void add_point_command(CLI::App& app, Action& action);
 /// Adds `dermadyn material list|show|write`.
 void add_material_command(CLI::App& app, Action& action);
+/// Adds `dermadyn new SETUP [key=value ...]`.
+void add_new_command(CLI::App& app, Action& action);
+/// Adds `dermadyn run CASE.yaml [--out DIR] [--threads N]`.
+void add_run_command(CLI::App& app, Action& action);
 
 } // namespace dermadyn::apps

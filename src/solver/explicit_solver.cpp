@@ -15,10 +15,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 } // namespace
 
+double Energy::scale() const {
+  return std::max({std::abs(kinetic), std::abs(internal), std::abs(hourglass),
+                   std::abs(bulk_viscous), std::abs(external_work), std::abs(eroded), 1.0e-30});
+}
+
 double Energy::balance_error() const {
-  const double scale = std::max({std::abs(kinetic), std::abs(internal), std::abs(hourglass),
-                                 std::abs(bulk_viscous), std::abs(external_work), 1.0e-30});
-  return std::abs(kinetic + internal + hourglass + bulk_viscous + eroded - external_work) / scale;
+  return std::abs(kinetic + internal + hourglass + bulk_viscous + eroded - external_work) / scale();
 }
 
 ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {

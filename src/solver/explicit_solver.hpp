@@ -24,7 +24,9 @@ struct Energy {
   double bulk_viscous = 0.0;
   double external_work = 0.0; ///< work of the boundary conditions' reaction forces
   double eroded = 0.0;        ///< internal energy of eroded elements when they eroded
-  /// |kinetic + internal + hourglass + bulk_viscous - external_work| / max of the terms.
+  /// Largest of the terms' magnitudes (the balance error's denominator), mJ.
+  [[nodiscard]] double scale() const;
+  /// |kinetic + internal + hourglass + bulk_viscous + eroded - external_work| / scale().
   [[nodiscard]] double balance_error() const;
 };
 

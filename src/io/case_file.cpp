@@ -1,0 +1,121 @@
+#include "io/case_file.hpp"
+
+#include "io/material_file.hpp"
+#include "io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <sstream>
+
+namespace dermadyn::io {
+namespace {
+
+/// The file's text for a key: scalars only.
+std::string scalar(const YamlFile& file, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) {
+    file.fail(node, key, "a single value", describe(node));
+  }
+  return node.Scalar();
+}
+
+} // namespace
+
+LoadedCase load_case(const std::string& path) {
+  const YamlFile file(path);
+  const YAML::Node root = YAML::LoadFile(path);
+  LoadedCase out{path, nullptr, {}, {}, {}};
+  const YamlMap map = file.root();
+  const std::string name = map.text("setup");
+  try {
+    out.setup = &setups::find_setup(name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, file.line_of("setup"), "setup", e.what(), "'" + name + "'");
+  }
+  const std::vector<setups::CaseKey> keys = setups::all_keys(*out.setup);
+  for (const auto& entry : root) {
+    const std::string key = entry.first.Scalar();
+    const bool known = std::any_of(keys.begin(), keys.end(),
+                                   [&](const setups::CaseKey& k) { return k.key == key; });
+    if (!known) {
+      file.fail(entry.first, key, fmt::format("a key of set-up {} (dermadyn new {})", name, name),
+                fmt::format("unknown key '{}'", key));
+    }
+  }
+  for (const setups::CaseKey& k : keys) {
+    const std::string key(k.key);
+    if (!root[key]) {
+      throw InputError(path, 1, key, fmt::format("this key ({})", setups::expected_text(k)),
+                       "it missing");
+    }
+    const std::string text = scalar(file, root[key], key);
+    auto parsed = setups::parse_value(k, text);
+    if (const auto* expected = std::get_if<std::string>(&parsed)) {
+      file.fail(root[key], key, *expected, "'" + text + "'");
+    }
+    out.values.set(key, std::get<setups::CaseValue>(parsed));
+  }
+  out.material_name = out.values.text("material");
+  std::string material_path = out.material_name;
+  if (material_path.ends_with(".yaml") || material_path.ends_with(".yml")) {
+    const std::filesystem::path p(material_path);
+    if (p.is_relative()) {
+      material_path = (std::filesystem::path(path).parent_path() / p).string();
+    }
+  }
+  material::Material law = [&] {
+    try {
+      return resolve_material(material_path);
+    } catch (const InputError& e) {
+      if (e.file() == "--material") { // an unknown built-in: report it at the case's line
+        throw InputError(path, file.line_of("material"), "material",
+                         fmt::format("a built-in set ({}) or a .yaml file",
+                                     fmt::join(material::builtin_names(), ", ")),
+                         "'" + out.material_name + "'");
+      }
+      throw;
+    }
+  }();
+  try {
+    out.run = out.setup->build(out.values, std::move(law));
+  } catch (const material::InvalidParameter& e) {
+    throw InputError(path, file.line_of(e.key()), e.key(), e.expected(), e.found());
+  }
+  return out;
+}
+
+std::string case_yaml(const setups::Setup& setup,
+                      const std::vector<std::pair<std::string, std::string>>& overrides) {
+  const std::vector<setups::CaseKey> keys = setups::all_keys(setup);
+  std::vector<std::string> values;
+  for (const setups::CaseKey& k : keys) {
+    values.emplace_back(k.default_value);
+  }
+  for (const auto& [key, text] : overrides) {
+    const auto it = std::find_if(keys.begin(), keys.end(),
+                                 [&](const setups::CaseKey& k) { return k.key == key; });
+    if (it == keys.end() || key == "setup") {
+      throw InputError(
+          "command line", 0, key,
+          fmt::format("a key of set-up {} (see dermadyn new {})", setup.name, setup.name),
+          fmt::format("unknown key '{}'", key));
+    }
+    auto parsed = setups::parse_value(*it, text);
+    if (const auto* expected = std::get_if<std::string>(&parsed)) {
+      throw InputError("command line", 0, key, *expected, "'" + text + "'");
+    }
+    values[static_cast<std::size_t>(it - keys.begin())] = text;
+  }
+  std::ostringstream out;
+  out << fmt::format("# dermadyn case: {}\n# {}\n# Reproduces: {}\n# Run: dermadyn run FILE.yaml "
+                     "--out DIR\n",
+                     setup.name, setup.description, setup.reference);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const setups::CaseKey& k = keys[i];
+    const std::string unit = k.unit == "-" ? "" : fmt::format(" [{}]", k.unit);
+    out << fmt::format("{}: {}  # {}{}; {}\n", k.key, values[i], k.meaning, unit,
+                       setups::expected_text(k));
+  }
+  return out.str();
+}
+
+} // namespace dermadyn::io

@@ -1,0 +1,154 @@
+#include "io/case_runner.hpp"
+
+#include "io/field_writer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+namespace dermadyn::io {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> reaction_columns(const solver::Model& m) {
+  std::vector<std::string> names;
+  const auto add = [&](const std::string& set, const std::string& kind) {
+    for (const char axis : {'x', 'y', 'z'}) {
+      names.push_back(fmt::format("reaction_{}_{}_{}_N", kind, set, axis));
+    }
+  };
+  for (const solver::FixedBc& bc : m.fixed) {
+    add(bc.node_set, "fixed");
+  }
+  for (const solver::VelocityBc& bc : m.velocities) {
+    add(bc.node_set, "velocity");
+  }
+  return names;
+}
+
+double finite_or_nan(double v) {
+  return std::isfinite(v) ? v : NAN;
+}
+
+} // namespace
+
+CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
+                     std::ostream& progress) {
+  if (threads > 0) {
+    omp_set_num_threads(threads);
+  }
+  std::filesystem::create_directories(out_dir);
+  setups::SetupRun& run = loaded.run;
+  solver::ExplicitSolver solver(run.model);
+
+  std::ofstream history(out_dir / "history.csv");
+  if (!history) {
+    throw std::runtime_error(fmt::format("{}: cannot write", (out_dir / "history.csv").string()));
+  }
+  history << "time_ms,time_step_ms,cycle,kinetic_mJ,internal_mJ,hourglass_mJ,bulk_viscous_mJ,"
+             "external_work_mJ,eroded_mJ,energy_balance_error,eroded_elements,max_damage";
+  for (const std::string& c : reaction_columns(run.model)) {
+    history << ',' << c;
+  }
+  for (const std::string& c : run.probe.columns) {
+    history << ',' << c;
+  }
+  history << '\n';
+
+  FieldWriter fields(out_dir);
+  const double field_interval = loaded.values.number("field_interval_ms");
+  double next_field = 0.0;
+  std::vector<double> times;
+  std::vector<std::vector<double>> probes;
+  std::vector<std::pair<double, double>> balance; // (error, scale) per row
+  double hourglass_ratio = NAN;                   // at the last row before any erosion
+  solver::HistoryRow last{};
+  const auto start = Clock::now();
+  auto next_progress = start + std::chrono::seconds(2);
+  const double end_ms = run.model.controls.end_time_ms;
+
+  const solver::RunEnd end = solver.run([&](const solver::HistoryRow& row) {
+    const solver::Energy& e = row.energy;
+    balance.emplace_back(e.balance_error(), e.scale());
+    if (row.eroded_elements == 0 && e.internal > 0.0) {
+      hourglass_ratio = e.hourglass / e.internal;
+    }
+    history << fmt::format(
+        "{:.9g},{:.6g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.3g},{},{:.6g}", row.time_ms,
+        row.time_step_ms, row.cycle, e.kinetic, e.internal, e.hourglass, e.bulk_viscous,
+        e.external_work, e.eroded, e.balance_error(), row.eroded_elements, row.max_damage);
+    for (const tensor::Vec3& r : row.reaction_N) {
+      history << fmt::format(",{:.9g},{:.9g},{:.9g}", r(0), r(1), r(2));
+    }
+    std::vector<double> values = run.probe.values(solver, row);
+    for (const double v : values) {
+      history << fmt::format(",{:.9g}", v);
+    }
+    history << '\n';
+    history.flush();
+    times.push_back(row.time_ms);
+    probes.push_back(std::move(values));
+    last = row;
+    if (field_interval > 0.0 && row.time_ms >= next_field * (1.0 - 1e-12)) {
+      fields.write(solver);
+      next_field = row.time_ms + field_interval;
+    }
+    const auto now = Clock::now();
+    if (now >= next_progress) {
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double eta = row.time_ms > 0.0 ? elapsed * (end_ms - row.time_ms) / row.time_ms : 0.0;
+      progress << fmt::format("t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s\n",
+                              row.time_ms, end_ms, row.cycle, row.time_step_ms, eta);
+      next_progress = now + std::chrono::seconds(2);
+    }
+  });
+  if (field_interval > 0.0 && (fields.frames() == 0 || solver.time_ms() > times.back() - 1e-12)) {
+    fields.write(solver); // the last state, also when the run stopped early
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+
+  nlohmann::json summary;
+  summary["setup"] = loaded.setup->name;
+  summary["case_file"] = loaded.path;
+  summary["material"] = loaded.material_name;
+  summary["end"] = end.reason == solver::RunEnd::Reason::end_time        ? "end_time"
+                   : end.reason == solver::RunEnd::Reason::first_erosion ? "first_erosion"
+                                                                         : "failed";
+  summary["message"] = end.message;
+  summary["time_ms"] = solver.time_ms();
+  summary["cycles"] = solver.cycles();
+  summary["elements"] = run.model.mesh.element_count();
+  summary["nodes"] = run.model.mesh.node_count();
+  summary["threads"] = omp_get_max_threads();
+  summary["wall_s"] = wall;
+  summary["element_cycles_per_s"] =
+      wall > 0.0 ? double(run.model.mesh.element_count()) * double(solver.cycles()) / wall : 0.0;
+  // The largest balance error once the energies are past 1 % of their final size (the first
+  // rows divide round-off by round-off).
+  double worst_balance = 0.0;
+  for (const auto& [error, scale] : balance) {
+    if (scale >= 0.01 * last.energy.scale()) {
+      worst_balance = std::max(worst_balance, error);
+    }
+  }
+  summary["energy_balance_error_max"] = worst_balance;
+  summary["energy_balance_error_final"] = last.energy.balance_error();
+  summary["hourglass_to_internal"] = finite_or_nan(hourglass_ratio);
+  summary["external_work_mJ"] = last.energy.external_work;
+  summary["internal_energy_mJ"] = last.energy.internal;
+  summary["hourglass_energy_mJ"] = last.energy.hourglass;
+  summary["eroded_elements"] = last.eroded_elements;
+  summary["max_damage"] = last.max_damage;
+  summary["field_frames"] = fields.frames();
+  for (const auto& [key, value] : run.summary(times, probes)) {
+    summary[key] = finite_or_nan(value);
+  }
+  std::ofstream(out_dir / "summary.json") << summary.dump(2) << '\n';
+  return {end, solver.cycles(), wall};
+}
+
+} // namespace dermadyn::io

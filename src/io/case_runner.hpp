@@ -1,0 +1,25 @@
+#pragma once
+/// @file case_runner.hpp
+/// Runs a loaded case and writes its folder: history.csv (one row per history interval,
+/// flushed as it goes), fields.pvd + fields/*.vtu, and summary.json at the end, also when the
+/// run stops early.
+
+#include "io/case_file.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+namespace dermadyn::io {
+
+struct CaseOutcome {
+  solver::RunEnd end;
+  long cycles;
+  double wall_s;
+};
+
+/// `threads` > 0 sets the OpenMP thread count. Progress lines go to `progress` once the run has
+/// taken more than 2 s of wall time.
+CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
+                     std::ostream& progress);
+
+} // namespace dermadyn::io

@@ -1,0 +1,76 @@
+#include "setups/setup.hpp"
+
+#include "setups/dogbone.hpp"
+#include "setups/single_element.hpp"
+
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace dermadyn::setups {
+namespace {
+
+const std::vector<CaseKey>& common_keys() {
+  static const std::vector<CaseKey> keys{
+      {"time_step_safety", KeyKind::number, "0.9", "-",
+       "factor on the stable time step of the stiffest element", 0.01, 1.0},
+      {"hourglass_form", KeyKind::choice, "viscous", "-",
+       "Flanagan-Belytschko hourglass control form", 0, 0, "viscous|stiffness"},
+      {"hourglass_coefficient", KeyKind::number, "0.1", "-",
+       "hourglass coefficient (LS-DYNA default 0.1)", 0.0, 1.0},
+      {"bulk_viscosity_linear", KeyKind::number, "0.06", "-", "linear bulk viscosity coefficient",
+       0.0, 1.0},
+      {"bulk_viscosity_quadratic", KeyKind::number, "1.5", "-",
+       "quadratic bulk viscosity coefficient", 0.0, 10.0},
+      {"end_at_first_erosion", KeyKind::boolean, "true", "-",
+       "end the run when the first element erodes"},
+      {"history_interval_ms", KeyKind::number, "0.01", "ms", "time between history rows", 1e-6,
+       1e6},
+      {"field_interval_ms", KeyKind::number, "0.2", "ms", "time between VTU field frames (0: none)",
+       0.0, 1e6},
+  };
+  return keys;
+}
+
+} // namespace
+
+const std::vector<Setup>& setups() {
+  static const std::vector<Setup> all{single_element_setup(), dogbone_setup()};
+  return all;
+}
+
+const Setup& find_setup(std::string_view name) {
+  std::vector<std::string_view> names;
+  for (const Setup& s : setups()) {
+    if (s.name == name) {
+      return s;
+    }
+    names.push_back(s.name);
+  }
+  throw std::invalid_argument(
+      fmt::format("unknown set-up '{}': expected one of {}", name, fmt::join(names, ", ")));
+}
+
+std::vector<CaseKey> all_keys(const Setup& setup) {
+  std::vector<CaseKey> keys{
+      {"setup", KeyKind::text, setup.name, "-", setup.description},
+      {"material", KeyKind::text, "skin-average", "-",
+       "built-in set (dermadyn material list) or a material file, relative to the case file"}};
+  keys.insert(keys.end(), setup.keys.begin(), setup.keys.end());
+  keys.insert(keys.end(), common_keys().begin(), common_keys().end());
+  return keys;
+}
+
+solver::Controls controls_from(const CaseValues& v) {
+  solver::Controls c;
+  c.time_step_safety = v.number("time_step_safety");
+  c.hourglass_form = v.text("hourglass_form") == "stiffness" ? solver::HourglassForm::stiffness
+                                                             : solver::HourglassForm::viscous;
+  c.hourglass_coefficient = v.number("hourglass_coefficient");
+  c.bulk_viscosity_linear = v.number("bulk_viscosity_linear");
+  c.bulk_viscosity_quadratic = v.number("bulk_viscosity_quadratic");
+  c.end_at_first_erosion = v.boolean("end_at_first_erosion");
+  c.history_interval_ms = v.number("history_interval_ms");
+  return c;
+}
+
+} // namespace dermadyn::setups

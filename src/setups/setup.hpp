@@ -1,0 +1,52 @@
+#pragma once
+/// @file setup.hpp
+/// A lab or field set-up: its case keys and how it builds a model from them, with the
+/// quantities it adds to the history and the summary.
+
+#include "setups/case_keys.hpp"
+#include "solver/explicit_solver.hpp"
+
+#include <functional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace dermadyn::setups {
+
+/// Set-up quantities added to each history row.
+struct Probe {
+  std::vector<std::string> columns; ///< names with units, e.g. "eng_stress_MPa"
+  std::function<std::vector<double>(const solver::ExplicitSolver&, const solver::HistoryRow&)>
+      values;
+};
+
+using SummaryEntries = std::vector<std::pair<std::string, double>>;
+
+/// What a built set-up hands to the runner.
+struct SetupRun {
+  solver::Model model;
+  Probe probe;
+  /// Set-up summary keys from the history times and all probe rows (in history order).
+  std::function<SummaryEntries(const std::vector<double>& times_ms,
+                               const std::vector<std::vector<double>>& rows)>
+      summary;
+};
+
+struct Setup {
+  std::string_view name;
+  std::string_view description;
+  std::string_view reference; ///< the figure or standard it reproduces
+  std::vector<CaseKey> keys;  ///< the set-up's own keys
+  std::function<SetupRun(const CaseValues&, material::Material)> build;
+};
+
+/// Every set-up, in the order `dermadyn new` lists them.
+[[nodiscard]] const std::vector<Setup>& setups();
+/// Throws std::invalid_argument listing the known set-ups.
+[[nodiscard]] const Setup& find_setup(std::string_view name);
+/// `setup`, `material`, the set-up's keys, then the solver and output keys common to all.
+[[nodiscard]] std::vector<CaseKey> all_keys(const Setup& setup);
+/// Solver controls from the common keys.
+[[nodiscard]] solver::Controls controls_from(const CaseValues& values);
+
+} // namespace dermadyn::setups
