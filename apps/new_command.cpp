@@ -38,8 +38,14 @@ int run_new(const NewArgs& a) {
   const setups::Setup* setup = nullptr;
   try {
     setup = &setups::find_setup(a.setup);
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError("command line", 0, "SETUP", e.what(), "'" + a.setup + "'");
+  } catch (const std::invalid_argument&) {
+    std::vector<std::string_view> names;
+    for (const setups::Setup& s : setups::setups()) {
+      names.push_back(s.name);
+    }
+    throw io::InputError("command line", 0, "SETUP",
+                         fmt::format("a set-up: one of {}", fmt::join(names, ", ")),
+                         "'" + a.setup + "'");
   }
   fmt::print("{}", io::case_yaml(*setup, overrides));
   return 0;

@@ -50,3 +50,14 @@ cli_test(bad_path nonzero "unknown path 'shear'" point --path shear --out ${OUT}
 cli_test(missing_out nonzero "--out is required" point)
 cli_test(missing_subcommand nonzero "A subcommand is required" )
 cli_test(bad_out_dir nonzero "cannot open for writing" point --steps 10 --out /nonexistent/dir/x.csv)
+
+# Case files: new and run.
+add_test(NAME cli.new_and_run_single_element
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element rate_per_s=75 > ${OUT}/se75.yaml && ${EXPECT} 0 'single-element: first erosion after [0-9]+ cycles' -- $<TARGET_FILE:dermadyn> run ${OUT}/se75.yaml --out ${OUT}/se75 --threads 1 && grep -q '\"failure_stretch\": 1.61' ${OUT}/se75/summary.json")
+set_tests_properties(cli.new_and_run_single_element PROPERTIES LABELS fast)
+cli_test(new_list 0 "dogbone +quarter dogbone" new --list)
+cli_test(new_bad_key nonzero "command line: key 'mesh_size': expected a key of set-up dogbone" new dogbone mesh_size=2)
+cli_test(new_bad_value nonzero "key 'mesh_size_mm': expected a number in \\[0.05, 20\\] mm, found '-1'" new dogbone mesh_size_mm=-1)
+cli_test(new_bad_setup nonzero "key 'SETUP': expected a set-up: one of single-element, dogbone, found 'drop-test'" new drop-test)
+cli_test(run_bad_case nonzero "case_bad_range.yaml:12: key 'time_step_safety'" run ${DATA}/case_bad_range.yaml --out ${OUT}/bad)
+cli_test(run_missing_case nonzero "nothere.yaml: expected a readable YAML file" run ${DATA}/nothere.yaml)

@@ -28,8 +28,13 @@ LoadedCase load_case(const std::string& path) {
   const std::string name = map.text("setup");
   try {
     out.setup = &setups::find_setup(name);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path, file.line_of("setup"), "setup", e.what(), "'" + name + "'");
+  } catch (const std::invalid_argument&) {
+    std::vector<std::string_view> names;
+    for (const setups::Setup& s : setups::setups()) {
+      names.push_back(s.name);
+    }
+    throw InputError(path, file.line_of("setup"), "setup",
+                     fmt::format("a set-up: one of {}", fmt::join(names, ", ")), "'" + name + "'");
   }
   const std::vector<setups::CaseKey> keys = setups::all_keys(*out.setup);
   for (const auto& entry : root) {

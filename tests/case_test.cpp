@@ -1,0 +1,118 @@
+// Case files end to end: reading with checks, running a set-up, its summary.
+#include "io/case_file.hpp"
+#include "io/case_runner.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace dermadyn::io {
+namespace {
+
+std::string data(const char* name) {
+  return std::string(DERMADYN_TEST_DATA) + "/" + name;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dermadyn_case_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json run_and_summarise(const std::string& case_yaml, const std::string& name) {
+  const auto dir = scratch(name);
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "case.yaml";
+  std::ofstream(file) << case_yaml;
+  LoadedCase loaded = load_case(file.string());
+  std::ostringstream progress;
+  run_case(loaded, dir / "out", 0, progress);
+  std::ifstream in(dir / "out" / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(CaseFile, SingleElementErodesAtTheFailureStretch) {
+  const nlohmann::json s =
+      run_and_summarise(case_yaml(setups::find_setup("single-element"), {}), "se");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_EQ(s["failed"], 1.0);
+  EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.61, 0.002);
+  EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.01);
+}
+
+TEST(CaseFile, LoadUnloadReloadRunsPastTheOldMaximum) {
+  const nlohmann::json s = run_and_summarise(
+      case_yaml(setups::find_setup("single-element"), {{"path", "load-unload-reload"}}), "lur");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.61, 0.002);
+}
+
+TEST(CaseFile, CoarseDogboneFailsWithLittleHourglassEnergy) {
+  const nlohmann::json s = run_and_summarise(
+      case_yaml(setups::find_setup("dogbone"), {{"mesh_size_mm", "2"}, {"field_interval_ms", "1"}}),
+      "db");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_GT(s["failure_stretch"].get<double>(), 1.4);
+  EXPECT_LT(s["failure_stretch"].get<double>(), 1.7);
+  EXPECT_GT(s["peak_eng_stress_MPa"].get<double>(), 15.0);
+  EXPECT_LT(s["hourglass_to_internal"].get<double>(), 0.10);
+  EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.02);
+  EXPECT_GT(s["field_frames"].get<int>(), 1);
+  const auto out = std::filesystem::temp_directory_path() / "dermadyn_case_db" / "out";
+  EXPECT_TRUE(std::filesystem::exists(out / "fields.pvd"));
+  EXPECT_TRUE(std::filesystem::exists(out / "fields" / "frame_00000.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(out / "history.csv"));
+}
+
+struct BadCase {
+  const char* file;
+  int line;
+  const char* key;
+  const char* says;
+};
+
+void PrintTo(const BadCase& b, std::ostream* os) {
+  *os << b.file;
+}
+
+class BadCaseFile : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadCaseFile, NamesFileLineKeyExpectedAndFound) {
+  const BadCase& b = GetParam();
+  try {
+    (void)load_case(data(b.file));
+    FAIL() << b.file << " was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.line(), b.line) << what;
+    EXPECT_EQ(e.key(), b.key) << what;
+    EXPECT_NE(what.find(b.says), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadCaseFile,
+    ::testing::Values(BadCase{"case_bad_type.yaml", 8, "rate_per_s", "found 'fast'"},
+                      BadCase{"case_bad_range.yaml", 12, "time_step_safety", "[0.01, 1]"},
+                      BadCase{"case_unknown_key.yaml", 10, "mesh_size", "unknown key"},
+                      BadCase{"case_missing_key.yaml", 1, "hourglass_form", "found it missing"},
+                      BadCase{"case_bad_setup.yaml", 5, "setup", "one of single-element"},
+                      BadCase{"case_bad_material.yaml", 6, "material", "'skin-medium'"},
+                      BadCase{"case_bad_order.yaml", 11, "unload_to_stretch", "< end_stretch"},
+                      BadCase{"case_bad_material_file.yaml", 6, "poisson_ratio", "(0, 0.5)"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      const std::string file = info.param.file;
+      return file.substr(0, file.find('.'));
+    });
+
+TEST(CaseFile, NewRefusesUnknownKeysAndBadValues) {
+  const setups::Setup& se = setups::find_setup("single-element");
+  EXPECT_THROW((void)case_yaml(se, {{"mesh_size_mm", "1"}}), InputError);
+  EXPECT_THROW((void)case_yaml(se, {{"rate_per_s", "-3"}}), InputError);
+  EXPECT_NE(case_yaml(se, {{"rate_per_s", "75"}}).find("rate_per_s: 75  #"), std::string::npos);
+}
+
+} // namespace
+} // namespace dermadyn::io
