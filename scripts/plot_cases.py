@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""Plot and tabulate `dermadyn run` folders: single-element stress-stretch against the point
+driver, and the dogbone mesh study (engineering stress vs gauge stretch, failure stretch per
+mesh size). Reads DIR/history.csv and DIR/summary.json.
+
+  /usr/bin/python3 scripts/plot_cases.py --out a.png --point p.csv --single DIR... --dogbone DIR...
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def columns(path, needed):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        sys.exit(f"{path}: empty file")
+    header = rows[0]
+    missing = [c for c in needed if c not in header]
+    if missing:
+        sys.exit(f"{path}:1: missing columns {missing}")
+    index = {c: header.index(c) for c in needed}
+    out = {c: [] for c in needed}
+    for line, row in enumerate(rows[1:], start=2):
+        for c in needed:
+            try:
+                out[c].append(float(row[index[c]]))
+            except (ValueError, IndexError):
+                sys.exit(f"{path}:{line}: column {c}: expected a number")
+    return out
+
+
+def summary(folder):
+    with open(os.path.join(folder, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True)
+    p.add_argument("--point", nargs="*", default=[])
+    p.add_argument("--single", nargs="*", default=[])
+    p.add_argument("--dogbone", nargs="*", default=[])
+    a = p.parse_args()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    for path in a.point:
+        c = columns(path, ["stretch", "true_stress_MPa"])
+        left.plot(c["stretch"], c["true_stress_MPa"], "k-", lw=1, alpha=0.6)
+    print(f"{'case':<32} {'failure stretch':>15} {'peak eng MPa':>13} {'hg/internal':>11} {'cycles':>7} {'elements':>8}")
+    for folder in a.single:
+        c = columns(os.path.join(folder, "history.csv"), ["stretch", "true_stress_MPa"])
+        s = summary(folder)
+        left.plot(c["stretch"], c["true_stress_MPa"], "--", label=os.path.basename(folder))
+        print(f"{os.path.basename(folder):<32} {s['failure_stretch'] or float('nan'):15.4f} "
+              f"{s['peak_eng_stress_MPa']:13.2f} {s['hourglass_to_internal'] or 0:11.2e} "
+              f"{s['cycles']:7d} {s['elements']:8d}")
+    for folder in a.dogbone:
+        c = columns(os.path.join(folder, "history.csv"), ["stretch", "eng_stress_MPa"])
+        s = summary(folder)
+        right.plot(c["stretch"], c["eng_stress_MPa"], label=os.path.basename(folder))
+        print(f"{os.path.basename(folder):<32} {s['failure_stretch'] or float('nan'):15.4f} "
+              f"{s['peak_eng_stress_MPa']:13.2f} {s['hourglass_to_internal'] or 0:11.2e} "
+              f"{s['cycles']:7d} {s['elements']:8d}")
+    right.errorbar([1.59], [25.5], xerr=[0.09], yerr=[5.4], fmt="ko",
+                   label="experiment 180/s parallel (UTS, lam_UTS)")
+    left.set(xlabel="stretch [-]", ylabel="true stress [MPa]",
+             title="Single element (dashed) vs point driver (black)")
+    right.set(xlabel="gauge stretch [-]", ylabel="engineering stress [MPa]",
+              title="Dogbone at 180 /s: mesh study")
+    for ax in (left, right):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=120)
+    print(f"wrote {a.out}")
+
+
+if __name__ == "__main__":
+    main()
