@@ -2,7 +2,8 @@
 # The main job on built-in defaults: install, build, then run the three published skin sets
 # through dynamic tension at 180 /s to failure and through the source's stress-relaxation
 # protocol (about 2 /s to 10, 15, 20, 30 % strain with 60 s holds), write CSVs and plots to
-# out/quickstart/, and print the comparison with the experiment (table 4, 180 /s, parallel).
+# out/quickstart/, print the comparison with the experiment (table 4, 180 /s, parallel), and
+# run the dogbone tension test at 180 /s with the explicit solver.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/quickstart}
@@ -22,3 +23,7 @@ done
 /usr/bin/python3 scripts/plot_point.py --out "$out" \
   --tension "$out"/tension-180-skin-{average,upper,lower}.csv \
   --relaxation "$out"/relaxation-skin-{average,upper,lower}.csv
+# The dogbone tension test at 180 /s with the explicit solver (1 mm mesh).
+"$bin" new dogbone > "$out/dogbone.yaml"
+"$bin" run "$out/dogbone.yaml" --out "$out/dogbone"
+/usr/bin/python3 scripts/plot_cases.py --out "$out/dogbone.png" --dogbone "$out/dogbone"
