@@ -17,7 +17,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # The code never reads errno: let sqrt and friends compile to single instructions.
 add_compile_options(-fno-math-errno)
 if(DERMADYN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # ASan instrumentation makes GCC 12 report -Wmaybe-uninitialized falsely (std::variant
+  # holding a std::string in setups/case_keys.cpp); the optimised build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -164,6 +164,52 @@ TEST(ExplicitSolver, BitwiseIdenticalOnOneAndTwoThreads) {
   }
 }
 
+TEST(ExplicitSolver, ElasticBlocksCollidingConserveEnergy) {
+  // Two identical elastic blocks meeting head-on at +-v are, by symmetry, one block hitting a
+  // rigid frictionless plane: modelled so, without hourglass control or bulk viscosity, the
+  // total energy stays at its initial kinetic value through impact and rebound.
+  const material::Material law =
+      material::LinearViscoelastic({"elastic", "test", 1.0e-3, 20.0, 1.0, 1.0, 1.0e-3});
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3(0, 0, 0.05), Vec3(2, 2, 4), {2, 2, 4}, 0, "block"});
+  m.materials.push_back(law);
+  m.initial_velocities = {{"all", Vec3(0, 0, -1.0)}};
+  m.planes = {{"z_min", Vec3::Zero(), Vec3(0, 0, 1)}};
+  m.controls.hourglass_coefficient = 0.0;
+  m.controls.bulk_viscosity_linear = 0.0;
+  m.controls.bulk_viscosity_quadratic = 0.0;
+  m.controls.end_time_ms = 0.6;
+  m.controls.history_interval_ms = 0.005;
+  ExplicitSolver solver(m);
+  const double initial = 0.5 * (2.0 * 2.0 * 4.0 * 1.0e-3) * 1.0;
+  // After the rebound (no penetration left) the total is the initial energy to 1 %; while
+  // the penalty springs are loaded, the central-difference energy of the ~15-step contact
+  // wanders by a few per cent and comes back.
+  test::Worst after("colliding blocks after rebound: |total - initial| / initial");
+  test::Worst during("colliding blocks during contact: |total - initial| / initial");
+  double min_kinetic = initial;
+  bool touched = false;
+  HistoryRow last{};
+  const RunEnd end = solver.run([&](const HistoryRow& r) {
+    const Energy& e = r.energy;
+    const double total = e.kinetic + e.internal + e.contact;
+    touched = touched || e.contact > 0.0;
+    if (touched && e.contact == 0.0) {
+      after.relative(total, initial);
+      EXPECT_NEAR(total, initial, 0.01 * initial) << "t = " << r.time_ms;
+    } else {
+      during.relative(total, initial);
+      EXPECT_NEAR(total, initial, 0.06 * initial) << "t = " << r.time_ms;
+    }
+    min_kinetic = std::min(min_kinetic, e.kinetic);
+    last = r;
+  });
+  ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+  EXPECT_LT(min_kinetic, 0.5 * initial); // it did hit the plane
+  EXPECT_GT(solver.velocity_mm_per_ms()[0](2) + solver.velocity_mm_per_ms()[40](2), 0.0); // rebound
+  EXPECT_LT(last.energy.balance_error(), 0.01);
+}
+
 TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {
   Model m = single_element(material::builtin("skin-average"), 180.0, 1.0);
   m.fixed.push_back({"no_such_set", {true, true, true}});

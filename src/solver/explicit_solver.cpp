@@ -17,11 +17,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Energy::scale() const {
   return std::max({std::abs(kinetic), std::abs(internal), std::abs(hourglass),
-                   std::abs(bulk_viscous), std::abs(external_work), std::abs(eroded), 1.0e-30});
+                   std::abs(bulk_viscous), std::abs(external_work), std::abs(eroded),
+                   std::abs(contact), 1.0e-30});
 }
 
 double Energy::balance_error() const {
-  return std::abs(kinetic + internal + hourglass + bulk_viscous + eroded - external_work) / scale();
+  return std::abs(kinetic + internal + hourglass + bulk_viscous + eroded + contact -
+                  external_work) /
+         scale();
 }
 
 ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
@@ -45,6 +48,21 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   mass_.assign(static_cast<std::size_t>(nodes), 0.0);
   force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
   reaction_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  contact_force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  contact_stiffness_.assign(static_cast<std::size_t>(nodes), 0.0);
+  for (const InitialVelocity& iv : model_.initial_velocities) {
+    for (const int n : m.node_set(iv.node_set).nodes) {
+      v_[static_cast<std::size_t>(n)] = iv.velocity_mm_per_ms;
+    }
+  }
+  for (const RigidPlane& p : model_.planes) {
+    if (std::abs(p.normal.norm() - 1.0) > 1e-12) {
+      throw std::invalid_argument(
+          fmt::format("rigid plane on {}: expected a unit normal, found length {}", p.node_set,
+                      p.normal.norm()));
+    }
+    (void)m.node_set(p.node_set); // refuses an unknown set now
+  }
   element_force_.resize(ne);
   element_hourglass_power_.assign(ne, 0.0);
   element_bulk_power_.assign(ne, 0.0);
@@ -260,9 +278,32 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
       element_force_[e].fill(Vec3::Zero());
       return std::nullopt;
     }
-    stable = length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
+    // Stable step from the element's own eigenvalue bound (FB 1981 eq. 55:
+    // omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2), i.e. the length V / sqrt(2 sum|b_a|^2): 1/sqrt(3)
+    // of the edge of a cube. LS-DYNA's V / (largest face area) overestimates it by sqrt(3) and
+    // lets free corners of a mesh go unstable (tests/solver_test.cpp, colliding blocks).
+    const double step_length = g.volume_mm3 / std::sqrt(2.0 * bb);
+    stable = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
   }
   return std::nullopt;
+}
+
+double ExplicitSolver::plane_forces() {
+  double energy = 0.0;
+  for (Vec3& f : contact_force_) {
+    f = Vec3::Zero();
+  }
+  for (const RigidPlane& p : model_.planes) {
+    for (const int id : model_.mesh.node_set(p.node_set).nodes) {
+      const auto n = static_cast<std::size_t>(id);
+      const double gap = p.normal.dot(x_[n] - p.point_mm);
+      if (gap < 0.0) {
+        contact_force_[n] -= contact_stiffness_[n] * gap * p.normal;
+        energy += 0.5 * contact_stiffness_[n] * gap * gap;
+      }
+    }
+  }
+  return energy;
 }
 
 void ExplicitSolver::gather_forces() {
@@ -324,6 +365,18 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
   double dt_half = c.time_step_safety * stable;
   double dt_previous = 0.0;
   dt_ = dt_half;
+  for (const RigidPlane& p : model_.planes) {
+    for (const int n : model_.mesh.node_set(p.node_set).nodes) {
+      contact_stiffness_[static_cast<std::size_t>(n)] =
+          0.1 * mass_[static_cast<std::size_t>(n)] / (dt_half * dt_half);
+    }
+  }
+  contact_energy_ = plane_forces();
+  energy_.contact = contact_energy_;
+  for (std::size_t n = 0; n < v_.size(); ++n) {
+    energy_.kinetic += 0.5 * mass_[n] * v_[n].squaredNorm();
+  }
+  energy_.external_work = energy_.kinetic; // the initial kinetic energy counts as work done
   on_history(history_row());
   double next_history = c.history_interval_ms;
   const auto eroded_count = [&] {
@@ -348,7 +401,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     for (std::ptrdiff_t i = 0; i < node_count; ++i) {
       const auto n = static_cast<std::size_t>(i);
       v_before[n] = v_[n];
-      v_[n] -= (dt_n / mass_[n]) * force_[n];
+      v_[n] += (dt_n / mass_[n]) * (contact_force_[n] - force_[n]);
       for (int d = 0; d < 3; ++d) {
         if (constrained_[n][static_cast<std::size_t>(d)]) {
           v_[n](d) = 0.0;
@@ -371,13 +424,14 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       reaction_[n] = Vec3::Zero();
       for (int d = 0; d < 3; ++d) {
         if (constrained_[n][static_cast<std::size_t>(d)]) {
-          reaction_[n](d) = mass_[n] * (v_[n](d) - v_before[n](d)) / dt_n + force_[n](d);
+          reaction_[n](d) =
+              mass_[n] * (v_[n](d) - v_before[n](d)) / dt_n + force_[n](d) - contact_force_[n](d);
         }
       }
       const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
       kinetic += 0.5 * mass_[n] * v_mean.squaredNorm();
       internal_power += force_[n].dot(v_mean);
-      external_power += reaction_[n].dot(v_mean);
+      external_power += (reaction_[n] + contact_force_[n]).dot(v_mean);
     }
     double hourglass_power = 0.0;
     double bulk_power = 0.0;
@@ -386,6 +440,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       bulk_power += element_bulk_power_[e];
     }
     energy_.kinetic = kinetic;
+    energy_.contact = contact_energy_; // at t(n), with the kinetic energy
     element_work_ += dt_n * internal_power;
     energy_.external_work += dt_n * external_power;
     energy_.hourglass += dt_n * hourglass_power;
@@ -409,6 +464,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     }
     state_old_.swap(state_new_);
     gather_forces();
+    contact_energy_ = plane_forces();
     dt_half = c.time_step_safety * stable;
     dt_ = dt_half;
     emitted = false;

@@ -22,8 +22,10 @@ struct Energy {
   double internal = 0.0; ///< stress work, without hourglass and bulk viscosity
   double hourglass = 0.0;
   double bulk_viscous = 0.0;
-  double external_work = 0.0; ///< work of the boundary conditions' reaction forces
+  double external_work = 0.0; ///< work of the reactions and contact forces, plus the
+                              ///< initial kinetic energy
   double eroded = 0.0;        ///< internal energy of eroded elements when they eroded
+  double contact = 0.0;       ///< elastic energy stored in the penalty springs now
   /// Largest of the terms' magnitudes (the balance error's denominator), mJ.
   [[nodiscard]] double scale() const;
   /// |kinetic + internal + hourglass + bulk_viscous + eroded - external_work| / scale().
@@ -110,6 +112,11 @@ private:
   std::vector<double> max_stretch_;
   std::vector<std::uint8_t> eroded_;
   std::vector<tensor::Vec3> reaction_;
+  std::vector<tensor::Vec3> contact_force_;
+  std::vector<double> contact_stiffness_; ///< per node, 0 for nodes of no plane
+  double contact_energy_ = 0.0;           ///< spring energy at the current positions
+  /// Penalty forces of the rigid planes at the current positions; returns the spring energy.
+  double plane_forces();
   Energy energy_;             ///< all but `internal`, which history_row() derives
   double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
   double t_ = 0.0;

@@ -53,11 +53,29 @@ struct Controls {
   long end_cycle = 0;
 };
 
+/// Velocity of a node set at t = 0.
+struct InitialVelocity {
+  std::string node_set;
+  tensor::Vec3 velocity_mm_per_ms;
+};
+
+/// A rigid, fixed, frictionless plane that the nodes of a set may not cross: penalty contact
+/// with a mass-scaled stiffness k = 0.1 m / dt0^2 per node (dt0 the first stable step; LS-DYNA's
+/// soft-constraint scale factor 0.1), a
+/// linear spring and so conservative. Nodes on the side the normal points to are free.
+struct RigidPlane {
+  std::string node_set;
+  tensor::Vec3 point_mm;
+  tensor::Vec3 normal; ///< unit normal, pointing to the allowed side
+};
+
 struct Model {
   mesh::Mesh mesh;
   std::vector<material::Material> materials;
   std::vector<FixedBc> fixed;
   std::vector<VelocityBc> velocities;
+  std::vector<InitialVelocity> initial_velocities;
+  std::vector<RigidPlane> planes;
   Controls controls;
 };
 
