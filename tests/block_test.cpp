@@ -54,3 +54,27 @@ TEST(QlvOgdenDamageBlock, NamesTheInvertedPoint) {
 
 } // namespace
 } // namespace dermadyn::material
+
+namespace dermadyn::material {
+namespace {
+
+TEST(StepFactors, SharedFactorsGiveTheSameBitsForEveryLaw) {
+  const std::vector<Material> laws{
+      builtin("skin-upper-c"),
+      OgdenProny({"t", "test", 1e-3, {{{0.01, 8.0}, {-0.002, -4.0}}, 0.45}, {{{0.5, 1.0}}}}),
+      LinearViscoelastic({"l", "test", 1e-3, 20.0, 1.0, 0.3, 0.1})};
+  tensor::Mat3 F = tensor::Vec3(1.3, 0.9, 0.95).asDiagonal();
+  F(0, 1) = 0.1;
+  for (const Material& m : laws) {
+    std::vector<double> s = state_layout(m).initial_state();
+    std::vector<double> a = s;
+    std::vector<double> b = s;
+    const Response direct = update(m, F, 0.003, s, a);
+    const Response shared = update(m, F, step_factors(m, 0.003), s, b);
+    EXPECT_EQ(direct.cauchy_MPa, shared.cauchy_MPa) << law_key(m);
+    EXPECT_EQ(a, b) << law_key(m);
+  }
+}
+
+} // namespace
+} // namespace dermadyn::material

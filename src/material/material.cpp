@@ -33,6 +33,26 @@ Response update(const Material& m, const tensor::Mat3& F, double dt_ms,
   return std::visit([&](const auto& law) { return law.update(F, dt_ms, state_old, state_new); }, m);
 }
 
+StepFactors step_factors(const Material& m, double dt_ms) {
+  return std::visit(Overload{[&](const LinearViscoelastic&) {
+                               return StepFactors{dt_ms, {}};
+                             },
+                             [&](const auto& law) {
+                               return StepFactors{dt_ms, law.core().prony().all_factors(dt_ms)};
+                             }},
+                    m);
+}
+
+Response update(const Material& m, const tensor::Mat3& F, const StepFactors& f,
+                std::span<const double> state_old, std::span<double> state_new) {
+  return std::visit(
+      Overload{[&](const LinearViscoelastic& law) {
+                 return law.update(F, f.dt_ms, state_old, state_new);
+               },
+               [&](const auto& law) { return law.update(F, f.prony, state_old, state_new); }},
+      m);
+}
+
 Material with_poisson_ratio(const Material& m, double nu) {
   return std::visit(Overload{[nu](const LinearViscoelastic&) -> Material {
                                throw InvalidParameter(

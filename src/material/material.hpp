@@ -24,6 +24,17 @@ using Material = std::variant<QlvOgdenDamage, OgdenProny, LinearViscoelastic>;
 /// Dispatches to the law's update.
 [[nodiscard]] Response update(const Material& m, const tensor::Mat3& F, double dt_ms,
                               std::span<const double> state_old, std::span<double> state_new);
+/// What a law needs of dt that is the same for every point of a material: the Prony factors
+/// (computed once per material and cycle by the solver).
+struct StepFactors {
+  double dt_ms = 0.0;
+  std::vector<PronyFactors> prony;
+};
+[[nodiscard]] StepFactors step_factors(const Material& m, double dt_ms);
+/// The update with shared step factors; bit for bit the same as update(m, F, dt, ...).
+[[nodiscard]] Response update(const Material& m, const tensor::Mat3& F, const StepFactors& f,
+                              std::span<const double> state_old, std::span<double> state_new);
+
 /// A copy of `m` with another Poisson ratio (Ogden laws) — the driver's --poisson override.
 /// Throws InvalidParameter for a law without one or a value out of range.
 [[nodiscard]] Material with_poisson_ratio(const Material& m, double nu);

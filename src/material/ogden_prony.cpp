@@ -12,12 +12,11 @@ OgdenProny::OgdenProny(OgdenPronyParameters parameters)
   max_stretch_at_ = layout_.add("max_stretch", 1, 1.0, true);
 }
 
-Response OgdenProny::update(const tensor::Mat3& F, double dt_ms, std::span<const double> state_old,
-                            std::span<double> state_new) const {
+template <class FactorOf>
+Response OgdenProny::step(const tensor::Mat3& F, std::span<const double> state_old,
+                          std::span<double> state_new, FactorOf&& factor_of) const {
   const PrincipalKinematics k = principal_kinematics(F);
-  const PronySeries& prony = core_.prony();
-  const QlvOgdenStress s =
-      core_.stress(k, state_old, state_new, [&](int i) { return prony.factors(i, dt_ms); });
+  const QlvOgdenStress s = core_.stress(k, state_old, state_new, factor_of);
   const double max_stretch = std::max(state_old[max_stretch_at_], k.max_stretch);
   state_new[max_stretch_at_] = max_stretch;
 
@@ -27,6 +26,17 @@ Response OgdenProny::update(const tensor::Mat3& F, double dt_ms, std::span<const
   r.max_stretch = max_stretch;
   r.drucker_stable = s.drucker_stable;
   return r;
+}
+
+Response OgdenProny::update(const tensor::Mat3& F, double dt_ms, std::span<const double> state_old,
+                            std::span<double> state_new) const {
+  const PronySeries& prony = core_.prony();
+  return step(F, state_old, state_new, [&](int i) { return prony.factors(i, dt_ms); });
+}
+
+Response OgdenProny::update(const tensor::Mat3& F, std::span<const PronyFactors> factors,
+                            std::span<const double> state_old, std::span<double> state_new) const {
+  return step(F, state_old, state_new, [&](int i) { return factors[static_cast<std::size_t>(i)]; });
 }
 
 } // namespace dermadyn::material

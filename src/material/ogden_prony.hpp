@@ -33,7 +33,16 @@ public:
                                 std::span<const double> state_old,
                                 std::span<double> state_new) const;
 
+  /// The same step with the Prony factors of this dt already computed.
+  [[nodiscard]] Response update(const tensor::Mat3& F, std::span<const PronyFactors> factors,
+                                std::span<const double> state_old,
+                                std::span<double> state_new) const;
+
 private:
+  template <class FactorOf>
+  Response step(const tensor::Mat3& F, std::span<const double> state_old,
+                std::span<double> state_new, FactorOf&& factor_of) const;
+
   OgdenPronyParameters p_;
   QlvOgden core_;
   StateLayout layout_;

@@ -143,6 +143,10 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   double stable = kInf;
   std::ptrdiff_t first_bad = count;
   std::string message;
+  step_factors_.clear();
+  for (const material::Material& m : model_.materials) {
+    step_factors_.push_back(material::step_factors(m, material_dt_ms));
+  }
   // Every element writes only its own entries; the lowest failing element is reported.
 #pragma omp parallel for schedule(static) reduction(min : stable)
   for (std::ptrdiff_t e = 0; e < count; ++e) {
@@ -176,7 +180,6 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
                                                          double& stable) {
   const Controls& c = model_.controls;
   {
-    element_force_[e].fill(Vec3::Zero());
     element_hourglass_power_[e] = 0.0;
     element_bulk_power_[e] = 0.0;
     if (eroded_[e] != 0) {
@@ -201,7 +204,8 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
     const std::size_t size = material::state_layout(mat).size();
     material::Response r;
     try {
-      r = material::update(mat, deformation_gradient(x, reference_[e]), material_dt_ms,
+      r = material::update(mat, deformation_gradient(x, reference_[e]),
+                           step_factors_[static_cast<std::size_t>(ref.material)],
                            std::span<const double>(state_old_).subspan(state_offset_[e], size),
                            std::span<double>(state_new_).subspan(state_offset_[e], size));
     } catch (const std::domain_error& err) {
@@ -218,7 +222,7 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
       divergence += v[a].dot(g.b[a]);
     }
     divergence /= g.volume_mm3;
-    const double length = characteristic_length(x, g.volume_mm3);
+    const double length = divergence < 0.0 ? characteristic_length(x, g.volume_mm3) : 0.0;
     const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
     const double wave = r.wave_speed_mm_per_ms;
     double q = 0.0;

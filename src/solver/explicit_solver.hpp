@@ -92,6 +92,7 @@ private:
   std::vector<Hex8Gradient> reference_;
   std::vector<double> density_;
   std::vector<std::size_t> state_offset_;
+  std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
   std::vector<double> state_old_;
   std::vector<double> state_new_;
   std::vector<tensor::Vec3> x_;
