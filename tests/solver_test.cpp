@@ -210,6 +210,32 @@ TEST(ExplicitSolver, ElasticBlocksCollidingConserveEnergy) {
   EXPECT_LT(last.energy.balance_error(), 0.01);
 }
 
+TEST(ExplicitSolver, PrescribedDisplacementLandsOnItsCurve) {
+  Model m = single_element(material::builtin("skin-average"), 180.0, 1.0);
+  m.velocities.clear();
+  m.displacements = {{"z_max", 2, Curve({{0.0, 0.0}, {0.5, 0.3}, {1.0, 0.1}})}};
+  ExplicitSolver solver(m);
+  const RunEnd end = solver.run([&](const HistoryRow& r) {
+    const double expected = r.time_ms <= 0.5 ? 0.6 * r.time_ms : 0.3 - 0.4 * (r.time_ms - 0.5);
+    EXPECT_NEAR(solver.displacement_mm()[7](2), expected, 1e-12) << "t = " << r.time_ms;
+  });
+  ASSERT_EQ(end.reason, RunEnd::Reason::end_time);
+}
+
+TEST(ExplicitSolver, InvertedElementStopsTheRunWithElementTimeAndHint) {
+  Model m = single_element(material::builtin("skin-average"), 180.0, 0.01);
+  m.velocities = {{"z_max", 2, Curve({{0.0, -300.0}})}}; // 3 mm of travel on a 1 mm cube
+  m.controls.time_step_safety = 1.0;
+  ExplicitSolver solver(m);
+  int rows = 0;
+  const RunEnd end = solver.run([&](const HistoryRow&) { ++rows; });
+  ASSERT_EQ(end.reason, RunEnd::Reason::failed);
+  EXPECT_NE(end.message.find("element 0"), std::string::npos) << end.message;
+  EXPECT_NE(end.message.find("ms"), std::string::npos) << end.message;
+  EXPECT_NE(end.message.find("hint"), std::string::npos) << end.message;
+  EXPECT_GE(rows, 2); // the history up to the failure was delivered
+}
+
 TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {
   Model m = single_element(material::builtin("skin-average"), 180.0, 1.0);
   m.fixed.push_back({"no_such_set", {true, true, true}});

@@ -27,6 +27,9 @@ std::vector<std::string> reaction_columns(const solver::Model& m) {
   for (const solver::VelocityBc& bc : m.velocities) {
     add(bc.node_set, "velocity");
   }
+  for (const solver::DisplacementBc& bc : m.displacements) {
+    add(bc.node_set, "displacement");
+  }
   return names;
 }
 

@@ -12,6 +12,8 @@ using tensor::Mat3;
 using tensor::Vec3;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Loops shorter than this run on one thread: below it the fork-join costs more than it saves.
+constexpr std::ptrdiff_t kParallelMinimum = 512;
 
 } // namespace
 
@@ -127,6 +129,15 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       }
     }
   }
+  for (const DisplacementBc& bc : model_.displacements) {
+    if (bc.dof < 0 || bc.dof > 2) {
+      throw std::invalid_argument(
+          fmt::format("displacement on {}: expected dof 0, 1 or 2, found {}", bc.node_set, bc.dof));
+    }
+    for (const int n : m.node_set(bc.node_set).nodes) {
+      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(bc.dof)] = true;
+    }
+  }
   for (const VelocityBc& bc : model_.velocities) {
     if (bc.dof < 0 || bc.dof > 2) {
       throw std::invalid_argument(
@@ -148,7 +159,7 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     step_factors_.push_back(material::step_factors(m, material_dt_ms));
   }
   // Every element writes only its own entries; the lowest failing element is reported.
-#pragma omp parallel for schedule(static) reduction(min : stable)
+#pragma omp parallel for schedule(static) reduction(min : stable) if (count >= kParallelMinimum)
   for (std::ptrdiff_t e = 0; e < count; ++e) {
     double element_stable = kInf;
     std::optional<std::string> error =
@@ -312,7 +323,7 @@ double ExplicitSolver::plane_forces() {
 
 void ExplicitSolver::gather_forces() {
   const auto count = static_cast<std::ptrdiff_t>(force_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kParallelMinimum)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const auto n = static_cast<std::size_t>(i);
     Vec3 f = Vec3::Zero();
@@ -340,6 +351,9 @@ HistoryRow ExplicitSolver::history_row() const {
     row.reaction_N.push_back(sum(bc.node_set));
   }
   for (const VelocityBc& bc : model_.velocities) {
+    row.reaction_N.push_back(sum(bc.node_set));
+  }
+  for (const DisplacementBc& bc : model_.displacements) {
     row.reaction_N.push_back(sum(bc.node_set));
   }
   for (std::size_t e = 0; e < eroded_.size(); ++e) {
@@ -401,7 +415,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     const double dt_n = cycle_ == 0 ? 0.5 * dt_half : 0.5 * (dt_previous + dt_half);
     // 1. v(n+1/2) = v(n-1/2) - dt(n) f_int / m, then the boundary conditions.
     const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
     for (std::ptrdiff_t i = 0; i < node_count; ++i) {
       const auto n = static_cast<std::size_t>(i);
       v_before[n] = v_[n];
@@ -416,6 +430,13 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       const double value = bc.velocity_mm_per_ms.at(t_ + 0.5 * dt_half);
       for (const int n : model_.mesh.node_set(bc.node_set).nodes) {
         v_[static_cast<std::size_t>(n)](bc.dof) = value;
+      }
+    }
+    for (const DisplacementBc& bc : model_.displacements) {
+      const double target = bc.displacement_mm.at(t_ + dt_half);
+      for (const int n : model_.mesh.node_set(bc.node_set).nodes) {
+        const auto i = static_cast<std::size_t>(n);
+        v_[i](bc.dof) = (target - u_[i](bc.dof)) / dt_half;
       }
     }
     // 2. Reactions R = m a + f_int on constrained dofs; energies at t(n) with v(n) the mean of
@@ -450,7 +471,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     energy_.hourglass += dt_n * hourglass_power;
     energy_.bulk_viscous += dt_n * bulk_power;
     // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
     for (std::ptrdiff_t i = 0; i < node_count; ++i) {
       const auto n = static_cast<std::size_t>(i);
       u_[n] += dt_half * v_[n];

@@ -39,7 +39,7 @@ struct HistoryRow {
   long cycle;
   Energy energy;
   /// Sum of the reaction forces (N) on each boundary condition's node set, in the order
-  /// fixed BCs then velocity BCs.
+  /// fixed, velocity, displacement.
   std::vector<tensor::Vec3> reaction_N;
   int eroded_elements;
   double max_damage;

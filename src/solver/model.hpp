@@ -53,6 +53,14 @@ struct Controls {
   long end_cycle = 0;
 };
 
+/// A prescribed displacement (mm) on one degree of freedom of a node set: the velocity of each
+/// step is chosen so that the displacement lands on the curve at the end of the step.
+struct DisplacementBc {
+  std::string node_set;
+  int dof;
+  Curve displacement_mm;
+};
+
 /// Velocity of a node set at t = 0.
 struct InitialVelocity {
   std::string node_set;
@@ -74,6 +82,7 @@ struct Model {
   std::vector<material::Material> materials;
   std::vector<FixedBc> fixed;
   std::vector<VelocityBc> velocities;
+  std::vector<DisplacementBc> displacements;
   std::vector<InitialVelocity> initial_velocities;
   std::vector<RigidPlane> planes;
   Controls controls;
