@@ -76,7 +76,10 @@ def main():
               title="Dogbone at 180 /s: mesh study")
     for ax in (left, right):
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    if not a.point and not a.single:
+        left.remove()
     fig.tight_layout()
     fig.savefig(a.out, dpi=120)
     print(f"wrote {a.out}")
