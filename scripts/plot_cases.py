@@ -49,7 +49,12 @@ def main():
     p.add_argument("--single", nargs="*", default=[])
     p.add_argument("--dogbone", nargs="*", default=[])
     a = p.parse_args()
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    panels = int(bool(a.point or a.single)) + int(bool(a.dogbone))
+    if panels == 0:
+        p.error("give --point/--single and/or --dogbone")
+    fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.5), squeeze=False)
+    left = axes[0][0] if (a.point or a.single) else None
+    right = axes[0][-1] if a.dogbone else None
     for path in a.point:
         c = columns(path, ["stretch", "true_stress_MPa"])
         left.plot(c["stretch"], c["true_stress_MPa"], "k-", lw=1, alpha=0.6)
@@ -68,18 +73,18 @@ def main():
         print(f"{os.path.basename(folder):<32} {s['failure_stretch'] or float('nan'):15.4f} "
               f"{s['peak_eng_stress_MPa']:13.2f} {s['hourglass_to_internal'] or 0:11.2e} "
               f"{s['cycles']:7d} {s['elements']:8d}")
-    right.errorbar([1.59], [25.5], xerr=[0.09], yerr=[5.4], fmt="ko",
-                   label="experiment 180/s parallel (UTS, lam_UTS)")
-    left.set(xlabel="stretch [-]", ylabel="true stress [MPa]",
-             title="Single element (dashed) vs point driver (black)")
-    right.set(xlabel="gauge stretch [-]", ylabel="engineering stress [MPa]",
-              title="Dogbone at 180 /s: mesh study")
-    for ax in (left, right):
+    if right is not None:
+        right.errorbar([1.59], [25.5], xerr=[0.09], yerr=[5.4], fmt="ko",
+                       label="experiment 180/s parallel (UTS, lam_UTS)")
+        right.set(xlabel="gauge stretch [-]", ylabel="engineering stress [MPa]",
+                  title="Dogbone at 180 /s")
+    if left is not None:
+        left.set(xlabel="stretch [-]", ylabel="true stress [MPa]",
+                 title="Single element (dashed) vs point driver (black)")
+    for ax in axes[0]:
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
-    if not a.point and not a.single:
-        left.remove()
     fig.tight_layout()
     fig.savefig(a.out, dpi=120)
     print(f"wrote {a.out}")
