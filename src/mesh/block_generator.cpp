@@ -1,5 +1,7 @@
 #include "mesh/block_generator.hpp"
 
+#include "mesh/structured_grid.hpp"
+
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -17,30 +19,13 @@ Mesh block_mesh(const BlockSpec& spec) {
   const int nx = spec.divisions[0];
   const int ny = spec.divisions[1];
   const int nz = spec.divisions[2];
-  const auto node = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-
-  Mesh m;
-  m.coordinates_mm.resize(static_cast<std::size_t>((nx + 1) * (ny + 1) * (nz + 1)));
-  for (int k = 0; k <= nz; ++k) {
-    for (int j = 0; j <= ny; ++j) {
-      for (int i = 0; i <= nx; ++i) {
-        const tensor::Vec3 t(double(i) / nx, double(j) / ny, double(k) / nz);
-        m.coordinates_mm[static_cast<std::size_t>(node(i, j, k))] =
-            spec.origin_mm + spec.size_mm.cwiseProduct(t);
-      }
-    }
-  }
-  ElementBlock block{spec.name, spec.material, {}};
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        block.elements.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
-                                  node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
-                                  node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
-      }
-    }
-  }
-  m.blocks.push_back(std::move(block));
+  Mesh m = structured_grid(
+      nx, ny, nz,
+      [&](int i, int j, int k) {
+        return tensor::Vec3(spec.origin_mm + spec.size_mm.cwiseProduct(tensor::Vec3(
+                                                 double(i) / nx, double(j) / ny, double(k) / nz)));
+      },
+      spec.name, spec.material);
 
   const std::array<int, 3> n{nx, ny, nz};
   const char* axes = "xyz";

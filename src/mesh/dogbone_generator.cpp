@@ -1,5 +1,7 @@
 #include "mesh/dogbone_generator.hpp"
 
+#include "mesh/structured_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -69,30 +71,14 @@ Mesh dogbone_mesh(const DogboneSpec& s) {
   const int ny = std::max(2, static_cast<int>(std::ceil(0.5 * s.gauge_width_mm / s.mesh_size_mm)));
   const int nz = std::max(2, static_cast<int>(std::ceil(0.5 * s.thickness_mm / s.mesh_size_mm)));
   const int nx = static_cast<int>(xs.size()) - 1;
-  const auto node = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-
-  Mesh m;
-  m.coordinates_mm.resize(static_cast<std::size_t>((nx + 1) * (ny + 1) * (nz + 1)));
-  for (int k = 0; k <= nz; ++k) {
-    for (int j = 0; j <= ny; ++j) {
-      for (int i = 0; i <= nx; ++i) {
+  const auto node = [&](int i, int j, int k) { return grid_node(i, j, k, nx, ny); };
+  Mesh m = structured_grid(
+      nx, ny, nz,
+      [&](int i, int j, int k) {
         const double x = xs[static_cast<std::size_t>(i)];
-        m.coordinates_mm[static_cast<std::size_t>(node(i, j, k))] =
-            tensor::Vec3(x, half_width(x) * j / ny, 0.5 * s.thickness_mm * k / nz);
-      }
-    }
-  }
-  ElementBlock block{"skin", s.material, {}};
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        block.elements.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
-                                  node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
-                                  node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
-      }
-    }
-  }
-  m.blocks.push_back(std::move(block));
+        return tensor::Vec3(x, half_width(x) * j / ny, 0.5 * s.thickness_mm * k / nz);
+      },
+      "skin", s.material);
 
   const auto station = [&](double x) {
     for (int i = 0; i <= nx; ++i) {
