@@ -6,7 +6,6 @@ mesh size). Reads DIR/history.csv and DIR/summary.json.
   /usr/bin/python3 scripts/plot_cases.py --out a.png --point p.csv --single DIR... --dogbone DIR...
 """
 import argparse
-import csv
 import json
 import os
 import sys
@@ -16,25 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def columns(path, needed):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        sys.exit(f"{path}: empty file")
-    header = rows[0]
-    missing = [c for c in needed if c not in header]
-    if missing:
-        sys.exit(f"{path}:1: missing columns {missing}")
-    index = {c: header.index(c) for c in needed}
-    out = {c: [] for c in needed}
-    for line, row in enumerate(rows[1:], start=2):
-        for c in needed:
-            try:
-                out[c].append(float(row[index[c]]))
-            except (ValueError, IndexError):
-                sys.exit(f"{path}:{line}: column {c}: expected a number")
-    return out
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from csv_columns import read_columns as columns  # noqa: E402
 
 
 def summary(folder):

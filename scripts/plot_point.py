@@ -6,7 +6,6 @@ Run with Debian's interpreter (it sees python3-matplotlib):
   /usr/bin/python3 scripts/plot_point.py --out DIR --tension a.csv b.csv --relaxation c.csv
 """
 import argparse
-import csv
 import os
 import sys
 
@@ -16,34 +15,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from csv_columns import read_columns  # noqa: E402
+
 # Engineering UTS (MPa) and stretch at UTS, mean and SD, 180 /s (reference data, table 4).
 EXPERIMENT_180 = {
     "parallel": {"uts": (25.5, 5.4), "lam_uts": (1.59, 0.09)},
     "perpendicular": {"uts": (20.4, 4.7), "lam_uts": (1.61, 0.05)},
 }
 REQUIRED = ["time_ms", "stretch", "true_stress_MPa", "eng_stress_MPa", "failed"]
-
-
-def read(path):
-    """Columns of a point CSV as lists of floats; exits with file and line on bad input."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        sys.exit(f"{path}: empty file, expected a dermadyn point CSV")
-    header = rows[0]
-    missing = [c for c in REQUIRED if c not in header]
-    if missing:
-        sys.exit(f"{path}:1: missing columns {missing}, found {header}")
-    cols = {name: [] for name in header}
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(header):
-            sys.exit(f"{path}:{line}: expected {len(header)} values, found {len(row)}")
-        for name, value in zip(header, row):
-            try:
-                cols[name].append(float(value))
-            except ValueError:
-                sys.exit(f"{path}:{line}: column {name}: expected a number, found {value!r}")
-    return cols
 
 
 def label(path):
@@ -54,7 +34,7 @@ def tension_plot(paths, out):
     fig, (ax_true, ax_eng) = plt.subplots(1, 2, figsize=(11, 4.5))
     print(f"{'curve':<28} {'eng UTS MPa':>11} {'lam_UTS':>8} {'lam_fail':>8}")
     for path in paths:
-        c = read(path)
+        c = read_columns(path, REQUIRED)
         ax_true.plot(c["stretch"], c["true_stress_MPa"], label=label(path))
         ax_eng.plot(c["stretch"], c["eng_stress_MPa"], label=label(path))
         i = max(range(len(c["eng_stress_MPa"])), key=c["eng_stress_MPa"].__getitem__)
@@ -85,7 +65,7 @@ def tension_plot(paths, out):
 def relaxation_plot(paths, out):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for path in paths:
-        c = read(path)
+        c = read_columns(path, REQUIRED)
         t = [x * 1e-3 for x in c["time_ms"]]  # s
         ax.plot(t, c["true_stress_MPa"], label=label(path))
     ax.set(xlabel="time [s]", ylabel="true stress [MPa]",

@@ -61,3 +61,14 @@ cli_test(new_bad_value nonzero "key 'mesh_size_mm': expected a number in \\[0.05
 cli_test(new_bad_setup nonzero "key 'SETUP': expected a set-up: one of single-element, dogbone, found 'drop-test'" new drop-test)
 cli_test(run_bad_case nonzero "case_bad_range.yaml:12: key 'time_step_safety'" run ${DATA}/case_bad_range.yaml --out ${OUT}/bad)
 cli_test(run_missing_case nonzero "nothere.yaml: expected a readable YAML file" run ${DATA}/nothere.yaml)
+
+# Plot scripts (Debian's python3-matplotlib): a real plot, and bad CSV input with file and line.
+set(SCRIPTS ${PROJECT_SOURCE_DIR}/scripts)
+add_test(NAME cli.plot_point
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> point --steps 200 --out ${OUT}/plot.csv && /usr/bin/python3 ${SCRIPTS}/plot_point.py --out ${OUT}/plots --tension ${OUT}/plot.csv && test -s ${OUT}/plots/tension.png")
+add_test(NAME cli.plot_cases
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element > ${OUT}/pc.yaml && $<TARGET_FILE:dermadyn> run ${OUT}/pc.yaml --out ${OUT}/pc && /usr/bin/python3 ${SCRIPTS}/plot_cases.py --out ${OUT}/pc.png --single ${OUT}/pc && test -s ${OUT}/pc.png")
+file(WRITE ${OUT}/bad_plot.csv "time_ms,stretch,true_stress_MPa,eng_stress_MPa,failed\n0,1,0,0,0\n1,x,0,0,0\n")
+add_test(NAME cli.plot_bad_csv
+         COMMAND ${EXPECT} nonzero "bad_plot.csv:3: column stretch: expected a number, found 'x'" -- /usr/bin/python3 ${SCRIPTS}/plot_point.py --out ${OUT}/plots --tension ${OUT}/bad_plot.csv)
+set_tests_properties(cli.plot_point cli.plot_cases cli.plot_bad_csv PROPERTIES LABELS fast)
