@@ -245,45 +245,51 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
       q_speed = c.bulk_viscosity_linear * wave +
                 c.bulk_viscosity_quadratic * length * std::abs(divergence);
     }
-    const Mat3 sigma = r.cauchy_MPa - q * Mat3::Identity();
+    // Forces accumulate in registers and are stored once (the element's entries alias).
+    std::array<Vec3, 8> force;
     double stress_power = 0.0;
     for (std::size_t a = 0; a < 8; ++a) {
-      element_force_[e][a] = sigma * g.b[a];
-      stress_power += v[a].dot(r.cauchy_MPa * g.b[a]);
+      const Vec3 f = r.cauchy_MPa * g.b[a];
+      stress_power += v[a].dot(f);
+      force[a] = f - q * g.b[a];
     }
     element_bulk_power_[e] = q * -divergence * g.volume_mm3;
 
     // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha.
     const std::array<Nodal8, 4> gamma = hourglass_shapes(x, g);
-    const double viscous =
-        c.hourglass_coefficient * rho * wave * std::cbrt(g.volume_mm3 * g.volume_mm3) / 4.0;
     double bb = 0.0;
     for (const Vec3& b : g.b) {
       bb += b.squaredNorm();
     }
-    const double stiffness =
-        c.hourglass_coefficient * rho * wave * wave * bb / (8.0 * g.volume_mm3);
+    const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
+    const double coefficient = viscous_form ? c.hourglass_coefficient * rho * wave *
+                                                  std::cbrt(g.volume_mm3 * g.volume_mm3) / 4.0
+                                            : c.hourglass_coefficient * rho * wave * wave * bb /
+                                                  (8.0 * g.volume_mm3) * material_dt_ms;
+    double hourglass_power = 0.0;
     for (std::size_t m = 0; m < 4; ++m) {
       Vec3 modal = Vec3::Zero();
       for (std::size_t a = 0; a < 8; ++a) {
         modal += gamma[m][a] * v[a];
       }
       Vec3 resisting;
-      if (c.hourglass_form == HourglassForm::viscous) {
-        resisting = viscous * modal;
+      if (viscous_form) {
+        resisting = coefficient * modal;
       } else {
         for (int d = 0; d < 3; ++d) {
-          hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)] +=
-              stiffness * material_dt_ms * modal(d);
-          resisting(d) = hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)];
+          double& h = hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)];
+          h += coefficient * modal(d);
+          resisting(d) = h;
         }
       }
+      // sum_a v_a . gamma_a resisting = modal . resisting
+      hourglass_power += modal.dot(resisting);
       for (std::size_t a = 0; a < 8; ++a) {
-        const Vec3 f = gamma[m][a] * resisting;
-        element_force_[e][a] += f;
-        element_hourglass_power_[e] += v[a].dot(f);
+        force[a] += gamma[m][a] * resisting;
       }
     }
+    element_force_[e] = force;
+    element_hourglass_power_[e] = hourglass_power;
     element_energy_[e] += material_dt_ms * stress_power;
     stress_[e] = r.cauchy_MPa;
     damage_[e] = r.damage;
