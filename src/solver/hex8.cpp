@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace dermadyn::solver {
 namespace {
@@ -43,34 +44,37 @@ constexpr std::array<std::array<int, 8>, 8> make_reflections() {
 /// kReflection[a][k]: the node that plays node k's part when node a plays node 0's.
 constexpr std::array<std::array<int, 8>, 8> kReflection = make_reflections();
 
-/// FB 1981 eq. 79: the x component of b for node 1 (here 0) from the y and z coordinates of
-/// the nodes in the order 1..8 (here 0..7).
-double fb_component(const Nodal8& y, const Nodal8& z) {
-  return (y[1] * ((z[5] - z[2]) - (z[3] - z[4])) + y[2] * (z[1] - z[3]) +
-          y[3] * ((z[2] - z[7]) - (z[4] - z[1])) + y[4] * ((z[7] - z[5]) - (z[1] - z[3])) +
-          y[5] * (z[4] - z[1]) + y[7] * (z[3] - z[4])) /
-         12.0;
+/// FB 1981 eq. 79 for node A: with the nodes renumbered by the reflection that carries node 1
+/// (here 0) onto A, b_x = (1/12)[y2((z6-z3)-(z4-z5)) + y3(z2-z4) + y4((z3-z8)-(z5-z2))
+/// + y5((z8-z6)-(z2-z4)) + y6(z5-z2) + y8(z4-z5)] (1-based), and cyclically for y and z. The
+/// renumbering is a compile-time constant, so the nodes are read in place.
+template <std::size_t A> tensor::Vec3 fb_gradient(const Nodes8& x) {
+  constexpr auto& o = kReflection[A];
+  const auto at = [&](std::size_t k, int d) { return x[static_cast<std::size_t>(o[k])](d); };
+  const auto component = [&](int y, int z) {
+    return (at(1, y) * ((at(5, z) - at(2, z)) - (at(3, z) - at(4, z))) +
+            at(2, y) * (at(1, z) - at(3, z)) +
+            at(3, y) * ((at(2, z) - at(7, z)) - (at(4, z) - at(1, z))) +
+            at(4, y) * ((at(7, z) - at(5, z)) - (at(1, z) - at(3, z))) +
+            at(5, y) * (at(4, z) - at(1, z)) + at(7, y) * (at(3, z) - at(4, z))) /
+           12.0;
+  };
+  // An odd number of flipped axes reverses the orientation and the sign of V.
+  constexpr double sign = kXi[A] * kEta[A] * kZeta[A] < 0 ? 1.0 : -1.0;
+  return sign * tensor::Vec3(component(1, 2), component(2, 0), component(0, 1));
+}
+
+template <std::size_t... A>
+void all_fb_gradients(const Nodes8& x, Hex8Gradient& out, std::index_sequence<A...>) {
+  ((out.b[A] = fb_gradient<A>(x)), ...);
 }
 
 } // namespace
 
 Hex8Gradient hex8_gradient(const Nodes8& x) {
   Hex8Gradient out{0.0, {}};
+  all_fb_gradients(x, out, std::make_index_sequence<8>{});
   for (std::size_t a = 0; a < 8; ++a) {
-    const auto& order = kReflection[a];
-    Nodal8 px;
-    Nodal8 py;
-    Nodal8 pz;
-    for (std::size_t k = 0; k < 8; ++k) {
-      const tensor::Vec3& p = x[static_cast<std::size_t>(order[k])];
-      px[k] = p(0);
-      py[k] = p(1);
-      pz[k] = p(2);
-    }
-    // An odd number of flipped axes reverses the orientation and the sign of V.
-    const double sign = kXi[a] * kEta[a] * kZeta[a] < 0 ? 1.0 : -1.0;
-    out.b[a] =
-        sign * tensor::Vec3(fb_component(py, pz), fb_component(pz, px), fb_component(px, py));
     out.volume_mm3 += x[a].dot(out.b[a]) / 3.0;
   }
   return out;
