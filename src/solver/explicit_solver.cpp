@@ -378,14 +378,6 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
   }
   state_old_.swap(state_new_);
   gather_forces();
-  for (std::size_t n = 0; n < force_.size(); ++n) {
-    reaction_[n] = Vec3::Zero();
-    for (int d = 0; d < 3; ++d) {
-      if (constrained_[n][static_cast<std::size_t>(d)]) {
-        reaction_[n](d) = force_[n](d);
-      }
-    }
-  }
   double dt_half = c.time_step_safety * stable;
   double dt_previous = 0.0;
   dt_ = dt_half;
@@ -397,6 +389,14 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
   }
   contact_energy_ = plane_forces();
   energy_.contact = contact_energy_;
+  for (std::size_t n = 0; n < force_.size(); ++n) { // at rest: R = f_int - f_contact
+    reaction_[n] = Vec3::Zero();
+    for (int d = 0; d < 3; ++d) {
+      if (constrained_[n][static_cast<std::size_t>(d)]) {
+        reaction_[n](d) = force_[n](d) - contact_force_[n](d);
+      }
+    }
+  }
   for (std::size_t n = 0; n < v_.size(); ++n) {
     energy_.kinetic += 0.5 * mass_[n] * v_[n].squaredNorm();
   }
