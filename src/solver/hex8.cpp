@@ -125,13 +125,14 @@ std::array<tensor::Vec3, 8> internal_forces(const tensor::Mat3& cauchy_MPa,
 
 std::array<Nodal8, 4> hourglass_shapes(const Nodes8& x, const Hex8Gradient& g) {
   std::array<Nodal8, 4> gamma;
+  const double inverse_volume = 1.0 / g.volume_mm3;
   for (std::size_t m = 0; m < 4; ++m) {
     tensor::Vec3 gx = tensor::Vec3::Zero(); // sum_b Gamma_mb x_b
     for (std::size_t b = 0; b < 8; ++b) {
       gx += kGamma[m][b] * x[b];
     }
     for (std::size_t a = 0; a < 8; ++a) {
-      gamma[m][a] = kGamma[m][a] - gx.dot(g.b[a]) / g.volume_mm3;
+      gamma[m][a] = kGamma[m][a] - gx.dot(g.b[a]) * inverse_volume;
     }
   }
   return gamma;
