@@ -22,7 +22,7 @@ std::string scalar(const YamlFile& file, const YAML::Node& node, const std::stri
 
 LoadedCase load_case(const std::string& path) {
   const YamlFile file(path);
-  const YAML::Node root = YAML::LoadFile(path);
+  const YAML::Node& root = file.document();
   LoadedCase out{path, nullptr, {}, {}, {}};
   const YamlMap map = file.root();
   const std::string name = map.text("setup");

@@ -49,6 +49,8 @@ public:
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] YamlMap root() const;
+  /// The parsed document itself (a mapping).
+  [[nodiscard]] const YAML::Node& document() const { return root_; }
   /// 1-based line of the node at a dotted key path such as "ogden.mu_MPa[1]" (the nearest
   /// existing ancestor when the key is absent).
   [[nodiscard]] int line_of(std::string_view dotted_key) const;

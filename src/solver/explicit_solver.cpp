@@ -129,23 +129,20 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       }
     }
   }
-  for (const DisplacementBc& bc : model_.displacements) {
-    if (bc.dof < 0 || bc.dof > 2) {
+  const auto constrain = [&](const char* kind, const std::string& set, int dof) {
+    if (dof < 0 || dof > 2) {
       throw std::invalid_argument(
-          fmt::format("displacement on {}: expected dof 0, 1 or 2, found {}", bc.node_set, bc.dof));
+          fmt::format("{} on {}: expected dof 0, 1 or 2, found {}", kind, set, dof));
     }
-    for (const int n : m.node_set(bc.node_set).nodes) {
-      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(bc.dof)] = true;
+    for (const int n : m.node_set(set).nodes) {
+      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(dof)] = true;
     }
+  };
+  for (const DisplacementBc& bc : model_.displacements) {
+    constrain("displacement", bc.node_set, bc.dof);
   }
   for (const VelocityBc& bc : model_.velocities) {
-    if (bc.dof < 0 || bc.dof > 2) {
-      throw std::invalid_argument(
-          fmt::format("velocity on {}: expected dof 0, 1 or 2, found {}", bc.node_set, bc.dof));
-    }
-    for (const int n : m.node_set(bc.node_set).nodes) {
-      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(bc.dof)] = true;
-    }
+    constrain("velocity", bc.node_set, bc.dof);
   }
 }
 
