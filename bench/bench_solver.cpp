@@ -21,7 +21,7 @@ void BM_SolverElementCycles(benchmark::State& state) {
   m.fixed = {{"z_min", {true, true, true}}};
   m.velocities = {{"z_max", 2, solver::Curve({{0.0, 1.0}})}};
   m.controls.end_time_ms = 1.0e6;
-  m.controls.end_cycle = 20;
+  m.controls.end_cycle = static_cast<int>(state.range(1));
   m.controls.history_interval_ms = 1.0e6;
   const double elements = m.mesh.element_count();
   double element_cycles = 0.0;
@@ -36,7 +36,7 @@ void BM_SolverElementCycles(benchmark::State& state) {
   state.counters["element_cycles_per_s"] =
       benchmark::Counter(element_cycles, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SolverElementCycles)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SolverElementCycles)->Args({40, 100})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 
