@@ -8,6 +8,7 @@
 #include "apps/commands.hpp"
 #include "io/case_runner.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -26,9 +27,11 @@ int run_run(const RunArgs& a) {
   const std::string out =
       a.out.empty() ? std::filesystem::path(a.case_file).replace_extension("").string() : a.out;
   const io::CaseOutcome o = io::run_case(loaded, out, a.threads, std::cerr);
-  const char* how = o.end.reason == solver::RunEnd::Reason::end_time        ? "end time"
-                    : o.end.reason == solver::RunEnd::Reason::first_erosion ? "first erosion"
-                                                                            : "FAILED";
+  std::string how = o.end.reason == solver::RunEnd::Reason::failed
+                        ? std::string("FAILED")
+                        : std::string(io::end_reason_key(o.end.reason));
+  std::replace(how.begin(), how.end(), '_', ' '); // "first erosion", "impactor stopped"
+
   fmt::print("{}: {} after {} cycles in {:.2f} s; wrote {}/history.csv, summary.json, "
              "fields.pvd\n",
              loaded.setup->name, how, o.cycles, o.wall_s, out);

@@ -100,7 +100,7 @@ TEST(Material, PoissonOverrideAppliesToOgdenLawsOnly) {
   EXPECT_THROW((void)with_poisson_ratio(Material(lve(1.0, 0.5)), 0.3), InvalidParameter);
   EXPECT_EQ(law_key(Material(tissue())), "ogden-prony");
   EXPECT_THROW((void)builtin("skin-medium"), std::out_of_range);
-  EXPECT_EQ(builtin_names().size(), 6u);
+  EXPECT_EQ(builtin_names().size(), 8u);
 }
 
 } // namespace

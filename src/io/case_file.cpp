@@ -59,27 +59,35 @@ LoadedCase load_case(const std::string& path) {
     }
     out.values.set(key, std::get<setups::CaseValue>(parsed));
   }
-  out.material_name = out.values.text("material");
-  std::string material_path = out.material_name;
-  if (material_path.ends_with(".yaml") || material_path.ends_with(".yml")) {
-    const std::filesystem::path p(material_path);
-    if (p.is_relative()) {
-      material_path = (std::filesystem::path(path).parent_path() / p).string();
+  // A built-in set, or a material file relative to the case file.
+  const auto resolve = [&](const std::string& key) {
+    const std::string& name = out.values.text(key);
+    std::string material_path = name;
+    if (material_path.ends_with(".yaml") || material_path.ends_with(".yml")) {
+      const std::filesystem::path p(material_path);
+      if (p.is_relative()) {
+        material_path = (std::filesystem::path(path).parent_path() / p).string();
+      }
     }
-  }
-  material::Material law = [&] {
     try {
       return resolve_material(material_path);
     } catch (const InputError& e) {
       if (e.file() == "--material") { // an unknown built-in: report it at the case's line
-        throw InputError(path, file.line_of("material"), "material",
+        throw InputError(path, file.line_of(key), key,
                          fmt::format("a built-in set ({}) or a .yaml file",
                                      fmt::join(material::builtin_names(), ", ")),
-                         "'" + out.material_name + "'");
+                         "'" + name + "'");
       }
       throw;
     }
-  }();
+  };
+  out.material_name = out.values.text("material");
+  material::Material law = resolve("material");
+  for (const setups::CaseKey& k : keys) {
+    if (k.kind == setups::KeyKind::material) {
+      out.values.set_material(std::string(k.key), resolve(std::string(k.key)));
+    }
+  }
   try {
     out.run = out.setup->build(out.values, std::move(law));
   } catch (const material::InvalidParameter& e) {

@@ -54,11 +54,11 @@ std::vector<std::string> body_columns(const solver::Model& m) {
   return names;
 }
 
-void write_profile(const std::filesystem::path& path, const setups::Profile& profile,
+void write_profile(const std::filesystem::path& path, const std::vector<std::string>& columns,
                    const std::vector<std::vector<double>>& rows) {
   std::ofstream out(path);
-  for (std::size_t i = 0; i < profile.columns.size(); ++i) {
-    out << (i ? "," : "") << profile.columns[i];
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    out << (i ? "," : "") << columns[i];
   }
   out << '\n';
   for (const auto& row : rows) {
@@ -74,6 +74,22 @@ double finite_or_nan(double v) {
 }
 
 } // namespace
+
+const char* end_reason_key(solver::RunEnd::Reason reason) {
+  switch (reason) {
+  case solver::RunEnd::Reason::end_time:
+    return "end_time";
+  case solver::RunEnd::Reason::first_erosion:
+    return "first_erosion";
+  case solver::RunEnd::Reason::body_stopped:
+    return "impactor_stopped";
+  case solver::RunEnd::Reason::body_left:
+    return "impactor_left";
+  case solver::RunEnd::Reason::failed:
+    break;
+  }
+  return "failed";
+}
 
 CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
                      std::ostream& progress) {
@@ -176,16 +192,19 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (run.profile) {
-    write_profile(out_dir / (run.profile->name + ".csv"), *run.profile, profile_rows);
+    write_profile(out_dir / (run.profile->name + ".csv"), run.profile->columns, profile_rows);
+  }
+  if (run.tables) {
+    for (const setups::SeriesTable& t : run.tables(times, probes)) {
+      write_profile(out_dir / (t.name + ".csv"), t.columns, t.rows);
+    }
   }
 
   nlohmann::json summary;
   summary["setup"] = loaded.setup->name;
   summary["case_file"] = loaded.path;
   summary["material"] = loaded.material_name;
-  summary["end"] = end.reason == solver::RunEnd::Reason::end_time        ? "end_time"
-                   : end.reason == solver::RunEnd::Reason::first_erosion ? "first_erosion"
-                                                                         : "failed";
+  summary["end"] = end_reason_key(end.reason);
   summary["message"] = end.message;
   summary["time_ms"] = solver.time_ms();
   summary["cycles"] = solver.cycles();

@@ -17,6 +17,9 @@ struct CaseOutcome {
   double wall_s;
 };
 
+/// The summary's `end` value: end_time, first_erosion, impactor_stopped, impactor_left, failed.
+[[nodiscard]] const char* end_reason_key(solver::RunEnd::Reason reason);
+
 /// `threads` > 0 sets the OpenMP thread count. Progress lines go to `progress` once the run has
 /// taken more than 2 s of wall time.
 CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,

@@ -81,10 +81,17 @@ Material read_skin(const YamlMap& root) {
 }
 
 Material read_ogden_prony(const YamlMap& root) {
-  root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden", "prony",
-                   "provenance"});
+  root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "volumetric",
+                   "ogden", "prony", "provenance"});
   check_provenance(root);
   OgdenPronyParameters p;
+  if (root.has("volumetric")) { // optional: files before the decoupled form are Hill's
+    const std::string form = root.text("volumetric");
+    if (form != "hill" && form != "decoupled") {
+      root.fail("volumetric", "hill or decoupled", "'" + form + "'");
+    }
+    p.volumetric = form == "decoupled" ? Volumetric::decoupled : Volumetric::hill;
+  }
   p.name = root.text("name");
   p.source = root.text("source");
   p.density_g_per_mm3 = root.number(density_spec::density.key);
@@ -227,6 +234,12 @@ std::string material_yaml(const Material& m) {
   } else if (const auto* sub = std::get_if<OgdenProny>(&m)) {
     const OgdenPronyParameters& p = sub->parameters();
     write_header(out, m, p.source, p.density_g_per_mm3);
+    out << "volumetric: " << (p.volumetric == Volumetric::decoupled ? "decoupled" : "hill")
+        << "  # hill: the skin law's compressible Ogden; decoupled: isochoric Ogden + K (J - 1 - "
+           "ln J), Prony on the deviator (LS-DYNA MAT_077_O)\n";
+    out << "volumetric: " << (p.volumetric == Volumetric::decoupled ? "decoupled" : "hill")
+        << "  # hill: the skin law's compressible Ogden; decoupled: isochoric Ogden + K (J - 1 - "
+           "ln J), Prony on the deviator (LS-DYNA MAT_077_O)\n";
     write_ogden_prony(out, p.ogden, p.prony);
   } else {
     const LinearViscoelasticParameters& p = std::get<LinearViscoelastic>(m).parameters();

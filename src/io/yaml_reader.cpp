@@ -187,4 +187,10 @@ void YamlMap::allow_only(std::initializer_list<std::string_view> allowed) const 
   }
 }
 
+void YamlMap::fail(std::string_view key, const std::string& expected,
+                   const std::string& found) const {
+  const std::string path = key_path(key);
+  file_->fail(file_->line_of(path), path, expected, found);
+}
+
 } // namespace dermadyn::io

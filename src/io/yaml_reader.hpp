@@ -31,6 +31,9 @@ public:
   /// Refuses any key not in `allowed`.
   void allow_only(std::initializer_list<std::string_view> allowed) const;
   [[nodiscard]] std::string key_path(std::string_view key) const;
+  /// Throws InputError at the key's line.
+  [[noreturn]] void fail(std::string_view key, const std::string& expected,
+                         const std::string& found) const;
 
 private:
   [[nodiscard]] YAML::Node required(std::string_view key) const;

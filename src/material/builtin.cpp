@@ -1,7 +1,9 @@
 /// Built-in parameter sets: the three skin sets of the reference data (ch. 5, table 9) with
 /// nu = 0.435 (ch. 6) and failure stretch = lam_UTS, and the same with the compression Ogden
 /// pair of ch. 6, table 10 (suffix -c). Published Prony rates are in 1/s and are converted to
-/// the program's 1/ms here, once (x 1e-3).
+/// the program's 1/ms here, once (x 1e-3). The sub-tissues under the skin (ch. 7): `adipose`
+/// (provisional, from the literature survey docs/notes/tissue-parameters.md) and `muscle` (the
+/// inverse-FE calibration of `dermadyn fit muscle`, examples/sam/calibrate-muscle.sh).
 
 #include "material/material.hpp"
 
@@ -65,6 +67,50 @@ QlvOgdenDamageParameters skin_parameters(const SkinRow& row, bool compression) {
   return p;
 }
 
+/// A one-term Ogden sub-tissue at the decade Prony rates 1000..0.1 /s (g in that order).
+struct TissueRow {
+  std::string_view name;
+  std::string_view source;
+  double density_g_per_mm3;
+  double poisson_ratio;
+  OgdenTerm ogden;
+  std::array<double, 5> g; ///< at 1000, 100, 10, 1, 0.1 /s
+};
+
+constexpr std::array<TissueRow, 2> kTissues{{
+    {"adipose",
+     "provisional subcutaneous adipose: no high-rate human QLV-Ogden values readable (Sun et al. "
+     "2021 Acta Biomater 129:188, Comley & Fleck 2012: abstracts only); G_inf ~ 1 kPa from human "
+     "in vivo data (Then et al.; MR elastography 2023), alpha from the MRE stiffening exponent, "
+     "spectrum by judgement; density ICRP 0.92 g/cm^3; docs/notes/tissue-parameters.md",
+     0.92e-3,
+     0.4999,
+     {0.004, 5.0},
+     {0.4, 0.2, 0.15, 0.1, 0.05}},
+    {"muscle",
+     "skeletal muscle, provisional: 0.06 MPa true stress at 50 % compression, 183 /s (Balaraman "
+     "et al. 2006, reference data); nu = 0.49999 (source ch. 7); density ICRP 1.04 g/cm^3; "
+     "docs/notes/tissue-parameters.md",
+     1.04e-3,
+     0.49999,
+     {0.0068, 7.0},
+     {0.45, 0.2, 0.15, 0.1, 0.05}},
+}};
+
+OgdenPronyParameters tissue_parameters(const TissueRow& row) {
+  OgdenPronyParameters p;
+  p.name = std::string(row.name);
+  p.source = std::string(row.source);
+  p.density_g_per_mm3 = row.density_g_per_mm3;
+  p.ogden.poisson_ratio = row.poisson_ratio;
+  p.ogden.terms.push_back(row.ogden);
+  p.volumetric = Volumetric::decoupled;
+  for (std::size_t i = 0; i < row.g.size(); ++i) {
+    p.prony.terms.push_back({row.g[i], kBeta_per_s[row.g.size() - 1 - i] * kPerSecondToPerMs});
+  }
+  return p;
+}
+
 } // namespace
 
 std::vector<std::string> builtin_names() {
@@ -73,6 +119,9 @@ std::vector<std::string> builtin_names() {
     for (const SkinRow& row : kSkin) {
       names.push_back(skin_parameters(row, compression).name);
     }
+  }
+  for (const TissueRow& row : kTissues) {
+    names.emplace_back(row.name);
   }
   return names;
 }
@@ -84,6 +133,11 @@ Material builtin(std::string_view name) {
       if (p.name == name) {
         return QlvOgdenDamage(std::move(p));
       }
+    }
+  }
+  for (const TissueRow& row : kTissues) {
+    if (row.name == name) {
+      return OgdenProny(tissue_parameters(row));
     }
   }
   throw std::out_of_range(fmt::format("unknown material '{}': expected a built-in set ({}) or a "

@@ -1,14 +1,21 @@
 #pragma once
 /// @file ogden_prony.hpp
-/// Sub-tissue law for adipose and muscle (reference data, ch. 7): compressible Ogden inside
-/// QLV with a Prony series, no damage and no failure.
+/// Sub-tissue law for adipose and muscle (reference data, ch. 7): Ogden inside QLV with a Prony
+/// series, no damage and no failure. Two volumetric forms: `hill` (the skin law's compressible
+/// Ogden, the Prony series on the whole stress) and `decoupled` (ogden_decoupled.hpp, as
+/// LS-DYNA's MAT_077_O: the Prony series on the deviatoric Cauchy stress, the volumetric
+/// K (J - 1) / J elastic), the form for nu near 0.5.
 
+#include "material/ogden_decoupled.hpp"
 #include "material/qlv_ogden.hpp"
 #include "material/response.hpp"
 
+#include <optional>
 #include <string>
 
 namespace dermadyn::material {
+
+enum class Volumetric { hill, decoupled };
 
 struct OgdenPronyParameters {
   std::string name;
@@ -16,6 +23,7 @@ struct OgdenPronyParameters {
   double density_g_per_mm3;
   OgdenHillParameters ogden;
   PronyParameters prony;
+  Volumetric volumetric = Volumetric::hill;
 };
 
 class OgdenProny {
@@ -25,7 +33,8 @@ public:
 
   [[nodiscard]] const OgdenPronyParameters& parameters() const { return p_; }
   [[nodiscard]] const QlvOgden& core() const { return core_; }
-  /// elastic_stress_unrotated_MPa (6), prony_h1..n_MPa (6 each), max_stretch (1).
+  /// elastic_stress_unrotated_MPa (6; decoupled: the deviatoric part), prony_h1..n_MPa (6
+  /// each), max_stretch (1).
   [[nodiscard]] const StateLayout& state_layout() const { return layout_; }
 
   /// One step to F over dt (ms); same contract as QlvOgdenDamage::update.
@@ -45,6 +54,7 @@ private:
 
   OgdenPronyParameters p_;
   QlvOgden core_;
+  std::optional<OgdenDecoupled> decoupled_; ///< set for Volumetric::decoupled
   StateLayout layout_;
   std::size_t max_stretch_at_;
 };

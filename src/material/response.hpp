@@ -12,6 +12,11 @@ struct Response {
   tensor::Mat3 cauchy_MPa = tensor::Mat3::Zero();
   /// Current dilatational wave speed from the instantaneous elastic tangent, mm/ms.
   double wave_speed_mm_per_ms = 0.0;
+  /// Wave speed the hourglass control scales with, mm/ms; 0: wave_speed_mm_per_ms. A law that
+  /// splits off its volumetric part returns the deviatoric (shear) one: hourglass modes do not
+  /// change the element's volume, so near incompressibility a bulk-based scale would resist
+  /// them with K >> G and turn the impact's energy into hourglass work.
+  double hourglass_wave_speed_mm_per_ms = 0.0;
   /// Damage variable D in [0, 1]; the stress carries the factor (1 - D).
   double damage = 0.0;
   /// Largest principal stretch reached so far (the damage and failure measure), -.

@@ -58,7 +58,7 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
     l.bottom_mm += offset;
     l.top_mm += offset;
   }
-  return extrude(planform, layers);
+  return extrude(planform, layers, s.z_shift);
 }
 
 } // namespace dermadyn::mesh

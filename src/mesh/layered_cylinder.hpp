@@ -22,6 +22,8 @@ struct LayeredCylinderSpec {
   double coarse_size_mm = 4.0;
   std::vector<TissueLayer> layers; ///< top (skin) first
   int min_top_elements = 2;        ///< elements through the top layer
+  /// Moves every node by z_shift(x, y) (a domed body surface); empty: flat.
+  std::function<double(double, double)> z_shift = {};
 };
 
 /// Node sets of extrude() (top = the skin surface, bottom = the base, outer = the edge, circle

@@ -39,15 +39,37 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
         R + 0.5 * L, W));
   }
   const int nc = std::max(2, static_cast<int>(std::lround(std::numbers::pi * R / (4.0 * L))));
-  const double a = 0.55 * R; // the core square's side
+  const double a = 0.6 * R; // the core square's side in the quarter (before rounding)
   // Radial cells of the ring: its longest radial line (on the axes, R - a) at most L long.
   const int nr = std::max(2, static_cast<int>(std::ceil((R - a) / L - 1e-9)));
   const int ns = 2 * nc; // cells along the circle
   Planform p;
   const auto core = [&](int i, int j) { return i + (nc + 1) * j; };
+  // The core: a rounded square, its outer sides blended with the circle of radius a that
+  // touches them on the axes, e = (1 - b) q + b a q / |q|. A sharp square corner leaves the
+  // ring's cells on the diagonal half as deep as on the axes and sheared (about half the
+  // stable time step of a square cell); b = 0.4 takes the corner in to 1.25 a. Interior by
+  // transfinite (Coons) interpolation of the four sides.
+  constexpr double kRounding = 0.4;
+  const auto rounded = [&](Vec2 q) { return Vec2((1.0 - kRounding) * q + kRounding * a * q.normalized()); };
+  const auto right = [&](double v) { return rounded(Vec2(a, a * v)); };
+  const auto top = [&](double u) { return rounded(Vec2(a * u, a)); };
+  const Vec2 corner = rounded(Vec2(a, a));
   for (int j = 0; j <= nc; ++j) {
     for (int i = 0; i <= nc; ++i) {
-      p.points_mm.emplace_back(a * i / nc, a * j / nc);
+      const double u = double(i) / nc;
+      const double v = double(j) / nc;
+      // Sides: bottom (a u, 0), left (0, a v), right(v), top(u); corners 0, (a,0), (0,a), corner.
+      Vec2 x = (1.0 - v) * Vec2(a * u, 0.0) + v * (i == 0 ? Vec2(0.0, a) : top(u)) +
+               (1.0 - u) * Vec2(0.0, a * v) + u * (j == 0 ? Vec2(a, 0.0) : right(v)) -
+               ((1.0 - u) * v * Vec2(0.0, a) + u * (1.0 - v) * Vec2(a, 0.0) + u * v * corner);
+      if (i == 0) {
+        x(0) = 0.0; // exactly on the symmetry planes
+      }
+      if (j == 0) {
+        x(1) = 0.0;
+      }
+      p.points_mm.push_back(x);
     }
   }
   for (int j = 0; j < nc; ++j) {

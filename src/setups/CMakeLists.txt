@@ -1,3 +1,3 @@
 add_library(dermadyn_setups STATIC case_keys.cpp setup.cpp tension_summary.cpp
-  single_element.cpp dogbone.cpp indentation.cpp)
-target_link_libraries(dermadyn_setups PUBLIC dermadyn_solver fmt::fmt)
+  single_element.cpp dogbone.cpp indentation.cpp sam.cpp sam_relaxation.cpp sam_impact.cpp)
+target_link_libraries(dermadyn_setups PUBLIC dermadyn_solver dermadyn_signal fmt::fmt)

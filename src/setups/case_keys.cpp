@@ -42,6 +42,8 @@ std::string expected_text(const CaseKey& key) {
     return "true or false";
   case KeyKind::choice:
     return fmt::format("one of {}", fmt::join(split_choices(key.choices), ", "));
+  case KeyKind::material:
+    return "a built-in set (dermadyn material list) or a .yaml material file";
   default:
     return "a text value";
   }
@@ -100,6 +102,13 @@ bool CaseValues::boolean(const std::string& key) const {
 }
 const std::string& CaseValues::text(const std::string& key) const {
   return std::get<std::string>(at(key));
+}
+const material::Material& CaseValues::material(const std::string& key) const {
+  const auto it = materials_.find(key);
+  if (it == materials_.end()) {
+    throw std::out_of_range("material '" + key + "' was not resolved");
+  }
+  return it->second;
 }
 
 } // namespace dermadyn::setups

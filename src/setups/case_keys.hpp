@@ -3,6 +3,8 @@
 /// The keys of a case file, each declared once with its unit, default, valid range and meaning:
 /// `dermadyn new` writes them with their comments, the case reader checks against them.
 
+#include "material/material.hpp"
+
 #include <map>
 #include <optional>
 #include <string>
@@ -12,7 +14,9 @@
 
 namespace dermadyn::setups {
 
-enum class KeyKind { number, integer, text, boolean, choice };
+/// `material`: a built-in set or a material file (relative to the case file), which the case
+/// reader resolves and stores with CaseValues::set_material.
+enum class KeyKind { number, integer, text, boolean, choice, material };
 
 struct CaseKey {
   std::string_view key;
@@ -42,10 +46,16 @@ public:
   [[nodiscard]] long integer(const std::string& key) const;
   [[nodiscard]] bool boolean(const std::string& key) const;
   [[nodiscard]] const std::string& text(const std::string& key) const;
+  /// Materials of the `material`-kind keys, resolved by the case reader.
+  void set_material(std::string key, material::Material m) {
+    materials_.insert_or_assign(std::move(key), std::move(m));
+  }
+  [[nodiscard]] const material::Material& material(const std::string& key) const;
 
 private:
   [[nodiscard]] const CaseValue& at(const std::string& key) const;
   std::map<std::string, CaseValue, std::less<>> values_;
+  std::map<std::string, material::Material, std::less<>> materials_;
 };
 
 } // namespace dermadyn::setups

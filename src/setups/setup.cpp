@@ -2,6 +2,8 @@
 
 #include "setups/dogbone.hpp"
 #include "setups/indentation.hpp"
+#include "setups/sam_impact.hpp"
+#include "setups/sam_relaxation.hpp"
 #include "setups/single_element.hpp"
 
 #include <fmt/format.h>
@@ -35,7 +37,8 @@ const std::vector<CaseKey>& common_keys() {
 } // namespace
 
 const std::vector<Setup>& setups() {
-  static const std::vector<Setup> all{single_element_setup(), dogbone_setup(), indentation_setup()};
+  static const std::vector<Setup> all{single_element_setup(), dogbone_setup(), indentation_setup(),
+                                      sam_relaxation_setup(), sam_impact_setup()};
   return all;
 }
 

@@ -32,6 +32,14 @@ struct Profile {
   std::function<std::vector<std::vector<double>>(const solver::ExplicitSolver&)> rows;
 };
 
+/// A table derived from the whole history (a filtered signal), written by the runner to
+/// DIR/<name>.csv at the end of the run.
+struct SeriesTable {
+  std::string name;
+  std::vector<std::string> columns; ///< names with units
+  std::vector<std::vector<double>> rows;
+};
+
 /// What a built set-up hands to the runner.
 struct SetupRun {
   solver::Model model;
@@ -41,6 +49,10 @@ struct SetupRun {
                                const std::vector<std::vector<double>>& rows)>
       summary;
   std::optional<Profile> profile;
+  /// Tables from the history times and probe rows (empty: none).
+  std::function<std::vector<SeriesTable>(const std::vector<double>& times_ms,
+                                         const std::vector<std::vector<double>>& rows)>
+      tables;
 };
 
 struct Setup {

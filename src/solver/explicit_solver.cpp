@@ -88,6 +88,16 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     body_v_.push_back(b.initial_velocity_mm_per_ms);
     body_free_.push_back(b.mass_g > 0.0 && b.motions.empty());
   }
+  if (const Controls::BodyEnd& end = model_.controls.end_at_body;
+      end.when != Controls::BodyEnd::When::never) {
+    if (end.body < 0 || end.body >= static_cast<int>(model_.bodies.size()) ||
+        model_.bodies[static_cast<std::size_t>(end.body)].initial_velocity_mm_per_ms ==
+            Vec3::Zero()) {
+      throw std::invalid_argument(fmt::format(
+          "end at body {}: expected a body index in [0, {}) with an initial velocity", end.body,
+          model_.bodies.size()));
+    }
+  }
   for (const Contact& c : model_.contacts) {
     if (c.body < 0 || c.body >= static_cast<int>(model_.bodies.size())) {
       throw std::invalid_argument(fmt::format("contact on {}: body index {} out of range [0, {})",
@@ -290,10 +300,12 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
       bb += b.squaredNorm();
     }
     const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
-    const double coefficient = viscous_form ? c.hourglass_coefficient * rho * wave *
+    const double hg_wave =
+        r.hourglass_wave_speed_mm_per_ms > 0.0 ? r.hourglass_wave_speed_mm_per_ms : wave;
+    const double coefficient = viscous_form ? c.hourglass_coefficient * rho * hg_wave *
                                                   std::cbrt(g.volume_mm3 * g.volume_mm3) / 4.0
-                                            : c.hourglass_coefficient * rho * wave * wave * bb /
-                                                  (8.0 * g.volume_mm3) * material_dt_ms;
+                                            : c.hourglass_coefficient * rho * hg_wave * hg_wave *
+                                                  bb / (8.0 * g.volume_mm3) * material_dt_ms;
     double hourglass_power = 0.0;
     for (std::size_t m = 0; m < 4; ++m) {
       Vec3 modal = Vec3::Zero();
@@ -425,6 +437,27 @@ HistoryRow ExplicitSolver::history_row() const {
     row.max_damage = std::max(row.max_damage, damage_[e]);
   }
   return row;
+}
+
+std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
+  const Controls::BodyEnd& end = model_.controls.end_at_body;
+  if (end.when == Controls::BodyEnd::When::never) {
+    return std::nullopt;
+  }
+  const auto b = static_cast<std::size_t>(end.body);
+  const double along = body_v_[b].dot(model_.bodies[b].initial_velocity_mm_per_ms);
+  if (!(along <= 0.0)) {
+    return std::nullopt;
+  }
+  if (end.when == Controls::BodyEnd::When::stops) {
+    return RunEnd::Reason::body_stopped;
+  }
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    if (static_cast<std::size_t>(pairs_[p].body()) == b && pair_results_[p].nodes_in_contact > 0) {
+      return std::nullopt;
+    }
+  }
+  return RunEnd::Reason::body_left;
 }
 
 RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history) {
@@ -608,6 +641,12 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
         on_history(history_row());
       }
       return {RunEnd::Reason::first_erosion, {}};
+    }
+    if (const auto reason = body_end(); reason) {
+      if (!emitted) {
+        on_history(history_row());
+      }
+      return {*reason, {}};
     }
   }
   if (!emitted) {

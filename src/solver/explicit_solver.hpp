@@ -60,7 +60,7 @@ struct HistoryRow {
 
 /// How a run ended.
 struct RunEnd {
-  enum class Reason { end_time, first_erosion, failed } reason;
+  enum class Reason { end_time, first_erosion, body_stopped, body_left, failed } reason;
   std::string message; ///< for `failed`: element, time and a hint
 };
 
@@ -86,6 +86,8 @@ public:
   [[nodiscard]] long cycles() const { return cycle_; }
 
 private:
+  /// Controls::end_at_body met after this cycle (nullopt: go on).
+  [[nodiscard]] std::optional<RunEnd::Reason> body_end() const;
   struct ElementRef {
     int block;
     int material;

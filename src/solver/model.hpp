@@ -50,6 +50,14 @@ struct Controls {
   double min_time_step_ms = 1.0e-9;
   double history_interval_ms = 0.01;
   bool end_at_first_erosion = false;
+  /// Ends the run on a rigid body's motion: `stops` once its velocity along its initial
+  /// velocity has come through zero (an impactor at maximum penetration), `leaves` once it
+  /// moves back and no node of its contact pairs touches it (the rebound, contact lost).
+  struct BodyEnd {
+    enum class When { never, stops, leaves };
+    int body = -1;
+    When when = When::never;
+  } end_at_body;
   /// Stop after this many cycles (0: no limit), as LS-DYNA's ENDCYC.
   long end_cycle = 0;
   /// Acceleration of gravity on every node and free rigid body, mm/ms^2 (9.81e-3 = 1 g).

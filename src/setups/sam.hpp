@@ -1,0 +1,61 @@
+#pragma once
+/// @file sam.hpp
+/// What the skin-adipose-muscle (SAM) set-ups share (the source's ch. 7): the body regions of
+/// table 14, the tissue material keys, the layered quarter model and the impactor-force filter.
+
+#include "mesh/layered_cylinder.hpp"
+#include "setups/setup.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dermadyn::setups::sam {
+
+/// A body region of table 14: layer thicknesses, model radius and how its base is supported.
+struct BodyRegion {
+  std::string_view name;
+  double skin_mm;
+  double adipose_mm;
+  double muscle_mm;
+  double model_radius_mm;
+  bool base_held; ///< base held vertically, free in plane (muscle on bone); false: free
+};
+
+/// pectoralis-major, external-oblique, rectus-abdominis.
+[[nodiscard]] const std::vector<BodyRegion>& body_regions();
+/// "a|b|c" for a choice key.
+[[nodiscard]] std::string_view region_choices();
+[[nodiscard]] const BodyRegion& body_region(std::string_view name);
+
+/// adipose_material, muscle_material, muscle_poisson_ratio.
+[[nodiscard]] std::vector<CaseKey> tissue_keys();
+
+/// Block materials 0 = skin, 1 = adipose, 2 = muscle, with the muscle Poisson override.
+[[nodiscard]] std::vector<material::Material> tissue_materials(const CaseValues& v,
+                                                               material::Material skin);
+
+/// Layers skin (material 0), adipose (1), muscle (2), top first.
+[[nodiscard]] std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm,
+                                                           double muscle_mm);
+
+/// Indices of the elements with a node in `set` (element order of the solver: blocks in order).
+[[nodiscard]] std::vector<std::size_t> elements_touching(const mesh::Mesh& m,
+                                                         const std::string& set,
+                                                         const std::string& block = {});
+
+/// Force from an impactor's velocity record, mass x acceleration (central differences on the
+/// history rows resampled to their mean interval), low-passed by a zero-phase Butterworth
+/// filter of `order` poles in effect (even: order/2 forward, order/2 backward) with its -3 dB
+/// point at `cutoff_hz`. Returns
+/// the unfiltered and the filtered force on the uniform times, N. `velocity_m_s` is along the
+/// direction of travel; the force is positive when it brakes the impactor.
+struct FilteredForce {
+  std::vector<double> times_ms;
+  std::vector<double> raw_N;
+  std::vector<double> filtered_N;
+};
+[[nodiscard]] FilteredForce impactor_force(const std::vector<double>& times_ms,
+                                           const std::vector<double>& velocity_m_s,
+                                           double mass_g, int order, double cutoff_hz);
+
+} // namespace dermadyn::setups::sam

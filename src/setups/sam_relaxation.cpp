@@ -1,0 +1,164 @@
+/// sam-relaxation — the source's sub-system relaxation test (reference data
+/// `sub_system.relaxation_test`): a skin-adipose-muscle block (2.3 / 4.61 / 13.56 mm) filling
+/// an acrylic tube of 38.1 mm inner radius, resting on the tube's floor (held vertically, free
+/// in plane), indented at the centre by a 7.625 mm radius rigid indenter driven by the actuator
+/// (its 780 g do not enter: the motion is prescribed) to `compression` of the block's thickness
+/// at `strain_rate_per_s` (the indenter speed over the thickness), then held for hold_ms. Quarter
+/// model, symmetry on x = 0 and y = 0, skin surface at z = 0.
+/// History: indenter force (x4), indenter displacement, compression, tube wall force (x4).
+/// Summary: peak_force_N, peak_time_ms, compression_at_peak, end_force_N, relaxed_fraction
+/// (end / peak force), ramp_time_ms.
+///
+///   dermadyn new sam-relaxation > relax.yaml && dermadyn run relax.yaml --out relax
+
+#include "setups/sam_relaxation.hpp"
+
+#include "setups/sam.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace dermadyn::setups {
+namespace {
+
+using tensor::Vec3;
+
+SetupRun build(const CaseValues& v, material::Material skin) {
+  const double R = v.number("tube_radius_mm");
+  const double a = v.number("indenter_radius_mm");
+  const double total = v.number("skin_thickness_mm") + v.number("adipose_thickness_mm") +
+                       v.number("muscle_thickness_mm");
+  const double L = v.number("mesh_size_mm");
+  const double fine_radius = v.number("fine_radius_factor") * a;
+  if (!(fine_radius + L < R)) {
+    throw material::InvalidParameter(
+        "fine_radius_factor", fmt::format("a fine region inside the tube radius {} mm", R),
+        fmt::format("{} x {} mm = {} mm", v.number("fine_radius_factor"), a, fine_radius));
+  }
+  if (!(v.number("coarse_size_mm") >= L)) {
+    throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
+                                     fmt::format("{} mm", v.number("coarse_size_mm")));
+  }
+  SetupRun run;
+  run.model.mesh = mesh::layered_cylinder(
+      {R, fine_radius, L, v.number("coarse_size_mm"),
+       sam::tissue_layers(v.number("skin_thickness_mm"), v.number("adipose_thickness_mm"),
+                          v.number("muscle_thickness_mm")),
+       2,
+       {}});
+  run.model.materials = sam::tissue_materials(v, std::move(skin));
+  run.model.fixed = {{"symmetry_x", {true, false, false}},
+                     {"symmetry_y", {false, true, false}},
+                     {"bottom", {false, false, true}}};
+
+  // Indenter: down to compression x thickness at rate x thickness, then held.
+  const double depth = v.number("compression") * total;
+  const double speed = v.number("strain_rate_per_s") * 1.0e-3 * total; // mm/ms
+  const double ramp = depth / speed;
+  const double end = ramp + v.number("hold_ms");
+  solver::RigidBody indenter;
+  indenter.name = "indenter";
+  if (v.text("indenter") == "hemispherical") {
+    indenter.shape = solver::Sphere{Vec3(0, 0, a), a};
+  } else {
+    const double edge = v.number("indenter_edge_radius_mm");
+    if (!(edge <= a)) {
+      throw material::InvalidParameter("indenter_edge_radius_mm",
+                                       "an edge radius at most the indenter radius",
+                                       fmt::format("{} mm", edge));
+    }
+    indenter.shape = solver::Cylinder{Vec3::Zero(), Vec3(0, 0, -1), a, std::max(2.0 * edge, a),
+                                      edge};
+  }
+  indenter.fixed_dofs = {true, true, false};
+  std::vector<std::pair<double, double>> travel{{0.0, 0.0}, {ramp, -depth}};
+  if (end > ramp) {
+    travel.emplace_back(end, -depth);
+  }
+  indenter.motions.push_back(
+      {solver::RigidBody::Motion::Kind::displacement, 2, solver::Curve(std::move(travel))});
+  solver::RigidBody tube;
+  tube.name = "tube";
+  tube.shape = solver::Tube{Vec3(0, 0, -total), Vec3(0, 0, 1), R};
+  run.model.bodies = {indenter, tube};
+  solver::Contact on_indenter;
+  on_indenter.node_set = "top";
+  on_indenter.body = 0;
+  on_indenter.static_friction = on_indenter.dynamic_friction = v.number("indenter_friction");
+  solver::Contact on_wall;
+  on_wall.node_set = "outer";
+  on_wall.body = 1;
+  on_wall.static_friction = on_wall.dynamic_friction = v.number("wall_friction");
+  run.model.contacts = {on_indenter, on_wall};
+  run.model.controls = controls_from(v);
+  run.model.controls.end_time_ms = end;
+
+  run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",
+                       "wall_force_N"};
+  run.probe.values = [total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
+    const double travel = -row.bodies[0].displacement_mm(2);
+    return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
+                               4.0 * row.contact_force_N[1].head<2>().norm()};
+  };
+  run.summary = [ramp](const std::vector<double>& times,
+                       const std::vector<std::vector<double>>& rows) {
+    double peak = 0.0;
+    double peak_time = NAN;
+    double peak_compression = NAN;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i][0] > peak) {
+        peak = rows[i][0];
+        peak_time = times[i];
+        peak_compression = rows[i][2];
+      }
+    }
+    const double end_force = rows.empty() ? NAN : rows.back()[0];
+    return SummaryEntries{{"peak_force_N", peak},
+                          {"peak_time_ms", peak_time},
+                          {"compression_at_peak", peak_compression},
+                          {"end_force_N", end_force},
+                          {"relaxed_fraction", peak > 0.0 ? end_force / peak : NAN},
+                          {"ramp_time_ms", ramp}};
+  };
+  return run;
+}
+
+} // namespace
+
+Setup sam_relaxation_setup() {
+  std::vector<CaseKey> keys{
+      {"tube_radius_mm", KeyKind::number, "38.1", "mm", "inner radius of the confining tube", 1.0,
+       1000.0},
+      {"skin_thickness_mm", KeyKind::number, "2.3", "mm", "skin layer", 0.1, 50.0},
+      {"adipose_thickness_mm", KeyKind::number, "4.61", "mm", "adipose layer", 0.1, 200.0},
+      {"muscle_thickness_mm", KeyKind::number, "13.56", "mm", "muscle layer", 0.1, 200.0},
+      {"indenter", KeyKind::choice, "flat", "-",
+       "flat-faced cylinder with a rounded edge, or hemispherical", 0, 0, "flat|hemispherical"},
+      {"indenter_radius_mm", KeyKind::number, "7.625", "mm", "indenter radius", 0.1, 500.0},
+      {"indenter_edge_radius_mm", KeyKind::number, "0.5", "mm",
+       "flat indenter: rounding of the face's edge", 0.0, 500.0},
+      {"compression", KeyKind::number, "0.5", "-",
+       "indenter travel as a fraction of the block's thickness (source 0.5 +- 0.1)", 0.01, 0.9},
+      {"strain_rate_per_s", KeyKind::number, "200", "1/s",
+       "indenter speed over the block's thickness (source about 200 /s)", 1e-3, 1e5},
+      {"hold_ms", KeyKind::number, "5", "ms", "hold after the ramp", 0.0, 1e6},
+      {"indenter_friction", KeyKind::number, "0.1", "-", "skin-indenter Coulomb friction", 0.0,
+       10.0},
+      {"wall_friction", KeyKind::number, "0.1", "-", "tissue-tube Coulomb friction", 0.0, 10.0},
+      {"mesh_size_mm", KeyKind::number, "1", "mm",
+       "element size under and around the indenter (at least 2 through the skin)", 0.05, 20.0},
+      {"coarse_size_mm", KeyKind::number, "2", "mm",
+       "element size at the tube wall and towards the base", 0.05, 100.0},
+      {"fine_radius_factor", KeyKind::number, "2.5", "-",
+       "radius of the fine region in indenter radii", 0.5, 100.0}};
+  for (const CaseKey& k : sam::tissue_keys()) {
+    keys.push_back(k);
+  }
+  return {"sam-relaxation",
+          "ramp-hold indentation of a skin-adipose-muscle block in a rigid tube (ch. 7)",
+          "source ch. 7 relaxation test (peak force of the order of 500 N)", std::move(keys),
+          build};
+}
+
+} // namespace dermadyn::setups
