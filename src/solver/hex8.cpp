@@ -45,37 +45,53 @@ constexpr std::array<std::array<int, 8>, 8> make_reflections() {
 constexpr std::array<std::array<int, 8>, 8> kReflection = make_reflections();
 
 /// FB 1981 eq. 79 for node A: with the nodes renumbered by the reflection that carries node 1
-/// (here 0) onto A, b_x = (1/12)[y2((z6-z3)-(z4-z5)) + y3(z2-z4) + y4((z3-z8)-(z5-z2))
-/// + y5((z8-z6)-(z2-z4)) + y6(z5-z2) + y8(z4-z5)] (1-based), and cyclically for y and z. The
+/// (here 0) onto A, 12 b_x = y2((z6-z3)-(z4-z5)) + y3(z2-z4) + y4((z3-z8)-(z5-z2))
+/// + y5((z8-z6)-(z2-z4)) + y6(z5-z2) + y8(z4-z5) (1-based), and cyclically for y and z. The
 /// renumbering is a compile-time constant, so the nodes are read in place.
-template <std::size_t A> tensor::Vec3 fb_gradient(const Nodes8& x) {
+template <std::size_t A> void fb_gradient_times_12(const Nodes8& x, double* out) {
   constexpr auto& o = kReflection[A];
   const auto at = [&](std::size_t k, int d) { return x[static_cast<std::size_t>(o[k])](d); };
   const auto component = [&](int y, int z) {
-    return (at(1, y) * ((at(5, z) - at(2, z)) - (at(3, z) - at(4, z))) +
-            at(2, y) * (at(1, z) - at(3, z)) +
-            at(3, y) * ((at(2, z) - at(7, z)) - (at(4, z) - at(1, z))) +
-            at(4, y) * ((at(7, z) - at(5, z)) - (at(1, z) - at(3, z))) +
-            at(5, y) * (at(4, z) - at(1, z)) + at(7, y) * (at(3, z) - at(4, z))) /
-           12.0;
+    return at(1, y) * ((at(5, z) - at(2, z)) - (at(3, z) - at(4, z))) +
+           at(2, y) * (at(1, z) - at(3, z)) +
+           at(3, y) * ((at(2, z) - at(7, z)) - (at(4, z) - at(1, z))) +
+           at(4, y) * ((at(7, z) - at(5, z)) - (at(1, z) - at(3, z))) +
+           at(5, y) * (at(4, z) - at(1, z)) + at(7, y) * (at(3, z) - at(4, z));
   };
-  // An odd number of flipped axes reverses the orientation and the sign of V.
-  constexpr double sign = kXi[A] * kEta[A] * kZeta[A] < 0 ? 1.0 : -1.0;
-  return sign * tensor::Vec3(component(1, 2), component(2, 0), component(0, 1));
+  out[3 * A] = component(1, 2);
+  out[3 * A + 1] = component(2, 0);
+  out[3 * A + 2] = component(0, 1);
 }
 
 template <std::size_t... A>
-void all_fb_gradients(const Nodes8& x, Hex8Gradient& out, std::index_sequence<A...>) {
-  ((out.b[A] = fb_gradient<A>(x)), ...);
+void all_fb_gradients_times_12(const Nodes8& x, double* out, std::index_sequence<A...>) {
+  (fb_gradient_times_12<A>(x, out), ...);
 }
 
 } // namespace
 
 Hex8Gradient hex8_gradient(const Nodes8& x) {
-  Hex8Gradient out{0.0, {}};
-  all_fb_gradients(x, out, std::make_index_sequence<8>{});
+  // The 24 sums first, then the divisions in one loop (packed) and the reflection's sign:
+  // the same bits as dividing each sum in place.
+  std::array<double, 24> raw;
+  all_fb_gradients_times_12(x, raw.data(), std::make_index_sequence<8>{});
+  for (double& r : raw) {
+    r /= 12.0;
+  }
+  Hex8Gradient out;
+  std::array<double, 8> third; // x_a . b_a / 3
   for (std::size_t a = 0; a < 8; ++a) {
-    out.volume_mm3 += x[a].dot(out.b[a]) / 3.0;
+    // An odd number of flipped axes reverses the orientation and the sign of V.
+    const double sign = kXi[a] * kEta[a] * kZeta[a] < 0 ? 1.0 : -1.0;
+    out.b[a] = tensor::Vec3(sign * raw[3 * a], sign * raw[3 * a + 1], sign * raw[3 * a + 2]);
+    third[a] = x[a].dot(out.b[a]);
+  }
+  for (double& t : third) {
+    t /= 3.0;
+  }
+  out.volume_mm3 = 0.0;
+  for (const double t : third) {
+    out.volume_mm3 += t;
   }
   return out;
 }
@@ -107,11 +123,23 @@ Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x) {
 }
 
 tensor::Mat3 deformation_gradient(const Nodes8& x, const Hex8Gradient& reference) {
-  tensor::Mat3 F = tensor::Mat3::Zero();
+  // Accumulated in registers entry by entry, a = 0..7, then divided: the order of
+  // F += x_a b_a^T, F / V0.
+  std::array<double, 9> f{};
   for (std::size_t a = 0; a < 8; ++a) {
-    F += x[a] * reference.b[a].transpose();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        f[static_cast<std::size_t>(3 * i + j)] += x[a](i) * reference.b[a](j);
+      }
+    }
   }
-  return F / reference.volume_mm3;
+  tensor::Mat3 F;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      F(i, j) = f[static_cast<std::size_t>(3 * i + j)] / reference.volume_mm3;
+    }
+  }
+  return F;
 }
 
 std::array<tensor::Vec3, 8> internal_forces(const tensor::Mat3& cauchy_MPa,
