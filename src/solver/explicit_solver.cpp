@@ -1,6 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -14,6 +15,33 @@ using tensor::Vec3;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Loops shorter than this run on one thread: below it the fork-join costs more than it saves.
 constexpr std::ptrdiff_t kParallelMinimum = 512;
+
+/// Terms per chunk of a deterministic parallel sum.
+constexpr std::ptrdiff_t kSumChunk = 2048;
+
+/// sum_{i < count} of N-component terms: `add(i, sum)` adds term i. Each fixed chunk of
+/// kSumChunk terms is summed in index order, then the chunk sums in chunk order, so the bits
+/// do not depend on the thread count. `add` may also write entries of its own index.
+template <std::size_t N, class Add>
+std::array<double, N> chunked_sum(std::ptrdiff_t count, const Add& add) {
+  const std::ptrdiff_t chunks = (count + kSumChunk - 1) / kSumChunk;
+  std::vector<std::array<double, N>> partial(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static) if (count >= kParallelMinimum)
+  for (std::ptrdiff_t k = 0; k < chunks; ++k) {
+    std::array<double, N> sum{};
+    for (std::ptrdiff_t i = k * kSumChunk; i < std::min(count, (k + 1) * kSumChunk); ++i) {
+      add(static_cast<std::size_t>(i), sum);
+    }
+    partial[static_cast<std::size_t>(k)] = sum;
+  }
+  std::array<double, N> total{};
+  for (const std::array<double, N>& p : partial) {
+    for (std::size_t c = 0; c < N; ++c) {
+      total[c] += p[c];
+    }
+  }
+  return total;
+}
 
 } // namespace
 
@@ -492,7 +520,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     //    conditions; the rigid bodies likewise.
     const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
     const Vec3 gravity = c.gravity_mm_per_ms2;
-    const std::vector<Vec3> body_v_before = body_v_;
+    body_v_before_ = body_v_; // keeps its capacity: no allocation per cycle
     advance_bodies(dt_n, dt_half);
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
     for (std::ptrdiff_t i = 0; i < node_count; ++i) {
@@ -519,26 +547,27 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       }
     }
     // 2. Reactions R = m a + f_int on constrained dofs; energies at t(n) with v(n) the mean of
-    //    the two half-step velocities (trapezoidal work, second order). Serial: the sums keep
-    //    one order whatever the thread count.
-    double kinetic = 0.0;
-    double internal_power = 0.0;
-    double external_power = 0.0;
-    for (std::size_t n = 0; n < v_.size(); ++n) {
-      reaction_[n] = Vec3::Zero();
-      for (int d = 0; d < 3; ++d) {
-        if (constrained_[n][static_cast<std::size_t>(d)]) {
-          reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
-                            force_[n](d) - contact_force_[n](d);
-        }
-      }
-      const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
-      kinetic += 0.5 * mass_[n] * v_mean.squaredNorm();
-      internal_power += force_[n].dot(v_mean);
-      external_power += (reaction_[n] + mass_[n] * gravity).dot(v_mean);
-    }
+    //    the two half-step velocities (trapezoidal work, second order). Chunked sums: one
+    //    order whatever the thread count.
+    const std::array<double, 3> node_sums =
+        chunked_sum<3>(node_count, [&](std::size_t n, std::array<double, 3>& sum) {
+          reaction_[n] = Vec3::Zero();
+          for (int d = 0; d < 3; ++d) {
+            if (constrained_[n][static_cast<std::size_t>(d)]) {
+              reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
+                                force_[n](d) - contact_force_[n](d);
+            }
+          }
+          const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
+          sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
+          sum[1] += force_[n].dot(v_mean);
+          sum[2] += (reaction_[n] + mass_[n] * gravity).dot(v_mean);
+        });
+    double kinetic = node_sums[0];
+    const double internal_power = node_sums[1];
+    double external_power = node_sums[2];
     for (std::size_t b = 0; b < body_v_.size(); ++b) {
-      const Vec3 v_mean = 0.5 * (body_v_before[b] + body_v_[b]);
+      const Vec3 v_mean = 0.5 * (body_v_before_[b] + body_v_[b]);
       const Vec3 force = body_force(b);
       if (body_free_[b]) {
         const double mass = model_.bodies[b].mass_g;
@@ -548,12 +577,14 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
         external_power -= force.dot(v_mean); // the driver holds the body against the nodes
       }
     }
-    double hourglass_power = 0.0;
-    double bulk_power = 0.0;
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
-      hourglass_power += element_hourglass_power_[e];
-      bulk_power += element_bulk_power_[e];
-    }
+    const std::array<double, 2> element_sums =
+        chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
+                       [&](std::size_t e, std::array<double, 2>& sum) {
+                         sum[0] += element_hourglass_power_[e];
+                         sum[1] += element_bulk_power_[e];
+                       });
+    const double hourglass_power = element_sums[0];
+    const double bulk_power = element_sums[1];
     energy_.kinetic = kinetic;
     energy_.contact = 0.0; // at t(n), with the kinetic energy
     for (const PairResult& p : pair_results_) {
@@ -563,7 +594,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
       const auto b = static_cast<std::size_t>(pairs_[p].body());
       friction_power +=
-          pairs_[p].friction_power(v_before, v_, 0.5 * (body_v_before[b] + body_v_[b]));
+          pairs_[p].friction_power(v_before, v_, 0.5 * (body_v_before_[b] + body_v_[b]));
     }
     energy_.friction -= dt_n * friction_power; // dissipated (and held in the slip springs)
     element_work_ += dt_n * internal_power;

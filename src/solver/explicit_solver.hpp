@@ -131,7 +131,8 @@ private:
   std::vector<PairResult> pair_results_; ///< at the current positions
   std::vector<tensor::Vec3> body_u_;
   std::vector<tensor::Vec3> body_v_;
-  std::vector<bool> body_free_; ///< mass > 0 and no prescribed motion
+  std::vector<tensor::Vec3> body_v_before_; ///< body_v_ at the start of the cycle
+  std::vector<bool> body_free_;             ///< mass > 0 and no prescribed motion
   /// Contact forces of every pair at the current positions, after a step of dt_ms.
   void contact_forces(double dt_ms);
   /// Half-step velocities of the rigid bodies over a step; t_mid the step's mid time.
