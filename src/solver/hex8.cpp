@@ -7,10 +7,11 @@
 namespace dermadyn::solver {
 namespace {
 
-/// Area of a quadrilateral face: half the norm of the cross product of its diagonals.
-double face_area(const Nodes8& x, int a, int b, int c, int d) {
+/// Four times the squared area of a quadrilateral face: the squared norm of the cross product
+/// of its diagonals.
+double face_area_squared_times_4(const Nodes8& x, int a, int b, int c, int d) {
   const auto at = [&](int i) { return x[static_cast<std::size_t>(i)]; };
-  return 0.5 * (at(c) - at(a)).cross(at(d) - at(b)).norm();
+  return (at(c) - at(a)).cross(at(d) - at(b)).squaredNorm();
 }
 
 /// Node of the cube reached from node k by flipping the natural axes on which node a is +1.
@@ -167,9 +168,14 @@ std::array<Nodal8, 4> hourglass_shapes(const Nodes8& x, const Hex8Gradient& g) {
 }
 
 double characteristic_length(const Nodes8& x, double volume_mm3) {
+  // One square root, of the largest: sqrt is monotone and correctly rounded, so this is the
+  // largest of the six areas to the bit.
   const double largest =
-      std::max({face_area(x, 0, 1, 2, 3), face_area(x, 4, 5, 6, 7), face_area(x, 0, 1, 5, 4),
-                face_area(x, 1, 2, 6, 5), face_area(x, 2, 3, 7, 6), face_area(x, 3, 0, 4, 7)});
+      0.5 *
+      std::sqrt(std::max(
+          {face_area_squared_times_4(x, 0, 1, 2, 3), face_area_squared_times_4(x, 4, 5, 6, 7),
+           face_area_squared_times_4(x, 0, 1, 5, 4), face_area_squared_times_4(x, 1, 2, 6, 5),
+           face_area_squared_times_4(x, 2, 3, 7, 6), face_area_squared_times_4(x, 3, 0, 4, 7)}));
   return volume_mm3 / largest;
 }
 
