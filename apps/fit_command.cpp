@@ -10,10 +10,12 @@
 ///   dermadyn fit damage --tension data/tension.csv --params qlv.yaml --out skin.yaml
 ///   dermadyn fit compression --compression data/compression.csv --params skin.yaml --out c.yaml
 ///   dermadyn fit weibull --points risk.csv --x energy_density_J_cm2 --y damage
+///   dermadyn new sam-relaxation > relax.yaml && dermadyn fit muscle --case relax.yaml --out m.yaml
 
 #include "apps/commands.hpp"
 #include "fit/compression_fit.hpp"
 #include "fit/damage_fit.hpp"
+#include "fit/muscle_fit.hpp"
 #include "fit/qlv_fit.hpp"
 #include "fit/synthesize.hpp"
 #include "fit/weibull_fit.hpp"
@@ -27,6 +29,7 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <fstream>
+#include <iostream>
 #include <memory>
 
 namespace dermadyn::apps {
@@ -249,6 +252,120 @@ int run_synthesize(const FitArgs& a) {
 
 } // namespace
 
+struct MuscleArgs {
+  fit::MuscleFitSpec spec;
+  std::string start = "muscle";
+  std::string out;
+};
+
+int run_muscle(MuscleArgs a) {
+  const material::Material start = io::resolve_material(a.start);
+  const auto* law = std::get_if<material::OgdenProny>(&start);
+  if (law == nullptr) {
+    throw std::invalid_argument(
+        fmt::format("fit muscle: --start {}: expected an ogden-prony material, found law {}",
+                    a.start, material::law_key(start)));
+  }
+  a.spec.start = law->parameters();
+  a.spec.work_dir = a.out + ".runs";
+  const auto t0 = Clock::now();
+  const fit::MuscleFitResult r = fit::fit_muscle(a.spec, std::cout);
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  material::OgdenPronyParameters p = r.parameters;
+  const fit::MuscleFitRun& best =
+      *std::min_element(r.runs.begin(), r.runs.end(), [&](const auto& x, const auto& y) {
+        return std::abs(x.peak_force_N - a.spec.target_peak_force_N) <
+               std::abs(y.peak_force_N - a.spec.target_peak_force_N);
+      });
+  p.source = fmt::format(
+      "inverse FE (dermadyn fit muscle): {:.4g} MPa true stress at {:g} % compression, {:g} /s "
+      "(material point) and a {:.4g} N peak force in {} (run: {:.4g} N); start set {}",
+      a.spec.target_stress_MPa, 100.0 * a.spec.compression, a.spec.rate_per_s,
+      a.spec.target_peak_force_N, a.spec.case_file, best.peak_force_N, a.start);
+  std::string text = io::material_yaml(material::OgdenProny(p));
+  text += fmt::format("provenance:  # how this file was made\n  tool: \"dermadyn fit muscle\"\n"
+                      "  date: \"{}\"\n  case: \"{}\"\n  bracketed: {}\n  converged: {}\n"
+                      "  wall_s: {:.4g}\n  runs:\n",
+                      utc_now(), escaped(a.spec.case_file), r.bracketed, r.converged, wall);
+  std::vector<std::vector<double>> columns(5);
+  for (const fit::MuscleFitRun& run : r.runs) {
+    text += fmt::format("    - {{alpha: {:.6g}, mu_MPa: {:.6g}, point_stress_MPa: {:.6g}, "
+                        "peak_force_N: {:.6g}, wall_s: {:.3g}}}\n",
+                        run.alpha, run.mu_MPa, run.point_stress_MPa, run.peak_force_N, run.wall_s);
+    for (const auto& [i, v] :
+         {std::pair{0, run.alpha}, std::pair{1, run.mu_MPa}, std::pair{2, run.point_stress_MPa},
+          std::pair{3, run.peak_force_N}, std::pair{4, run.wall_s}}) {
+      columns[static_cast<std::size_t>(i)].push_back(v);
+    }
+  }
+  std::ofstream file(a.out);
+  if (!(file << text) || !file.flush()) {
+    throw std::runtime_error(fmt::format("{}: cannot write the material file", a.out));
+  }
+  io::write_table(a.spec.work_dir / "runs.csv",
+                  {"alpha", "mu_MPa", "point_stress_MPa", "peak_force_N", "wall_s"}, columns);
+  fmt::print("muscle: alpha {:.4g}, mu {:.4g} MPa; peak force {:.4g} N (target {:.4g} N) after "
+             "{} runs in {:.1f} s; wrote {} and {}/runs.csv\n",
+             p.ogden.terms.front().alpha, p.ogden.terms.front().mu_MPa, best.peak_force_N,
+             a.spec.target_peak_force_N, r.runs.size(), wall, a.out, a.spec.work_dir.string());
+  if (!r.bracketed) {
+    fmt::print(stderr,
+               "dermadyn: warning: the target {:.4g} N is not between the peak forces at alpha "
+               "{} and {}: the nearest end is kept; widen --alpha-min/--alpha-max\n",
+               a.spec.target_peak_force_N, a.spec.alpha_lo, a.spec.alpha_hi);
+    return 1;
+  }
+  if (!r.converged) {
+    fmt::print(stderr, "dermadyn: warning: not within {} % of the target after {} runs\n",
+               100.0 * a.spec.tolerance, r.runs.size());
+    return 1;
+  }
+  return 0;
+}
+
+void add_fit_muscle(CLI::App* fit, Action& action) {
+  auto m = std::make_shared<MuscleArgs>();
+  CLI::App* c = fit->add_subcommand(
+      "muscle", "inverse FE: a QLV-Ogden muscle to a material-point stress and the "
+                "sam-relaxation peak force");
+  c->add_option("--case", m->spec.case_file, "sam-relaxation case (dermadyn new sam-relaxation)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--start", m->start, "ogden-prony set whose Prony series, nu and density are kept")
+      ->capture_default_str();
+  c->add_option("--target-stress-MPa", m->spec.target_stress_MPa,
+                "true compressive stress at the target compression (material point)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--compression", m->spec.compression, "compression of the point target")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 0.9));
+  c->add_option("--rate-per-s", m->spec.rate_per_s, "engineering strain rate of the point target")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--target-peak-force-N", m->spec.target_peak_force_N,
+                "peak force of the relaxation run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--alpha-min", m->spec.alpha_lo, "lower bound of the Ogden exponent")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--alpha-max", m->spec.alpha_hi, "upper bound of the Ogden exponent")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--tolerance", m->spec.tolerance, "relative tolerance on the peak force")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 0.5));
+  c->add_option("--max-runs", m->spec.max_runs, "FE runs at most")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100));
+  c->add_option("--threads", m->spec.threads, "OpenMP threads per run (0: all)")
+      ->capture_default_str();
+  c->add_option("--out", m->out, "the calibrated material file (.yaml); runs in OUT.runs/")
+      ->required();
+  c->callback([m, &action] { action = [m] { return run_muscle(*m); }; });
+}
+
 void add_fit_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<FitArgs>();
   CLI::App* fit = app.add_subcommand("fit", "Calibrate material parameters to lab curves");
@@ -307,6 +424,8 @@ void add_fit_command(CLI::App& app, Action& action) {
   compression->add_option("--out", a->out, "the material file with the term (.yaml)")->required();
   common(compression);
   compression->callback([a, &action] { action = [a] { return run_compression(*a); }; });
+
+  add_fit_muscle(fit, action);
 
   CLI::App* weibull =
       fit->add_subcommand("weibull", "scale and shape of P = 1 - exp(-(x / lambda)^k)");

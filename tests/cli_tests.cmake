@@ -148,3 +148,25 @@ set_tests_properties(cli.fit_round_trip_all_sets PROPERTIES LABELS slow)
 add_test(NAME cli.muscle_provisional_target
          COMMAND bash -c "${DERMADYN} point --material ${PROJECT_SOURCE_DIR}/examples/materials/muscle-provisional.yaml --rate-per-s 183 --stretch 0.5 --steps 500 --out ${OUT}/muscle.csv && /usr/bin/python3 -c \"import csv,sys; r=list(csv.DictReader(open('${OUT}/muscle.csv')))[-1]; s=float(r['true_stress_MPa']); print(s); sys.exit(not (-0.065 < s < -0.055 and abs(float(r['lateral_stress_MPa'])) < 1e-9))\"")
 set_tests_properties(cli.muscle_provisional_target PROPERTIES LABELS fast)
+
+# Skin-adipose-muscle sub-system (issue 6), coarse meshes so the default set stays fast.
+set(PY /usr/bin/python3)
+add_test(NAME cli.sam_impact_coarse
+         COMMAND bash -c "${DERMADYN} new sam-impact impactor=sphere impactor_radius_mm=8.636 velocity_m_s=20 mesh_size_mm=2.5 coarse_size_mm=6 field_interval_ms=0 > ${OUT}/sami.yaml && ${EXPECT} 0 'sam-impact: (impactor stopped|first erosion) after [0-9]+ cycles' -- ${DERMADYN} run ${OUT}/sami.yaml --out ${OUT}/sami && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/sami/summary.json')); keys=['failed','failure_time_ms','max_damage','max_skin_displacement_mm','edge_max_stretch','impactor_rebound_m_s','peak_force_N']; print({k: s[k] for k in keys}); sys.exit(not (all(k in s for k in keys) and s['peak_force_N'] > 0 and s['max_skin_displacement_mm'] > 0 and 1.0 <= s['edge_max_stretch'] < 1.05 and s['energy_balance_error_max'] < 0.05))\" && test $(wc -l < ${OUT}/sami/impactor_force.csv) -gt 20")
+set_tests_properties(cli.sam_impact_coarse PROPERTIES LABELS fast)
+add_test(NAME cli.sam_relaxation_coarse
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (80 < s['peak_force_N'] < 140 and s['relaxed_fraction'] < 1.0))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
+set_tests_properties(cli.sam_relaxation_coarse PROPERTIES LABELS fast)
+# The inverse-FE loop converges on a reachable peak force and keeps the point target.
+add_test(NAME cli.fit_muscle_coarse
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 10[0-9.]+ N [(]target 108 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --target-peak-force-N 108 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
+set_tests_properties(cli.fit_muscle_coarse PROPERTIES LABELS fast)
+add_test(NAME cli.bad_sam_dome
+         COMMAND bash -c "${DERMADYN} new sam-impact dome_radius_mm=30 > ${OUT}/samd.yaml && ${EXPECT} nonzero \"samd.yaml:[0-9]+: key 'dome_radius_mm': expected 0 \\\\(flat\\\\) or more than the model radius 60 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/samd.yaml --out ${OUT}/samd")
+set_tests_properties(cli.bad_sam_dome PROPERTIES LABELS fast)
+add_test(NAME cli.bad_sam_muscle
+         COMMAND bash -c "${DERMADYN} new sam-relaxation muscle_material=beef > ${OUT}/samm.yaml && ${EXPECT} nonzero \"samm.yaml:[0-9]+: key 'muscle_material': expected a built-in set .* found 'beef'\" -- ${DERMADYN} run ${OUT}/samm.yaml --out ${OUT}/samm")
+set_tests_properties(cli.bad_sam_muscle PROPERTIES LABELS fast)
+add_test(NAME cli.bad_sam_filter
+         COMMAND bash -c "${DERMADYN} new sam-impact force_filter_order=3 > ${OUT}/samo.yaml && ${EXPECT} nonzero \"samo.yaml:[0-9]+: key 'force_filter_order': expected an even number of poles, found 3\" -- ${DERMADYN} run ${OUT}/samo.yaml --out ${OUT}/samo")
+set_tests_properties(cli.bad_sam_filter PROPERTIES LABELS fast)

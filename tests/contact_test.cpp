@@ -264,5 +264,47 @@ TEST(Contact, SpherePressedIntoAThickBlockFollowsHertz) {
   ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
 }
 
+TEST(Contact, RunEndsWhenTheImpactorStopsOrLeaves) {
+  // The bounce of the test above: `stops` ends the run at the first row where the ball's
+  // downward velocity has come through zero (at maximum penetration), `leaves` once it moves up
+  // with no node touching it; both before the end time.
+  const auto run = [](Controls::BodyEnd::When when) {
+    Model m;
+    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(10, 10, 6), {10, 10, 6}, 0, "block"});
+    m.materials.push_back(elastic(2.0, 0.2));
+    m.fixed = {{"x_min", {true, false, false}},
+               {"y_min", {false, true, false}},
+               {"z_min", {false, false, true}}};
+    RigidBody ball = body("ball", Sphere{Vec3(0, 0, 6.0 + 5.0), 5.0}, 0.5);
+    ball.initial_velocity_mm_per_ms = Vec3(0, 0, -1.0);
+    ball.fixed_dofs = {true, true, false};
+    m.bodies = {ball};
+    m.contacts = {contact("z_max", 0)};
+    m.controls.end_time_ms = 10.0;
+    m.controls.end_at_body = {0, when};
+    ExplicitSolver solver(m);
+    std::vector<HistoryRow> rows;
+    const RunEnd end = solver.run([&](const HistoryRow& r) { rows.push_back(r); });
+    return std::pair{end, rows};
+  };
+  const auto [stop, stop_rows] = run(Controls::BodyEnd::When::stops);
+  ASSERT_EQ(stop.reason, RunEnd::Reason::body_stopped) << stop.message;
+  EXPECT_GE(stop_rows.back().bodies[0].velocity_mm_per_ms(2), 0.0);
+  EXPECT_LT(stop_rows[stop_rows.size() - 2].bodies[0].velocity_mm_per_ms(2), 0.0);
+  EXPECT_LT(stop_rows.back().time_ms, 10.0);
+  const auto [left, left_rows] = run(Controls::BodyEnd::When::leaves);
+  ASSERT_EQ(left.reason, RunEnd::Reason::body_left) << left.message;
+  EXPECT_GT(left_rows.back().time_ms, stop_rows.back().time_ms);
+  EXPECT_GT(left_rows.back().bodies[0].velocity_mm_per_ms(2), 0.5); // on its way back up
+  EXPECT_EQ(left_rows.back().contact_nodes[0], 0);
+
+  Model bad;
+  bad.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(1, 1, 1), {1, 1, 1}, 0, "block"});
+  bad.materials.push_back(elastic(2.0, 0.2));
+  bad.bodies = {body("plate", Plane{Vec3::Zero(), Vec3(0, 0, -1)}, 0.0)}; // no velocity
+  bad.controls.end_at_body = {0, Controls::BodyEnd::When::stops};
+  EXPECT_THROW(ExplicitSolver{bad}, std::invalid_argument);
+}
+
 } // namespace
 } // namespace dermadyn::solver

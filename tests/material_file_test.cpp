@@ -23,6 +23,13 @@ TEST(MaterialFile, EveryBuiltInSetRoundTripsExactly) {
     const material::Material m = material::builtin(name);
     const std::string path = temp_file(name + ".yaml", material_yaml(m));
     const material::Material back = read_material_file(path);
+    if (const auto* tissue = std::get_if<material::OgdenProny>(&m)) { // adipose, muscle
+      EXPECT_EQ(material_yaml(back), material_yaml(m)) << name;
+      const auto& b = std::get<material::OgdenProny>(back).parameters();
+      EXPECT_EQ(b.volumetric, material::Volumetric::decoupled);
+      EXPECT_EQ(b.ogden.terms.front().mu_MPa, tissue->parameters().ogden.terms.front().mu_MPa);
+      continue;
+    }
     const auto& a = std::get<material::QlvOgdenDamage>(m).parameters();
     const auto& b = std::get<material::QlvOgdenDamage>(back).parameters();
     EXPECT_EQ(material_yaml(back), material_yaml(m)) << name;

@@ -153,7 +153,7 @@ TEST(LayeredCylinder, PectoralAndAbdominalModelsHaveTheirSizeAndFineZone) {
   for (const int id : pm.node_set("outer").nodes) {
     EXPECT_NEAR(pm.coordinates_mm[static_cast<std::size_t>(id)].head<2>().norm(), 60.0, 1e-9);
   }
-  EXPECT_THROW((void)model(20.0, 1.5, 4.7, 14.9), std::invalid_argument); // fine zone too big
+  EXPECT_THROW((void)model(60.0, 0.0, 4.7, 14.9), std::invalid_argument); // no skin
 }
 
 } // namespace

@@ -237,9 +237,6 @@ std::string material_yaml(const Material& m) {
     out << "volumetric: " << (p.volumetric == Volumetric::decoupled ? "decoupled" : "hill")
         << "  # hill: the skin law's compressible Ogden; decoupled: isochoric Ogden + K (J - 1 - "
            "ln J), Prony on the deviator (LS-DYNA MAT_077_O)\n";
-    out << "volumetric: " << (p.volumetric == Volumetric::decoupled ? "decoupled" : "hill")
-        << "  # hill: the skin law's compressible Ogden; decoupled: isochoric Ogden + K (J - 1 - "
-           "ln J), Prony on the deviator (LS-DYNA MAT_077_O)\n";
     write_ogden_prony(out, p.ogden, p.prony);
   } else {
     const LinearViscoelasticParameters& p = std::get<LinearViscoelastic>(m).parameters();

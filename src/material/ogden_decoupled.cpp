@@ -30,8 +30,8 @@ OgdenDecoupledPrincipal OgdenDecoupled::principal(const tensor::Vec3& log_stretc
   const double J = tensor::fast_exp(log_J);
   // A state where a term with mu a < 0 wins (far out) falls back to an upper bound (sum of
   // magnitudes), so the time step stays safe.
-  const double m = modulus.maxCoeff() > 0.0 ? modulus.maxCoeff()
-                                            : bound.maxCoeff() + dev.cwiseAbs().maxCoeff();
+  const double m =
+      modulus.maxCoeff() > 0.0 ? modulus.maxCoeff() : bound.maxCoeff() + dev.cwiseAbs().maxCoeff();
   const double shear = std::max(m - bulk_MPa_, (bound.maxCoeff() - bulk_MPa_) / 3.0);
   return {dev, bulk_MPa_ * (J - 1.0), m, shear};
 }

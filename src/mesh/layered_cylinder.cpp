@@ -8,15 +8,19 @@
 namespace dermadyn::mesh {
 
 Mesh layered_cylinder(const LayeredCylinderSpec& s) {
-  if (s.layers.empty() || !(s.fine_radius_mm > 0.0 && s.fine_radius_mm < s.radius_mm) ||
+  if (s.layers.empty() || !(s.fine_radius_mm > 0.0) ||
       !(s.fine_size_mm > 0.0 && s.fine_size_mm <= s.coarse_size_mm)) {
     throw std::invalid_argument(fmt::format(
-        "layered cylinder: expected layers, 0 < fine radius < radius and 0 < fine size <= "
-        "coarse size, found {} layers, fine radius {} mm, radius {} mm, sizes {} and {} mm",
+        "layered cylinder: expected layers, a fine radius > 0 and 0 < fine size <= coarse "
+        "size, found {} layers, fine radius {} mm, radius {} mm, sizes {} and {} mm",
         s.layers.size(), s.fine_radius_mm, s.radius_mm, s.fine_size_mm, s.coarse_size_mm));
   }
-  const Planform planform = quarter_disc(
-      {s.fine_radius_mm, s.radius_mm, s.fine_size_mm, s.coarse_size_mm, /*outer_circle=*/true});
+  // Fine to the edge when the fine region reaches within an element of it.
+  const bool all_fine = s.fine_radius_mm + s.fine_size_mm >= s.radius_mm;
+  const Planform planform =
+      all_fine ? quarter_disc({s.radius_mm, 0.0, s.fine_size_mm})
+               : quarter_disc({s.fine_radius_mm, s.radius_mm, s.fine_size_mm, s.coarse_size_mm,
+                               /*outer_circle=*/true});
   double total = 0.0;
   for (const TissueLayer& l : s.layers) {
     if (!(l.thickness_mm > 0.0)) {

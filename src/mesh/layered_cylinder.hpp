@@ -27,9 +27,10 @@ struct LayeredCylinderSpec {
 };
 
 /// Node sets of extrude() (top = the skin surface, bottom = the base, outer = the edge, circle
-/// = the fine region's rim) and per layer `<name>_nodes`. Throws std::invalid_argument for no
-/// layers, a non-positive thickness, a fine radius outside (0, radius) or sizes not positive
-/// with fine <= coarse.
+/// = the fine region's rim) and per layer `<name>_nodes`. A fine radius within one fine element
+/// of the radius (or beyond it) makes the whole disc fine. Throws std::invalid_argument for no
+/// layers, a non-positive thickness, a fine radius <= 0 or sizes not positive with
+/// fine <= coarse.
 [[nodiscard]] Mesh layered_cylinder(const LayeredCylinderSpec& spec);
 
 } // namespace dermadyn::mesh

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
+#include <tuple>
 
 namespace dermadyn::setups::sam {
 
@@ -50,8 +51,7 @@ std::vector<material::Material> tissue_materials(const CaseValues& v, material::
   return {std::move(skin), v.material("adipose_material"), std::move(muscle)};
 }
 
-std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm,
-                                             double muscle_mm) {
+std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, double muscle_mm) {
   return {{"skin", 0, skin_mm}, {"adipose", 1, adipose_mm}, {"muscle", 2, muscle_mm}};
 }
 
@@ -62,8 +62,7 @@ std::vector<std::size_t> elements_touching(const mesh::Mesh& m, const std::strin
   std::size_t e = 0;
   for (const mesh::ElementBlock& b : m.blocks) {
     for (const mesh::Hex8& h : b.elements) {
-      if ((block.empty() || b.name == block) &&
-          std::any_of(h.begin(), h.end(), [&](int n) {
+      if ((block.empty() || b.name == block) && std::any_of(h.begin(), h.end(), [&](int n) {
             return std::binary_search(nodes.begin(), nodes.end(), n);
           })) {
         out.push_back(e);
@@ -71,6 +70,80 @@ std::vector<std::size_t> elements_touching(const mesh::Mesh& m, const std::strin
       ++e;
     }
   }
+  return out;
+}
+
+namespace {
+
+/// `values` on n uniform times from the first to the last of `times_ms`.
+std::pair<std::vector<double>, std::vector<double>> resample(const std::vector<double>& times_ms,
+                                                             const std::vector<double>& values) {
+  const std::size_t n = times_ms.size();
+  const double dt = (times_ms.back() - times_ms.front()) / static_cast<double>(n - 1);
+  std::vector<double> t(n);
+  std::vector<double> y(n);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = std::min(times_ms.front() + dt * static_cast<double>(i), times_ms.back());
+    while (j + 2 < n && times_ms[j + 1] < t[i]) {
+      ++j;
+    }
+    const double span = times_ms[j + 1] - times_ms[j];
+    const double w = span > 0.0 ? std::clamp((t[i] - times_ms[j]) / span, 0.0, 1.0) : 0.0;
+    y[i] = values[j] + w * (values[j + 1] - values[j]);
+  }
+  return {t, y};
+}
+
+/// Zero-phase Butterworth of `order` poles in effect with its -3 dB point at cutoff_hz.
+std::vector<double> zero_phase(const std::vector<double>& x, double dt_ms, int order,
+                               double cutoff_hz) {
+  const double fs_hz = 1000.0 / dt_ms;
+  // Half the order each way: the forward-backward pair has `order` poles in effect and zero
+  // phase; its magnitude is |H_(order/2)|^2, so the single pass's cut-off is raised by
+  // (sqrt 2 - 1)^(-1/order) to put the pair's -3 dB point at cutoff_hz (as SAE J211 does).
+  const double design_hz = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 1.0 / order);
+  if (order < 2 || order % 2 != 0 || design_hz >= 0.5 * fs_hz) {
+    throw std::invalid_argument(fmt::format(
+        "force filter: expected an even order >= 2 and a cut-off well below the Nyquist "
+        "frequency {} Hz of the history (interval {} ms), found order {} and {} Hz; lower "
+        "history_interval_ms",
+        0.5 * fs_hz, dt_ms, order, cutoff_hz));
+  }
+  const data::Sections s = data::butterworth_lowpass(order / 2, design_hz, fs_hz);
+  return data::filter_phaseless(s, x, data::butterworth_padding(cutoff_hz, fs_hz));
+}
+
+} // namespace
+
+void check_force_filter(const CaseValues& v) {
+  const long order = v.integer("force_filter_order");
+  if (order % 2 != 0) {
+    throw material::InvalidParameter("force_filter_order", "an even number of poles",
+                                     fmt::format("{}", order));
+  }
+  const double nyquist_hz = 0.5e3 / v.number("history_interval_ms");
+  const double design_hz =
+      v.number("force_cutoff_hz") / std::pow(std::sqrt(2.0) - 1.0, 1.0 / double(order));
+  if (!(design_hz < 0.5 * nyquist_hz)) {
+    throw material::InvalidParameter(
+        "force_cutoff_hz",
+        fmt::format("a cut-off below {:.4g} Hz for history_interval_ms = {} (or a shorter "
+                    "interval)",
+                    0.5 * nyquist_hz * std::pow(std::sqrt(2.0) - 1.0, 1.0 / double(order)),
+                    v.number("history_interval_ms")),
+        fmt::format("{} Hz", v.number("force_cutoff_hz")));
+  }
+}
+
+FilteredForce low_pass(const std::vector<double>& times_ms, const std::vector<double>& values,
+                       int order, double cutoff_hz) {
+  FilteredForce out;
+  if (times_ms.size() < 3 || !(times_ms.back() > times_ms.front())) {
+    return out;
+  }
+  std::tie(out.times_ms, out.raw_N) = resample(times_ms, values);
+  out.filtered_N = zero_phase(out.raw_N, out.times_ms[1] - out.times_ms[0], order, cutoff_hz);
   return out;
 }
 
@@ -82,20 +155,8 @@ FilteredForce impactor_force(const std::vector<double>& times_ms,
   if (n < 3 || !(times_ms.back() > times_ms.front())) {
     return out;
   }
-  // Uniform times at the mean history interval, the velocity interpolated onto them.
-  const double dt = (times_ms.back() - times_ms.front()) / static_cast<double>(n - 1);
-  std::vector<double> v(n);
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = std::min(times_ms.front() + dt * static_cast<double>(i), times_ms.back());
-    while (j + 2 < n && times_ms[j + 1] < t) {
-      ++j;
-    }
-    const double span = times_ms[j + 1] - times_ms[j];
-    const double w = span > 0.0 ? std::clamp((t - times_ms[j]) / span, 0.0, 1.0) : 0.0;
-    out.times_ms.push_back(t);
-    v[i] = velocity_m_s[j] + w * (velocity_m_s[j + 1] - velocity_m_s[j]);
-  }
+  std::vector<double> v;
+  std::tie(out.times_ms, v) = resample(times_ms, velocity_m_s);
   // F = -m dv/dt (braking positive): g mm/ms^2 = N.
   out.raw_N.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -103,20 +164,7 @@ FilteredForce impactor_force(const std::vector<double>& times_ms,
     const std::size_t b = i + 1 == n ? n - 1 : i + 1;
     out.raw_N[i] = -mass_g * (v[b] - v[a]) / (out.times_ms[b] - out.times_ms[a]);
   }
-  const double fs_hz = 1000.0 / dt;
-  // Half the order each way: the forward-backward pair has `order` poles in effect and zero
-  // phase; its magnitude is |H_(order/2)|^2, so the single pass's cut-off is raised by
-  // (sqrt 2 - 1)^(-1/order) to put the pair's -3 dB point at cutoff_hz (as SAE J211 does).
-  const int half = order / 2;
-  const double design_hz = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 1.0 / order);
-  if (design_hz >= 0.5 * fs_hz) {
-    throw std::invalid_argument(fmt::format(
-        "impactor force filter: cut-off {} Hz too close to the Nyquist frequency {} Hz of the "
-        "history (interval {} ms); lower history_interval_ms",
-        cutoff_hz, 0.5 * fs_hz, dt));
-  }
-  const data::Sections s = data::butterworth_lowpass(half, design_hz, fs_hz);
-  out.filtered_N = data::filter_phaseless(s, out.raw_N, data::butterworth_padding(cutoff_hz, fs_hz));
+  out.filtered_N = zero_phase(out.raw_N, out.times_ms[1] - out.times_ms[0], order, cutoff_hz);
   return out;
 }
 

@@ -39,9 +39,12 @@ struct BodyRegion {
                                                            double muscle_mm);
 
 /// Indices of the elements with a node in `set` (element order of the solver: blocks in order).
-[[nodiscard]] std::vector<std::size_t> elements_touching(const mesh::Mesh& m,
-                                                         const std::string& set,
-                                                         const std::string& block = {});
+[[nodiscard]] std::vector<std::size_t>
+elements_touching(const mesh::Mesh& m, const std::string& set, const std::string& block = {});
+
+/// Refuses (material::InvalidParameter) an odd force_filter_order, or a force_cutoff_hz the
+/// history (history_interval_ms) samples too slowly to filter.
+void check_force_filter(const CaseValues& v);
 
 /// Force from an impactor's velocity record, mass x acceleration (central differences on the
 /// history rows resampled to their mean interval), low-passed by a zero-phase Butterworth
@@ -54,8 +57,14 @@ struct FilteredForce {
   std::vector<double> raw_N;
   std::vector<double> filtered_N;
 };
+/// `values` on uniform times at the mean interval of `times_ms` (linear interpolation) and the
+/// same low-passed as for impactor_force; a contact-force record's `raw_N` is the resampled
+/// record.
+[[nodiscard]] FilteredForce low_pass(const std::vector<double>& times_ms,
+                                     const std::vector<double>& values, int order,
+                                     double cutoff_hz);
 [[nodiscard]] FilteredForce impactor_force(const std::vector<double>& times_ms,
-                                           const std::vector<double>& velocity_m_s,
-                                           double mass_g, int order, double cutoff_hz);
+                                           const std::vector<double>& velocity_m_s, double mass_g,
+                                           int order, double cutoff_hz);
 
 } // namespace dermadyn::setups::sam

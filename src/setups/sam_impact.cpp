@@ -51,8 +51,8 @@ solver::RigidBody impactor(const CaseValues& v, double skin_top_z) {
                                        "an edge radius at most the impactor radius",
                                        fmt::format("{} mm", edge));
     }
-    b.shape = solver::Cylinder{Vec3(0, 0, skin_top_z), down, radius,
-                               std::max(2.0 * edge, radius), edge};
+    b.shape =
+        solver::Cylinder{Vec3(0, 0, skin_top_z), down, radius, std::max(2.0 * edge, radius), edge};
   }
   b.mass_g = 0.25 * v.number("impactor_mass_g"); // quarter model
   b.initial_velocity_mm_per_ms = v.number("velocity_m_s") * down;
@@ -67,21 +67,13 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const double t_muscle = region_or(v, "muscle_thickness_mm", region.muscle_mm);
   const double R = region_or(v, "model_radius_mm", region.model_radius_mm);
   const double a = v.number("impactor_radius_mm");
-  const double fine_radius = v.number("fine_radius_factor") * a;
+  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
   const double L = v.number("mesh_size_mm");
-  if (!(fine_radius + L < R)) {
-    throw material::InvalidParameter(
-        "fine_radius_factor", fmt::format("a fine region inside the model radius {} mm", R),
-        fmt::format("{} x {} mm = {} mm", v.number("fine_radius_factor"), a, fine_radius));
-  }
   if (!(v.number("coarse_size_mm") >= L)) {
     throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
                                      fmt::format("{} mm", v.number("coarse_size_mm")));
   }
-  if (v.integer("force_filter_order") % 2 != 0) {
-    throw material::InvalidParameter("force_filter_order", "an even number of poles",
-                                     fmt::format("{}", v.integer("force_filter_order")));
-  }
+  sam::check_force_filter(v);
   const double dome = v.number("dome_radius_mm");
   if (dome > 0.0 && !(dome > R)) {
     throw material::InvalidParameter("dome_radius_mm",
@@ -132,10 +124,14 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const int centre = m.node_set("centre_top").nodes.front();
   const std::vector<std::size_t> skin_edge = sam::elements_touching(m, "outer", "skin");
   const std::vector<std::size_t> edge = sam::elements_touching(m, "outer");
-  run.probe.columns = {"impactor_force_N",          "impactor_displacement_mm",
-                       "impactor_velocity_m_s",     "skin_centre_displacement_mm",
-                       "max_skin_displacement_mm",  "skin_edge_max_stretch",
-                       "edge_max_stretch_all_layers", "eroded_elements",
+  run.probe.columns = {"impactor_force_N",
+                       "impactor_displacement_mm",
+                       "impactor_velocity_m_s",
+                       "skin_centre_displacement_mm",
+                       "max_skin_displacement_mm",
+                       "skin_edge_max_stretch",
+                       "edge_max_stretch_all_layers",
+                       "eroded_elements",
                        "max_damage"};
   run.probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
     const auto& u = s.displacement_mm();
@@ -171,8 +167,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     }
     return sam::impactor_force(times, velocity, mass, order, cutoff);
   };
-  run.tables = [=](const std::vector<double>& times,
-                   const std::vector<std::vector<double>>& rows) {
+  run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
     const sam::FilteredForce f = force(times, rows);
     SeriesTable t{"impactor_force", {"time_ms", "mass_acceleration_N", "filtered_N"}, {}};
     for (std::size_t i = 0; i < f.times_ms.size(); ++i) {
@@ -236,13 +231,13 @@ Setup sam_impact_setup() {
        50.0},
       {"adipose_thickness_mm", KeyKind::number, "0", "mm", "adipose thickness (0: the region's)",
        0.0, 200.0},
-      {"muscle_thickness_mm", KeyKind::number, "0", "mm", "muscle thickness (0: the region's)",
-       0.0, 200.0},
+      {"muscle_thickness_mm", KeyKind::number, "0", "mm", "muscle thickness (0: the region's)", 0.0,
+       200.0},
       {"model_radius_mm", KeyKind::number, "0", "mm",
        "radius of the tissue cylinder (0: the region's, 60 or 125)", 0.0, 2000.0},
       {"base", KeyKind::choice, "region", "-",
-       "base support: the region's (PM, EO held vertically; RA free), held vertically, or free",
-       0, 0, "region|held|free"},
+       "base support: the region's (PM, EO held vertically; RA free), held vertically, or free", 0,
+       0, "region|held|free"},
       {"edge", KeyKind::choice, "free", "-", "model edge free or held in every direction", 0, 0,
        "free|fixed"},
       {"dome_radius_mm", KeyKind::number, "0", "mm",
@@ -274,11 +269,9 @@ Setup sam_impact_setup() {
   for (const CaseKey& k : sam::tissue_keys()) {
     keys.push_back(k);
   }
-  return {"sam-impact",
-          "rigid impactor on a skin-adipose-muscle body region (ch. 7 and 8)",
+  return {"sam-impact", "rigid impactor on a skin-adipose-muscle body region (ch. 7 and 8)",
           "source ch. 7 sub-system impacts (40 g, 40 mm cylinder at 5 and 11 m/s), ch. 8 study",
-          std::move(keys),
-          build};
+          std::move(keys), build};
 }
 
 } // namespace dermadyn::setups

@@ -6,8 +6,10 @@
 /// at `strain_rate_per_s` (the indenter speed over the thickness), then held for hold_ms. Quarter
 /// model, symmetry on x = 0 and y = 0, skin surface at z = 0.
 /// History: indenter force (x4), indenter displacement, compression, tube wall force (x4).
-/// Summary: peak_force_N, peak_time_ms, compression_at_peak, end_force_N, relaxed_fraction
-/// (end / peak force), ramp_time_ms.
+/// `indenter_force.csv`: the contact force and the same low-passed (zero-phase Butterworth,
+/// force_filter_order poles, -3 dB at force_cutoff_hz). Summary (filtered force): peak_force_N,
+/// peak_time_ms, compression_at_peak, end_force_N, relaxed_fraction (end / peak force),
+/// ramp_time_ms; peak_contact_force_N unfiltered.
 ///
 ///   dermadyn new sam-relaxation > relax.yaml && dermadyn run relax.yaml --out relax
 
@@ -30,19 +32,18 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const double total = v.number("skin_thickness_mm") + v.number("adipose_thickness_mm") +
                        v.number("muscle_thickness_mm");
   const double L = v.number("mesh_size_mm");
-  const double fine_radius = v.number("fine_radius_factor") * a;
-  if (!(fine_radius + L < R)) {
-    throw material::InvalidParameter(
-        "fine_radius_factor", fmt::format("a fine region inside the tube radius {} mm", R),
-        fmt::format("{} x {} mm = {} mm", v.number("fine_radius_factor"), a, fine_radius));
-  }
+  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
   if (!(v.number("coarse_size_mm") >= L)) {
     throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
                                      fmt::format("{} mm", v.number("coarse_size_mm")));
   }
+  sam::check_force_filter(v);
   SetupRun run;
   run.model.mesh = mesh::layered_cylinder(
-      {R, fine_radius, L, v.number("coarse_size_mm"),
+      {R,
+       fine_radius,
+       L,
+       v.number("coarse_size_mm"),
        sam::tissue_layers(v.number("skin_thickness_mm"), v.number("adipose_thickness_mm"),
                           v.number("muscle_thickness_mm")),
        2,
@@ -68,8 +69,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                        "an edge radius at most the indenter radius",
                                        fmt::format("{} mm", edge));
     }
-    indenter.shape = solver::Cylinder{Vec3::Zero(), Vec3(0, 0, -1), a, std::max(2.0 * edge, a),
-                                      edge};
+    indenter.shape =
+        solver::Cylinder{Vec3::Zero(), Vec3(0, 0, -1), a, std::max(2.0 * edge, a), edge};
   }
   indenter.fixed_dofs = {true, true, false};
   std::vector<std::pair<double, double>> travel{{0.0, 0.0}, {ramp, -depth}};
@@ -101,25 +102,49 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
                                4.0 * row.contact_force_N[1].head<2>().norm()};
   };
-  run.summary = [ramp](const std::vector<double>& times,
-                       const std::vector<std::vector<double>>& rows) {
+  // The penalty contact's force rings at the element frequencies: the load cell's record is
+  // low-passed like the impact force (zero-phase Butterworth).
+  const auto order = static_cast<int>(v.integer("force_filter_order"));
+  const double cutoff = v.number("force_cutoff_hz");
+  const auto force = [=](const std::vector<double>& times,
+                         const std::vector<std::vector<double>>& rows) {
+    std::vector<double> f;
+    for (const auto& r : rows) {
+      f.push_back(r[0]);
+    }
+    return sam::low_pass(times, f, order, cutoff);
+  };
+  run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
+    const sam::FilteredForce f = force(times, rows);
+    SeriesTable t{"indenter_force", {"time_ms", "contact_N", "filtered_N"}, {}};
+    for (std::size_t i = 0; i < f.times_ms.size(); ++i) {
+      t.rows.push_back({f.times_ms[i], f.raw_N[i], f.filtered_N[i]});
+    }
+    return std::vector<SeriesTable>{t};
+  };
+  run.summary = [=](const std::vector<double>& times,
+                    const std::vector<std::vector<double>>& rows) {
+    const sam::FilteredForce f = force(times, rows);
     double peak = 0.0;
     double peak_time = NAN;
-    double peak_compression = NAN;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i][0] > peak) {
-        peak = rows[i][0];
-        peak_time = times[i];
-        peak_compression = rows[i][2];
+    for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
+      if (f.filtered_N[i] > peak) {
+        peak = f.filtered_N[i];
+        peak_time = f.times_ms[i];
       }
     }
-    const double end_force = rows.empty() ? NAN : rows.back()[0];
-    return SummaryEntries{{"peak_force_N", peak},
-                          {"peak_time_ms", peak_time},
-                          {"compression_at_peak", peak_compression},
-                          {"end_force_N", end_force},
-                          {"relaxed_fraction", peak > 0.0 ? end_force / peak : NAN},
-                          {"ramp_time_ms", ramp}};
+    const double peak_compression =
+        std::isnan(peak_time) ? NAN : std::min(peak_time / ramp, 1.0) * v.number("compression");
+    double peak_raw = 0.0;
+    for (const auto& r : rows) {
+      peak_raw = std::max(peak_raw, r[0]);
+    }
+    const double end_force = f.filtered_N.empty() ? NAN : f.filtered_N.back();
+    return SummaryEntries{
+        {"peak_force_N", peak},      {"peak_contact_force_N", peak_raw},
+        {"peak_time_ms", peak_time}, {"compression_at_peak", peak_compression},
+        {"end_force_N", end_force},  {"relaxed_fraction", peak > 0.0 ? end_force / peak : NAN},
+        {"ramp_time_ms", ramp}};
   };
   return run;
 }
@@ -151,7 +176,11 @@ Setup sam_relaxation_setup() {
       {"coarse_size_mm", KeyKind::number, "2", "mm",
        "element size at the tube wall and towards the base", 0.05, 100.0},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",
-       "radius of the fine region in indenter radii", 0.5, 100.0}};
+       "radius of the fine region in indenter radii", 0.5, 100.0},
+      {"force_cutoff_hz", KeyKind::number, "4000", "Hz",
+       "-3 dB point of the force low pass (as the impacts)", 1.0, 1e7},
+      {"force_filter_order", KeyKind::integer, "4", "-",
+       "poles of the zero-phase Butterworth low pass (even)", 2, 20}};
   for (const CaseKey& k : sam::tissue_keys()) {
     keys.push_back(k);
   }
