@@ -18,6 +18,15 @@ namespace {
 int list_materials() {
   for (const std::string& n : material::builtin_names()) {
     const material::Material m = material::builtin(n);
+    if (const auto* tissue = std::get_if<material::OgdenProny>(&m)) {
+      const material::OgdenPronyParameters& p = tissue->parameters();
+      const material::OgdenHill elastic(p.ogden);
+      fmt::print("{:<16} {:<18} G = {:.4g} MPa, nu = {:g}, K = {:.4g} MPa ({})\n", n,
+                 material::law_key(m), elastic.shear_modulus_MPa(), p.ogden.poisson_ratio,
+                 elastic.bulk_modulus_MPa(),
+                 p.volumetric == material::Volumetric::decoupled ? "decoupled" : "hill");
+      continue;
+    }
     const auto& skin = std::get<material::QlvOgdenDamage>(m);
     fmt::print("{:<16} {:<18} G = {:.4g} MPa, nu = {:g}, lam* = {:g}, lam_f = {:g}\n", n,
                material::law_key(m), skin.core().elastic().shear_modulus_MPa(),

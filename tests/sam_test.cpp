@@ -1,6 +1,7 @@
 // The sub-system pieces: the decoupled Ogden volumetric form, the impactor-force filter and
 // the layered body-region mesh.
 
+#include "fit/muscle_fit.hpp"
 #include "material/ogden_prony.hpp"
 #include "mesh/layered_cylinder.hpp"
 #include "point/driver.hpp"
@@ -76,6 +77,16 @@ TEST(OgdenDecoupled, UniaxialMatchesIncompressibleOgdenAndWaveSpeeds) {
   const double K = material::OgdenDecoupled(p.ogden).bulk_modulus_MPa();
   EXPECT_NEAR(r.wave_speed_mm_per_ms, std::sqrt((K + 4.0 * G / 3.0) / 1.04e-3), 1e-9);
   EXPECT_NEAR(r.hourglass_wave_speed_mm_per_ms, std::sqrt(4.0 * G / 3.0 / 1.04e-3), 1e-9);
+}
+
+TEST(OgdenDecoupled, BuiltInMuscleMeetsItsMaterialPointTarget) {
+  // Balaraman et al. (2006) via the reference data: 0.06 MPa true stress at 50 % compression
+  // at 183 /s; mu was set by dermadyn fit muscle (examples/sam/calibrate-muscle.sh).
+  const material::Material law = material::builtin("muscle");
+  const auto& muscle = std::get<material::OgdenProny>(law).parameters();
+  EXPECT_EQ(muscle.volumetric, material::Volumetric::decoupled);
+  EXPECT_EQ(muscle.ogden.poisson_ratio, 0.49999);
+  EXPECT_NEAR(fit::point_compression_stress(muscle, 0.5, 183.0), -0.06, 1e-9);
 }
 
 TEST(ImpactorForce, MassTimesDecelerationAndTheFilterResponse) {

@@ -4,6 +4,7 @@
 # pectoral region, 5 m/s on the abdomen), with force-time plots and a table.
 #   bash examples/sam/validate.sh            full meshes (about an hour on 2 cores)
 #   bash examples/sam/validate.sh --quick    2 mm meshes (a few minutes)
+# The abdomen (base free) moves with the impactor, which may never stop: that run ends at 8 ms.
 # Writes out/sam/validation.{md,png} and out/sam/poisson.{md,png}.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -26,7 +27,8 @@ run relaxation sam-relaxation "${relax_mesh[@]}"
 run relaxation-nu0.49 sam-relaxation muscle_poisson_ratio=0.49 hold_ms=0 "${relax_mesh[@]}"
 run relaxation-nu0.49999 sam-relaxation muscle_poisson_ratio=0.49999 hold_ms=0 "${relax_mesh[@]}"
 run pm-11 sam-impact region=pectoralis-major velocity_m_s=11 "${mesh[@]}"
-run ra-5 sam-impact region=rectus-abdominis velocity_m_s=5 model_radius_mm=60 "${mesh[@]}"
+run ra-5 sam-impact region=rectus-abdominis velocity_m_s=5 model_radius_mm=60 end_time_ms=8 \
+  "${mesh[@]}"
 run pm-11-nu0.49 sam-impact region=pectoralis-major velocity_m_s=11 muscle_poisson_ratio=0.49 \
   "${mesh[@]}"
 /usr/bin/python3 scripts/plot_sam.py --out "$out/validation" "$out/relaxation" "$out/pm-11" \

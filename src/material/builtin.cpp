@@ -88,12 +88,14 @@ constexpr std::array<TissueRow, 2> kTissues{{
      {0.004, 5.0},
      {0.4, 0.2, 0.15, 0.1, 0.05}},
     {"muscle",
-     "skeletal muscle, provisional: 0.06 MPa true stress at 50 % compression, 183 /s (Balaraman "
-     "et al. 2006, reference data); nu = 0.49999 (source ch. 7); density ICRP 1.04 g/cm^3; "
-     "docs/notes/tissue-parameters.md",
+     "skeletal muscle: alpha 7 (judgement, docs/notes/tissue-parameters.md), mu by dermadyn fit "
+     "muscle to 0.06 MPa true stress at 50 % compression, 183 /s (Balaraman et al. 2006, "
+     "reference data); the sam-relaxation peak force (109 N at 2 mm) does not reach the "
+     "source's ~500 N for any alpha in [3, 12] (examples/sam/calibrate-muscle.sh); nu = 0.49999 "
+     "(source ch. 7); density ICRP 1.04 g/cm^3",
      1.04e-3,
      0.49999,
-     {0.0068, 7.0},
+     {0.006853776636, 7.0},
      {0.45, 0.2, 0.15, 0.1, 0.05}},
 }};
 
