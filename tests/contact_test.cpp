@@ -102,21 +102,28 @@ material::Material elastic(double K, double G) {
   return material::LinearViscoelastic({"elastic", "test", 1.0e-3, K, G, G, 1.0e-3});
 }
 
-TEST(Contact, SphereBouncingOnABlockConservesEnergy) {
-  // A 2 g sphere of radius 5 mm at 1 m/s onto a quarter block of elastic tissue-like material,
-  // base held: all energies (kinetic of nodes and sphere, internal, hourglass, bulk viscosity,
-  // contact springs) sum to the initial kinetic energy, through impact and after rebound.
+/// A 2 g sphere of radius 5 mm (quarter: 0.5 g) at 1 m/s towards a quarter block of elastic
+/// tissue-like material (10 x 10 x 6 mm, base held), `gap` mm above it.
+Model bounce(double gap) {
   Model m;
   m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(10, 10, 6), {10, 10, 6}, 0, "block"});
   m.materials.push_back(elastic(2.0, 0.2));
   m.fixed = {{"x_min", {true, false, false}},
              {"y_min", {false, true, false}},
              {"z_min", {false, false, true}}};
-  RigidBody ball = body("ball", Sphere{Vec3(0, 0, 6.0 + 5.0 + 0.05), 5.0}, 2.0 / 4.0);
+  RigidBody ball = body("ball", Sphere{Vec3(0, 0, 6.0 + 5.0 + gap), 5.0}, 2.0 / 4.0);
   ball.initial_velocity_mm_per_ms = Vec3(0, 0, -1.0);
   ball.fixed_dofs = {true, true, false};
   m.bodies = {ball};
   m.contacts = {contact("z_max", 0)};
+  return m;
+}
+
+TEST(Contact, SphereBouncingOnABlockConservesEnergy) {
+  // A 2 g sphere of radius 5 mm at 1 m/s onto a quarter block of elastic tissue-like material,
+  // base held: all energies (kinetic of nodes and sphere, internal, hourglass, bulk viscosity,
+  // contact springs) sum to the initial kinetic energy, through impact and after rebound.
+  Model m = bounce(0.05);
   m.controls.end_time_ms = 3.0;
   m.controls.history_interval_ms = 0.01;
   ExplicitSolver solver(m);
@@ -269,17 +276,7 @@ TEST(Contact, RunEndsWhenTheImpactorStopsOrLeaves) {
   // downward velocity has come through zero (at maximum penetration), `leaves` once it moves up
   // with no node touching it; both before the end time.
   const auto run = [](Controls::BodyEnd::When when) {
-    Model m;
-    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(10, 10, 6), {10, 10, 6}, 0, "block"});
-    m.materials.push_back(elastic(2.0, 0.2));
-    m.fixed = {{"x_min", {true, false, false}},
-               {"y_min", {false, true, false}},
-               {"z_min", {false, false, true}}};
-    RigidBody ball = body("ball", Sphere{Vec3(0, 0, 6.0 + 5.0), 5.0}, 0.5);
-    ball.initial_velocity_mm_per_ms = Vec3(0, 0, -1.0);
-    ball.fixed_dofs = {true, true, false};
-    m.bodies = {ball};
-    m.contacts = {contact("z_max", 0)};
+    Model m = bounce(0.0);
     m.controls.end_time_ms = 10.0;
     m.controls.end_at_body = {0, when};
     ExplicitSolver solver(m);

@@ -116,6 +116,22 @@ std::vector<double> zero_phase(const std::vector<double>& x, double dt_ms, int o
 
 } // namespace
 
+std::vector<CaseKey> force_filter_keys() {
+  return {{"force_cutoff_hz", KeyKind::number, "4000", "Hz",
+           "-3 dB point of the force low pass (source: 4000 Hz)", 1.0, 1e7},
+          {"force_filter_order", KeyKind::integer, "4", "-",
+           "poles of the zero-phase Butterworth low pass (even)", 2, 20}};
+}
+
+SeriesTable force_table(const std::string& name, const std::string& raw_column,
+                        const FilteredForce& f) {
+  SeriesTable t{name, {"time_ms", raw_column, "filtered_N"}, {}};
+  for (std::size_t i = 0; i < f.times_ms.size(); ++i) {
+    t.rows.push_back({f.times_ms[i], f.raw_N[i], f.filtered_N[i]});
+  }
+  return t;
+}
+
 void check_force_filter(const CaseValues& v) {
   const long order = v.integer("force_filter_order");
   if (order % 2 != 0) {

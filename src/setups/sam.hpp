@@ -42,6 +42,9 @@ struct BodyRegion {
 [[nodiscard]] std::vector<std::size_t>
 elements_touching(const mesh::Mesh& m, const std::string& set, const std::string& block = {});
 
+/// force_cutoff_hz and force_filter_order (the source's 4000 Hz, 4 poles).
+[[nodiscard]] std::vector<CaseKey> force_filter_keys();
+
 /// Refuses (material::InvalidParameter) an odd force_filter_order, or a force_cutoff_hz the
 /// history (history_interval_ms) samples too slowly to filter.
 void check_force_filter(const CaseValues& v);
@@ -66,5 +69,9 @@ struct FilteredForce {
 [[nodiscard]] FilteredForce impactor_force(const std::vector<double>& times_ms,
                                            const std::vector<double>& velocity_m_s, double mass_g,
                                            int order, double cutoff_hz);
+
+/// The table `name` with time_ms, `raw_column` and filtered_N.
+[[nodiscard]] SeriesTable force_table(const std::string& name, const std::string& raw_column,
+                                      const FilteredForce& f);
 
 } // namespace dermadyn::setups::sam

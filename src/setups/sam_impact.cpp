@@ -168,12 +168,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     return sam::impactor_force(times, velocity, mass, order, cutoff);
   };
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-    const sam::FilteredForce f = force(times, rows);
-    SeriesTable t{"impactor_force", {"time_ms", "mass_acceleration_N", "filtered_N"}, {}};
-    for (std::size_t i = 0; i < f.times_ms.size(); ++i) {
-      t.rows.push_back({f.times_ms[i], f.raw_N[i], f.filtered_N[i]});
-    }
-    return std::vector<SeriesTable>{t};
+    return std::vector<SeriesTable>{
+        sam::force_table("impactor_force", "mass_acceleration_N", force(times, rows))};
   };
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
@@ -261,11 +257,10 @@ Setup sam_impact_setup() {
        "end when the impactor stops (source), when it leaves the skin, or at end_time_ms (a "
        "skin erosion ends the run in every case with end_at_first_erosion)",
        0, 0, "impactor-stops|impactor-leaves|end-time"},
-      {"end_time_ms", KeyKind::number, "20", "ms", "latest end of the run", 1e-6, 1e6},
-      {"force_cutoff_hz", KeyKind::number, "4000", "Hz",
-       "-3 dB point of the impactor force low pass (source: 4000 Hz)", 1.0, 1e7},
-      {"force_filter_order", KeyKind::integer, "4", "-",
-       "poles of the zero-phase Butterworth low pass (even)", 2, 20}};
+      {"end_time_ms", KeyKind::number, "20", "ms", "latest end of the run", 1e-6, 1e6}};
+  for (const CaseKey& k : sam::force_filter_keys()) {
+    keys.push_back(k);
+  }
   for (const CaseKey& k : sam::tissue_keys()) {
     keys.push_back(k);
   }

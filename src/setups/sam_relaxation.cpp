@@ -115,12 +115,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     return sam::low_pass(times, f, order, cutoff);
   };
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-    const sam::FilteredForce f = force(times, rows);
-    SeriesTable t{"indenter_force", {"time_ms", "contact_N", "filtered_N"}, {}};
-    for (std::size_t i = 0; i < f.times_ms.size(); ++i) {
-      t.rows.push_back({f.times_ms[i], f.raw_N[i], f.filtered_N[i]});
-    }
-    return std::vector<SeriesTable>{t};
+    return std::vector<SeriesTable>{
+        sam::force_table("indenter_force", "contact_N", force(times, rows))};
   };
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
@@ -176,11 +172,10 @@ Setup sam_relaxation_setup() {
       {"coarse_size_mm", KeyKind::number, "2", "mm",
        "element size at the tube wall and towards the base", 0.05, 100.0},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",
-       "radius of the fine region in indenter radii", 0.5, 100.0},
-      {"force_cutoff_hz", KeyKind::number, "4000", "Hz",
-       "-3 dB point of the force low pass (as the impacts)", 1.0, 1e7},
-      {"force_filter_order", KeyKind::integer, "4", "-",
-       "poles of the zero-phase Butterworth low pass (even)", 2, 20}};
+       "radius of the fine region in indenter radii", 0.5, 100.0}};
+  for (const CaseKey& k : sam::force_filter_keys()) {
+    keys.push_back(k);
+  }
   for (const CaseKey& k : sam::tissue_keys()) {
     keys.push_back(k);
   }
