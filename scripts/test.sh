@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Install the dependencies, build, and run the tests: the optimised build runs the default
-# (fast) set, then an ASan+UBSan build runs the same set again, less four long verification
+# (fast) set, then an ASan+UBSan build runs the same set again, less five long verification
 # runs that the optimised build has just passed (Hertz contact, the calibration round trip,
-# the default indentation and the fit chain: 2-14 minutes each under the sanitizers; their code
-# paths run under ASan in shorter tests). `--all` also runs the slow validation runs
+# the default indentation, the fit chain and the muscle fit: 2-14 minutes each under the
+# sanitizers; their code paths run under ASan in shorter tests). `--all` also runs the slow validation runs
 # (ctest -L slow). This is the README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."

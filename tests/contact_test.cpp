@@ -131,16 +131,24 @@ TEST(Contact, SphereBouncingOnABlockConservesEnergy) {
   test::Worst worst("sphere bounce: |energy sum - initial| / initial");
   double min_velocity = 0.0;
   double max_velocity = -1.0;
+  double hourglass = 0.0;
   const RunEnd end = solver.run([&](const HistoryRow& r) {
     const Energy& e = r.energy;
     const double total = e.kinetic + e.internal + e.hourglass + e.bulk_viscous + e.contact;
     worst.relative(total, initial);
     EXPECT_NEAR(total, initial, 0.02 * initial) << "t = " << r.time_ms;
     EXPECT_EQ(e.external_work, initial); // nothing else works on the system
+    hourglass = e.hourglass;
     min_velocity = std::min(min_velocity, r.bodies[0].velocity_mm_per_ms(2));
     max_velocity = std::max(max_velocity, r.bodies[0].velocity_mm_per_ms(2));
   });
   ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+  // The per-block account (one block here) books the same hourglass energy.
+  const std::vector<ExplicitSolver::BlockEnergy> blocks = solver.block_energies();
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0].block, "block");
+  EXPECT_GT(hourglass, 0.0);
+  EXPECT_NEAR(blocks[0].hourglass_mJ, hourglass, 1e-9 * hourglass);
   EXPECT_GT(max_velocity, 0.5); // it bounced back
   EXPECT_DOUBLE_EQ(min_velocity, -1.0);
 }

@@ -233,6 +233,10 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["eroded_elements"] = last.eroded_elements;
   summary["max_damage"] = last.max_damage;
   summary["field_frames"] = fields.frames();
+  for (const solver::ExplicitSolver::BlockEnergy& b : solver.block_energies()) {
+    summary["energy_by_block_mJ"][b.block] = {{"stress_work", b.stress_work_mJ},
+                                              {"hourglass", b.hourglass_mJ}};
+  }
   for (const auto& [key, value] : run.summary(times, probes)) {
     summary[key] = finite_or_nan(value);
   }

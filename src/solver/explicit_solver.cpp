@@ -121,9 +121,9 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     if (end.body < 0 || end.body >= static_cast<int>(model_.bodies.size()) ||
         model_.bodies[static_cast<std::size_t>(end.body)].initial_velocity_mm_per_ms ==
             Vec3::Zero()) {
-      throw std::invalid_argument(fmt::format(
-          "end at body {}: expected a body index in [0, {}) with an initial velocity", end.body,
-          model_.bodies.size()));
+      throw std::invalid_argument(
+          fmt::format("end at body {}: expected a body index in [0, {}) with an initial velocity",
+                      end.body, model_.bodies.size()));
     }
   }
   for (const Contact& c : model_.contacts) {
@@ -136,6 +136,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   pair_results_.resize(pairs_.size());
   element_force_.resize(ne);
   element_hourglass_power_.assign(ne, 0.0);
+  element_hourglass_energy_.assign(ne, 0.0);
   element_bulk_power_.assign(ne, 0.0);
   element_energy_.assign(ne, 0.0);
   hourglass_stress_.assign(ne, {});
@@ -432,6 +433,19 @@ void ExplicitSolver::gather_forces() {
   }
 }
 
+std::vector<ExplicitSolver::BlockEnergy> ExplicitSolver::block_energies() const {
+  std::vector<BlockEnergy> out;
+  for (const mesh::ElementBlock& b : model_.mesh.blocks) {
+    out.push_back({b.name, 0.0, 0.0});
+  }
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    BlockEnergy& b = out[static_cast<std::size_t>(elements_[e].block)];
+    b.stress_work_mJ += element_energy_[e];
+    b.hourglass_mJ += element_hourglass_energy_[e];
+  }
+  return out;
+}
+
 HistoryRow ExplicitSolver::history_row() const {
   HistoryRow row{t_, dt_, cycle_, energy_, {}, 0, 0.0, {}, {}, {}};
   // Work of the element forces, less what hourglass control, bulk viscosity and eroded
@@ -615,6 +629,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
                        [&](std::size_t e, std::array<double, 2>& sum) {
                          sum[0] += element_hourglass_power_[e];
                          sum[1] += element_bulk_power_[e];
+                         element_hourglass_energy_[e] += dt_n * element_hourglass_power_[e];
                        });
     const double hourglass_power = element_sums[0];
     const double bulk_power = element_sums[1];

@@ -77,6 +77,14 @@ public:
   [[nodiscard]] const std::vector<tensor::Vec3>& displacement_mm() const { return u_; }
   [[nodiscard]] const std::vector<tensor::Vec3>& velocity_mm_per_ms() const { return v_; }
   [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
+  /// Per element block, in block order: the stress work and the hourglass energy of its
+  /// elements so far (mJ), summed in element order (LS-DYNA's MATSUM per part).
+  struct BlockEnergy {
+    std::string block;
+    double stress_work_mJ;
+    double hourglass_mJ;
+  };
+  [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
   /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
@@ -117,6 +125,7 @@ private:
   std::vector<tensor::Vec3> force_; ///< internal nodal forces (stress + hourglass + bulk)
   std::vector<std::array<tensor::Vec3, 8>> element_force_;
   std::vector<double> element_hourglass_power_;
+  std::vector<double> element_hourglass_energy_;
   std::vector<double> element_bulk_power_;
   std::vector<double> element_energy_;
   std::vector<std::array<double, 12>> hourglass_stress_;
