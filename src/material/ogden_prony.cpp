@@ -29,13 +29,13 @@ Response OgdenProny::step(const tensor::Mat3& F, std::span<const double> state_o
                                std::span<double, 6>(deviatoric.data(), 6));
     Eigen::Map<const Voigt> deviatoric_old(state_old.data());
     Eigen::Map<Voigt>(state_new.data()) = deviatoric;
-    Voigt total = core_.prony().advance(deviatoric_old, deviatoric, state_old.subspan(6, 6 * core_.prony().size()),
+    Voigt total = core_.prony().advance(deviatoric_old, deviatoric,
+                                        state_old.subspan(6, 6 * core_.prony().size()),
                                         state_new.subspan(6, 6 * core_.prony().size()), factor_of);
     total.head<3>().array() += e.volumetric_kirchhoff_MPa / k.J;
     r.cauchy_MPa = rotate_to_current(total, k.rotation);
     r.wave_speed_mm_per_ms = std::sqrt(e.longitudinal_modulus_MPa / p_.density_g_per_mm3);
-    r.hourglass_wave_speed_mm_per_ms =
-        std::sqrt(e.deviatoric_modulus_MPa / p_.density_g_per_mm3);
+    r.hourglass_wave_speed_mm_per_ms = std::sqrt(e.deviatoric_modulus_MPa / p_.density_g_per_mm3);
     // Ogden's (1972) sufficient condition: every term with mu_j a_j > 0.
     const auto& terms = p_.ogden.terms;
     r.drucker_stable = std::all_of(terms.begin(), terms.end(),

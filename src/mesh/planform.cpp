@@ -51,7 +51,9 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
   // stable time step of a square cell); b = 0.4 takes the corner in to 1.25 a. Interior by
   // transfinite (Coons) interpolation of the four sides.
   constexpr double kRounding = 0.4;
-  const auto rounded = [&](Vec2 q) { return Vec2((1.0 - kRounding) * q + kRounding * a * q.normalized()); };
+  const auto rounded = [&](Vec2 q) {
+    return Vec2((1.0 - kRounding) * q + kRounding * a * q.normalized());
+  };
   const auto right = [&](double v) { return rounded(Vec2(a, a * v)); };
   const auto top = [&](double u) { return rounded(Vec2(a * u, a)); };
   const Vec2 corner = rounded(Vec2(a, a));
