@@ -272,11 +272,7 @@ int run_muscle(MuscleArgs a) {
   const fit::MuscleFitResult r = fit::fit_muscle(a.spec, std::cout);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   material::OgdenPronyParameters p = r.parameters;
-  const fit::MuscleFitRun& best =
-      *std::min_element(r.runs.begin(), r.runs.end(), [&](const auto& x, const auto& y) {
-        return std::abs(x.peak_force_N - a.spec.target_peak_force_N) <
-               std::abs(y.peak_force_N - a.spec.target_peak_force_N);
-      });
+  const fit::MuscleFitRun& best = r.runs[r.best];
   p.source = fmt::format(
       "inverse FE (dermadyn fit muscle): {:.4g} MPa true stress at {:g} % compression, {:g} /s "
       "(material point) and a {:.4g} N peak force in {} (run: {:.4g} N); start set {}",

@@ -171,3 +171,6 @@ set_tests_properties(cli.bad_sam_muscle PROPERTIES LABELS fast)
 add_test(NAME cli.bad_sam_filter
          COMMAND bash -c "${DERMADYN} new sam-impact force_filter_order=3 > ${OUT}/samo.yaml && ${EXPECT} nonzero \"samo.yaml:[0-9]+: key 'force_filter_order': expected an even number of poles, found 3\" -- ${DERMADYN} run ${OUT}/samo.yaml --out ${OUT}/samo")
 set_tests_properties(cli.bad_sam_filter PROPERTIES LABELS fast)
+add_test(NAME cli.bad_sam_edge
+         COMMAND bash -c "${DERMADYN} new sam-impact impactor_edge_radius_mm=30 > ${OUT}/same.yaml && ${EXPECT} nonzero \"same.yaml:[0-9]+: key 'impactor_edge_radius_mm': expected an edge radius at most the radius 20 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/same.yaml --out ${OUT}/same")
+set_tests_properties(cli.bad_sam_edge PROPERTIES LABELS fast)

@@ -58,6 +58,14 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double alpha, int index, std::o
   return out;
 }
 
+/// Index of the run whose peak force is nearest the target.
+std::size_t nearest(const std::vector<MuscleFitRun>& runs, double target_N) {
+  const auto it = std::min_element(runs.begin(), runs.end(), [&](const auto& x, const auto& y) {
+    return std::abs(x.peak_force_N - target_N) < std::abs(y.peak_force_N - target_N);
+  });
+  return static_cast<std::size_t>(it - runs.begin());
+}
+
 } // namespace
 
 double point_compression_stress(const material::OgdenPronyParameters& p, double compression,
@@ -109,11 +117,7 @@ MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
   result.bracketed = fa * fb <= 0.0;
   // Illinois regula falsi: the end kept has its residual halved (Dowell & Jarratt 1971).
   while (result.bracketed && index < spec.max_runs) {
-    const MuscleFitRun& best = *std::min_element(
-        result.runs.begin(), result.runs.end(), [&](const auto& x, const auto& y) {
-          return std::abs(x.peak_force_N - spec.target_peak_force_N) <
-                 std::abs(y.peak_force_N - spec.target_peak_force_N);
-        });
+    const MuscleFitRun& best = result.runs[nearest(result.runs, spec.target_peak_force_N)];
     if (std::abs(best.peak_force_N - spec.target_peak_force_N) <=
         spec.tolerance * spec.target_peak_force_N) {
       break;
@@ -129,11 +133,8 @@ MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
     b = c;
     fb = fc;
   }
-  const MuscleFitRun& best =
-      *std::min_element(result.runs.begin(), result.runs.end(), [&](const auto& x, const auto& y) {
-        return std::abs(x.peak_force_N - spec.target_peak_force_N) <
-               std::abs(y.peak_force_N - spec.target_peak_force_N);
-      });
+  result.best = nearest(result.runs, spec.target_peak_force_N);
+  const MuscleFitRun& best = result.runs[result.best];
   result.converged = std::abs(best.peak_force_N - spec.target_peak_force_N) <=
                      spec.tolerance * spec.target_peak_force_N;
   result.parameters = scaled_to_point(spec.start, best.alpha, spec);

@@ -48,6 +48,7 @@ struct MuscleFitRun {
 struct MuscleFitResult {
   material::OgdenPronyParameters parameters; ///< the best run's
   std::vector<MuscleFitRun> runs;
+  std::size_t best = 0;   ///< index of the run nearest the target peak force
   bool bracketed = false; ///< the target lies between the peak forces at alpha_lo and alpha_hi
   bool converged = false; ///< the best run is within tolerance of the target
 };

@@ -55,6 +55,25 @@ std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, 
   return {{"skin", 0, skin_mm}, {"adipose", 1, adipose_mm}, {"muscle", 2, muscle_mm}};
 }
 
+void check_mesh_sizes(const CaseValues& v) {
+  if (!(v.number("coarse_size_mm") >= v.number("mesh_size_mm"))) {
+    throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
+                                     fmt::format("{} mm", v.number("coarse_size_mm")));
+  }
+}
+
+solver::Shape flat_face(const CaseValues& v, const std::string& edge_key, double radius_mm,
+                        double face_z_mm) {
+  const double edge = v.number(edge_key);
+  if (!(edge <= radius_mm)) {
+    throw material::InvalidParameter(
+        edge_key, fmt::format("an edge radius at most the radius {} mm", radius_mm),
+        fmt::format("{} mm", edge));
+  }
+  return solver::Cylinder{tensor::Vec3(0, 0, face_z_mm), tensor::Vec3(0, 0, -1), radius_mm,
+                          std::max(2.0 * edge, radius_mm), edge};
+}
+
 std::vector<std::size_t> elements_touching(const mesh::Mesh& m, const std::string& set,
                                            const std::string& block) {
   const std::vector<int>& nodes = m.node_set(set).nodes; // sorted

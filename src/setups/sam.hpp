@@ -38,6 +38,14 @@ struct BodyRegion {
 [[nodiscard]] std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm,
                                                            double muscle_mm);
 
+/// Refuses a coarse_size_mm below mesh_size_mm (material::InvalidParameter).
+void check_mesh_sizes(const CaseValues& v);
+
+/// A flat-faced cylinder of `radius_mm` looking down (-z), its face centre at height `face_z_mm`
+/// on the axis, the face's edge rounded by the value of `edge_key` (refused above the radius).
+[[nodiscard]] solver::Shape flat_face(const CaseValues& v, const std::string& edge_key,
+                                      double radius_mm, double face_z_mm);
+
 /// Indices of the elements with a node in `set` (element order of the solver: blocks in order).
 [[nodiscard]] std::vector<std::size_t>
 elements_touching(const mesh::Mesh& m, const std::string& set, const std::string& block = {});

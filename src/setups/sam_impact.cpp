@@ -45,14 +45,7 @@ solver::RigidBody impactor(const CaseValues& v, double skin_top_z) {
   if (v.text("impactor") == "sphere") {
     b.shape = solver::Sphere{Vec3(0, 0, skin_top_z + radius), radius};
   } else {
-    const double edge = v.number("impactor_edge_radius_mm");
-    if (!(edge <= radius)) {
-      throw material::InvalidParameter("impactor_edge_radius_mm",
-                                       "an edge radius at most the impactor radius",
-                                       fmt::format("{} mm", edge));
-    }
-    b.shape =
-        solver::Cylinder{Vec3(0, 0, skin_top_z), down, radius, std::max(2.0 * edge, radius), edge};
+    b.shape = sam::flat_face(v, "impactor_edge_radius_mm", radius, skin_top_z);
   }
   b.mass_g = 0.25 * v.number("impactor_mass_g"); // quarter model
   b.initial_velocity_mm_per_ms = v.number("velocity_m_s") * down;
@@ -69,10 +62,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const double a = v.number("impactor_radius_mm");
   const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
   const double L = v.number("mesh_size_mm");
-  if (!(v.number("coarse_size_mm") >= L)) {
-    throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
-                                     fmt::format("{} mm", v.number("coarse_size_mm")));
-  }
+  sam::check_mesh_sizes(v);
   sam::check_force_filter(v);
   const double dome = v.number("dome_radius_mm");
   if (dome > 0.0 && !(dome > R)) {

@@ -33,10 +33,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                        v.number("muscle_thickness_mm");
   const double L = v.number("mesh_size_mm");
   const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
-  if (!(v.number("coarse_size_mm") >= L)) {
-    throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
-                                     fmt::format("{} mm", v.number("coarse_size_mm")));
-  }
+  sam::check_mesh_sizes(v);
   sam::check_force_filter(v);
   SetupRun run;
   run.model.mesh = mesh::layered_cylinder(
@@ -63,14 +60,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   if (v.text("indenter") == "hemispherical") {
     indenter.shape = solver::Sphere{Vec3(0, 0, a), a};
   } else {
-    const double edge = v.number("indenter_edge_radius_mm");
-    if (!(edge <= a)) {
-      throw material::InvalidParameter("indenter_edge_radius_mm",
-                                       "an edge radius at most the indenter radius",
-                                       fmt::format("{} mm", edge));
-    }
-    indenter.shape =
-        solver::Cylinder{Vec3::Zero(), Vec3(0, 0, -1), a, std::max(2.0 * edge, a), edge};
+    indenter.shape = sam::flat_face(v, "indenter_edge_radius_mm", a, 0.0);
   }
   indenter.fixed_dofs = {true, true, false};
   std::vector<std::pair<double, double>> travel{{0.0, 0.0}, {ramp, -depth}};
