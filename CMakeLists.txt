@@ -41,6 +41,7 @@ add_subdirectory(src/setups)
 add_subdirectory(src/io)
 add_subdirectory(src/data)
 add_subdirectory(src/fit)
+add_subdirectory(src/study)
 add_subdirectory(apps)
 
 include(CTest)

@@ -23,4 +23,7 @@ void add_data_command(CLI::App& app, Action& action);
 /// Adds `dermadyn fit qlv|damage|compression|weibull`.
 void add_fit_command(CLI::App& app, Action& action);
 
+/// Adds `dermadyn study STUDY.yaml --out DIR` and `dermadyn report DIR`.
+void add_study_command(CLI::App& app, Action& action);
+
 } // namespace dermadyn::apps

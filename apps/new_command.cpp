@@ -3,10 +3,12 @@
 ///
 ///   dermadyn new single-element material=skin-upper > se.yaml
 ///   dermadyn new dogbone mesh_size_mm=0.5 rate_per_s=75 > db.yaml
+///   dermadyn new study configurations=all mode=matrix > study.yaml
 ///   dermadyn new --list
 
 #include "apps/commands.hpp"
 #include "io/case_file.hpp"
+#include "study/study_file.hpp"
 
 #include <fmt/format.h>
 #include <memory>
@@ -25,6 +27,8 @@ int run_new(const NewArgs& a) {
     for (const setups::Setup& s : setups::setups()) {
       fmt::print("{:<16} {}\n", s.name, s.description);
     }
+    fmt::print("{:<16} {}\n", "study",
+               "impact study: configurations x masses x velocities (dermadyn study)");
     return a.list ? 0 : 2;
   }
   std::vector<std::pair<std::string, std::string>> overrides;
@@ -34,6 +38,10 @@ int run_new(const NewArgs& a) {
       throw io::InputError("command line", 0, "", "key=value", "'" + kv + "'");
     }
     overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (a.setup == "study") {
+    fmt::print("{}", study::study_yaml(overrides));
+    return 0;
   }
   const setups::Setup* setup = nullptr;
   try {

@@ -11,6 +11,7 @@ packages=(
   libnlopt-cxx-dev
   clang-format
   libvtk9-dev
+  libsqlite3-dev libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
 )
 

@@ -174,3 +174,30 @@ set_tests_properties(cli.bad_sam_filter PROPERTIES LABELS fast)
 add_test(NAME cli.bad_sam_edge
          COMMAND bash -c "${DERMADYN} new sam-impact impactor_edge_radius_mm=30 > ${OUT}/same.yaml && ${EXPECT} nonzero \"same.yaml:[0-9]+: key 'impactor_edge_radius_mm': expected an edge radius at most the radius 20 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/same.yaml --out ${OUT}/same")
 set_tests_properties(cli.bad_sam_edge PROPERTIES LABELS fast)
+
+# Impact studies (tests/study_cli.sh): workers, MPI ranks, threshold against matrix, kill and
+# resume, report.
+foreach(check workers mpi threshold resume report)
+  add_test(NAME cli.study_${check}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.sh ${check} ${DERMADYN} ${OUT})
+  set_tests_properties(cli.study_${check} PROPERTIES LABELS fast)
+endforeach()
+cli_test(bad_study_key nonzero "bad_study_key.yaml:5: key 'velocity_steps_m_s': expected one of the keys"
+         study ${DATA}/bad_study_key.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_mass nonzero "bad_study_mass.yaml:2: key 'masses_g\\[1\\]': expected a positive number, found -3"
+         study ${DATA}/bad_study_mass.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_impactor nonzero "bad_study_impactor.yaml:14: key 'configurations\\[0\\].impactor': expected one of cylinder, sphere, found 'cone'"
+         study ${DATA}/bad_study_impactor.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_velocity nonzero "bad_study_velocity.yaml:10: key 'case.velocity_m_s': expected a sam-impact key the study does not set itself"
+         study ${DATA}/bad_study_velocity.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_range nonzero "bad_study_range.yaml:4: key 'velocity_max_m_s': expected more than velocity_min_m_s \\(10\\), found 5"
+         study ${DATA}/bad_study_range.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_dome nonzero "bad_study_dome.yaml:12: key 'configurations\\[0\\] \\(baseline\\) dome_radius_mm': expected 0 \\(flat\\) or more than the model radius 60 mm, found 30 mm"
+         study ${DATA}/bad_study_dome.yaml --out ${OUT}/bad_study_dome)
+cli_test(bad_study_duplicate nonzero "bad_study_duplicate.yaml:17: key 'configurations\\[1\\].name': expected a name no other configuration has, found 'baseline' again"
+         study ${DATA}/bad_study_duplicate.yaml --out ${OUT}/bad_study)
+cli_test(bad_study_new nonzero "command line: key 'configurations': expected a built-in configuration: one of baseline, .*, found 'pm-cone'"
+         new study configurations=pm-cone)
+cli_test(bad_report_dir nonzero "nothere/results.sqlite: no results store"
+         report ${OUT}/nothere)
+cli_test(new_study 0 "- name: ra-sphere" new study configurations=all mode=matrix)

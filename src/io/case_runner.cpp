@@ -241,7 +241,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
     summary[key] = finite_or_nan(value);
   }
   std::ofstream(out_dir / "summary.json") << summary.dump(2) << '\n';
-  return {end, solver.cycles(), wall};
+  return {end, solver.cycles(), wall, std::move(summary)};
 }
 
 } // namespace dermadyn::io

@@ -7,6 +7,7 @@
 #include "io/case_file.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
 namespace dermadyn::io {
@@ -15,6 +16,7 @@ struct CaseOutcome {
   solver::RunEnd end;
   long cycles;
   double wall_s;
+  nlohmann::json summary; ///< what summary.json holds
 };
 
 /// The summary's `end` value: end_time, first_erosion, impactor_stopped, impactor_left, failed.

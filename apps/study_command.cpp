@@ -1,0 +1,138 @@
+/// dermadyn study — runs an impact study (source ch. 8) into DIR, every finished case committed
+/// to DIR/results.sqlite at once; the same command resumes a killed study. dermadyn report —
+/// writes the study's analyses (thresholds, damage map, injury response) and plots.
+///
+///   dermadyn new study > study.yaml            # the baseline configuration, threshold mode
+///   dermadyn study study.yaml --out baseline   # all cores, one case per worker
+///   mpirun -np 8 dermadyn study study.yaml --out baseline
+///   dermadyn report baseline                   # baseline/report.md and its PNGs
+
+#include "apps/commands.hpp"
+#include "study/mpi.hpp"
+#include "study/report.hpp"
+#include "study/study_file.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#ifndef DERMADYN_SCRIPTS_DIR
+#define DERMADYN_SCRIPTS_DIR "scripts"
+#endif
+
+namespace dermadyn::apps {
+namespace {
+
+struct StudyArgs {
+  std::string study_file;
+  std::string out;
+  int workers = 0;
+};
+
+struct ReportArgs {
+  std::string dir;
+  bool no_plots = false;
+  std::string python = "/usr/bin/python3";
+};
+
+/// The coordinating process: the store, the checks, the workers (and the other ranks).
+int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
+               const study::MpiSession* mpi) {
+  const auto start = std::chrono::steady_clock::now();
+  study::check_configurations(s);
+  std::filesystem::create_directories(a.out);
+  const study::FolderLock lock(a.out);
+  study::ResultsStore store(std::filesystem::path(a.out) / "results.sqlite");
+  study::check_store(s, store);
+  store.save_study(s);
+  study::Coordinator coordinator(s, store, std::cerr);
+  const int ranks = mpi ? mpi->size() : 1;
+  fmt::print(stderr, "study {}: {} configuration(s), {} mass(es), {} mode; {} worker(s){}\n",
+             s.source, s.configurations.size(), s.masses_g.size(),
+             s.mode == study::Mode::matrix ? "matrix" : "threshold", workers + ranks - 1,
+             mpi ? fmt::format(" ({} on rank 0, one on each of {} other ranks)", workers, ranks - 1)
+                 : "");
+  std::function<void()> serve;
+  if (mpi) {
+    serve = [&] { study::serve_ranks(coordinator, *mpi); };
+  }
+  study::run_workers(coordinator, a.out, workers, mpi ? "rank0/" : "", serve);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("study: {} cases run, {} from the store; {} with skin failure, {} stopped on a "
+             "numerical failure; {:.1f} s; wrote {}/results.sqlite (next: dermadyn report {})\n",
+             coordinator.cases_run(), coordinator.cases_from_store(), coordinator.skin_failures(),
+             coordinator.errors(), wall, a.out, a.out);
+  if (coordinator.errors() > 0) {
+    fmt::print(stderr,
+               "dermadyn: warning: {} case(s) stopped on a numerical failure: see "
+               "cases.csv (ok = 0) after dermadyn report, and their case folders\n",
+               coordinator.errors());
+  }
+  return 0;
+}
+
+int run_study(const StudyArgs& a) {
+  const study::StudyDefinition s = study::read_study(a.study_file);
+  const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+  if (!study::launched_by_mpi()) {
+    return coordinate(s, a, a.workers > 0 ? a.workers : cores, nullptr);
+  }
+  const study::MpiSession mpi;
+  if (mpi.rank() > 0) {
+    study::work_for_rank0(a.out, mpi);
+    return 0;
+  }
+  try {
+    return coordinate(s, a, a.workers > 0 ? a.workers : 1, &mpi);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dermadyn: error: {}\n", e.what());
+    mpi.abort(2); // the other ranks wait on rank 0
+  }
+}
+
+int run_report(const ReportArgs& a) {
+  const study::ReportFiles r = study::write_report(a.dir);
+  fmt::print("report: {} cases, {} thresholds found; wrote {}\n", r.cases, r.thresholds_found,
+             r.markdown.string());
+  if (a.no_plots) {
+    return 0;
+  }
+  std::fflush(stdout); // the report line before the script's
+  const std::string script = std::string(DERMADYN_SCRIPTS_DIR) + "/plot_study.py";
+  const std::string command = fmt::format("'{}' '{}' '{}'", a.python, script, a.dir);
+  if (const int status = std::system(command.c_str()); status != 0) {
+    fmt::print(stderr,
+               "dermadyn: error: the plots failed ({} exited with status {}); the tables "
+               "and report.md are written. The script needs Debian's python3-matplotlib "
+               "(scripts/install-deps.sh)\n",
+               command, status);
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace
+
+void add_study_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<StudyArgs>();
+  CLI::App* cmd = app.add_subcommand("study", "Run an impact study (dermadyn new study)");
+  cmd->add_option("study", args->study_file, "study file (.yaml)")->required();
+  cmd->add_option("--out", args->out, "study folder: results.sqlite and cases/")->required();
+  cmd->add_option("--workers", args->workers,
+                  "cases at once on this process (default: all cores; 1 on rank 0 under MPI)")
+      ->check(CLI::Range(1, 4096));
+  cmd->callback([args, &action] { action = [args] { return run_study(*args); }; });
+
+  auto report = std::make_shared<ReportArgs>();
+  CLI::App* rep = app.add_subcommand("report", "Analyse a study folder: tables, plots, report.md");
+  rep->add_option("dir", report->dir, "study folder (dermadyn study --out)")->required();
+  rep->add_flag("--no-plots", report->no_plots, "tables and report.md only");
+  rep->add_option("--python", report->python, "Python with matplotlib (Debian's)");
+  rep->callback([report, &action] { action = [report] { return run_report(*report); }; });
+}
+
+} // namespace dermadyn::apps

@@ -1,0 +1,208 @@
+#!/usr/bin/python3
+"""Plots of an impact study folder (dermadyn report DIR writes the CSV files read here):
+
+    thresholds.png            threshold velocity, energy density and momentum density against
+                              sectional density per configuration, with the less-lethal
+                              munitions of table 13 and the literature thresholds
+    damage_map.png            contours of max damage over velocity x sectional density (matrix)
+    floating_bars.png         velocity of damage initiation to failure per sectional density,
+                              and normalised to each configuration's maximum (matrix)
+    failure_displacement.png  skin displacement at failure against velocity, energy density and
+                              momentum density
+    injury_response.png       Weibull injury response per configuration with the experimental
+                              energy-density thresholds
+
+    /usr/bin/python3 scripts/plot_study.py DIR
+
+Uses Debian's matplotlib (run with /usr/bin/python3)."""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(directory, name):
+    with open(os.path.join(directory, name), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    return float(text) if text not in ("", None) else math.nan
+
+
+def by_configuration(rows):
+    out = {}
+    for r in rows:
+        out.setdefault(r["configuration"], []).append(r)
+    return out
+
+
+def munition_points(ax, munitions, y_key):
+    xs = [number(m["sectional_density_g_cm2"]) for m in munitions]
+    ys = [number(m[y_key]) for m in munitions]
+    ax.scatter(xs, ys, marker="*", s=90, color="black", zorder=5, label="table 13 munitions")
+
+
+def plot_thresholds(directory, thresholds, munitions, literature):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    panels = [("failure_m_s", "velocity_m_s", "threshold velocity (m/s)"),
+              ("energy_density_J_cm2", "energy_density_J_cm2", "energy density (J/cm$^2$)"),
+              ("momentum_density_Ns_cm2", "momentum_density_Ns_cm2",
+               "momentum density (N s/cm$^2$)")]
+    for ax, (key, munition_key, label) in zip(axes, panels):
+        for name, rows in by_configuration(thresholds).items():
+            found = [r for r in rows if r["status"] == "found"]
+            ax.plot([number(r["sectional_density_g_cm2"]) for r in found],
+                    [number(r[key]) for r in found], "o-", label=name)
+        munition_points(ax, munitions, munition_key)
+        ax.set_xscale("log")
+        ax.set_xlabel("sectional density (g/cm$^2$)")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+    for lit in literature:
+        lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
+        sd, v = number(lit["sectional_density_g_cm2"]), number(lit["velocity_m_s"])
+        if not math.isnan(sd):
+            axes[1].scatter([sd], [lo], marker="s", color="grey", zorder=4)
+            axes[1].annotate(lit["what"], (sd, lo), fontsize=7)
+            axes[0].scatter([sd], [v], marker="s", color="grey", zorder=4)
+        elif not math.isnan(lo):
+            axes[1].axhspan(lo, hi, alpha=0.12, label=f"{lit['source']}: {lit['what']}")
+        elif not math.isnan(v):
+            axes[0].axhline(v, color="grey", ls="--", label=f"{lit['source']}: {lit['what']}")
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "thresholds.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_damage_map(directory, cases, munitions):
+    configurations = by_configuration([c for c in cases if c["ok"] == "1"])
+    n = len(configurations)
+    fig, axes = plt.subplots(1, n, figsize=(5 * n, 4.2), squeeze=False)
+    for ax, (name, rows) in zip(axes[0], configurations.items()):
+        sds = sorted({number(r["sectional_density_g_cm2"]) for r in rows})
+        vs = sorted({number(r["velocity_m_s"]) for r in rows})
+        grid = {(number(r["sectional_density_g_cm2"]), number(r["velocity_m_s"])):
+                number(r["max_damage"]) for r in rows}
+        z = [[grid.get((sd, v), math.nan) for sd in sds] for v in vs]
+        if len(sds) > 1 and len(vs) > 1:
+            c = ax.contourf(sds, vs, z, levels=12, cmap="viridis")
+            fig.colorbar(c, ax=ax, label="max damage")
+            failed = [(number(r["sectional_density_g_cm2"]), number(r["velocity_m_s"]))
+                      for r in rows if r["failed"] == "1"]
+            ax.scatter([p[0] for p in failed], [p[1] for p in failed], s=6, color="red",
+                       label="skin failed")
+        munition_points(ax, munitions, "velocity_m_s")
+        ax.set_xscale("log")
+        ax.set_title(name)
+        ax.set_xlabel("sectional density (g/cm$^2$)")
+        ax.set_ylabel("velocity (m/s)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "damage_map.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_floating_bars(directory, thresholds):
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    groups = by_configuration(thresholds)
+    width = 0.8 / max(1, len(groups))
+    for k, (name, rows) in enumerate(groups.items()):
+        rows = [r for r in rows if r["status"] == "found"]
+        lo = [number(r["damage_initiation_m_s"]) for r in rows]
+        hi = [number(r["failure_m_s"]) for r in rows]
+        x = [i + k * width for i in range(len(rows))]
+        top = max(hi) if hi else 1.0
+        axes[0].bar(x, [h - l for h, l in zip(hi, lo)], width, bottom=lo, label=name)
+        axes[1].bar(x, [(h - l) / top for h, l in zip(hi, lo)], width,
+                    bottom=[l / top for l in lo], label=name)
+        labels = [f"{number(r['sectional_density_g_cm2']):.3g}" for r in rows]
+        for ax in axes:
+            ax.set_xticks(range(len(rows)))
+            ax.set_xticklabels(labels)
+    axes[0].set_ylabel("velocity, damage initiation to failure (m/s)")
+    axes[1].set_ylabel("normalised to each curve's maximum")
+    for ax in axes:
+        ax.set_xlabel("sectional density (g/cm$^2$)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "floating_bars.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_failure_displacement(directory, cases):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    keys = [("velocity_m_s", "velocity (m/s)"),
+            ("energy_density_J_cm2", "energy density (J/cm$^2$)"),
+            ("momentum_density_Ns_cm2", "momentum density (N s/cm$^2$)")]
+    for name, rows in by_configuration([c for c in cases if c["failed"] == "1"]).items():
+        for ax, (key, label) in zip(axes, keys):
+            ax.scatter([number(r[key]) for r in rows],
+                       [number(r["max_skin_displacement_mm"]) for r in rows], s=10, label=name)
+            ax.set_xlabel(label)
+    for ax in axes:
+        ax.set_ylabel("skin displacement at failure (mm)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "failure_displacement.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_injury_response(directory, responses, points, literature):
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    pts = by_configuration(points)
+    top = max([number(p["energy_density_J_cm2"]) for p in points] + [60.0])
+    for r in responses:
+        name = r["configuration"]
+        line = None
+        if name in pts:
+            line = ax.scatter([number(p["energy_density_J_cm2"]) for p in pts[name]],
+                              [number(p["normalised_damage"]) for p in pts[name]], s=8)
+        lam, k = number(r["scale_J_cm2"]), number(r["shape"])
+        if not math.isnan(lam):
+            xs = [top * i / 300 for i in range(301)]
+            ax.plot(xs, [1 - math.exp(-((x / lam) ** k)) for x in xs],
+                    color=line.get_facecolor()[0] if line else None,
+                    label=f"{name}: $\\lambda$ = {lam:.3g} J/cm$^2$, k = {k:.3g}")
+    for lit in literature:
+        lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
+        if math.isnan(number(lit["sectional_density_g_cm2"])) and not math.isnan(lo):
+            ax.axvspan(lo, hi, alpha=0.1, label=f"{lit['source']}: {lit['what']}")
+    ax.set_xlabel("impactor energy density (J/cm$^2$)")
+    ax.set_ylabel("normalised damage / injury probability")
+    ax.set_ylim(-0.02, 1.05)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "injury_response.png"), dpi=120)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    directory = sys.argv[1]
+    cases = read(directory, "cases.csv")
+    thresholds = read(directory, "thresholds.csv")
+    munitions = read(directory, "munitions.csv")
+    literature = read(directory, "literature.csv")
+    plot_thresholds(directory, thresholds, munitions, literature)
+    plot_damage_map(directory, cases, munitions)
+    plot_floating_bars(directory, thresholds)
+    plot_failure_displacement(directory, cases)
+    plot_injury_response(directory, read(directory, "injury_response.csv"),
+                         read(directory, "response_points.csv"), literature)
+    print(f"plot_study: wrote {directory}/thresholds.png, damage_map.png, floating_bars.png, "
+          "failure_displacement.png, injury_response.png")
+
+
+if __name__ == "__main__":
+    main()

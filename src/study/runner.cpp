@@ -1,0 +1,265 @@
+#include "study/runner.hpp"
+
+#include "io/case_file.hpp"
+#include "io/case_runner.hpp"
+#include "study/analysis.hpp"
+#include "study/study_file.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <sys/file.h>
+#include <thread>
+#include <unistd.h>
+
+namespace dermadyn::study {
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// A number of the JSON, NaN when missing or null.
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+}
+
+std::string duration_text(double s) {
+  if (s < 90.0) {
+    return fmt::format("{:.0f} s", s);
+  }
+  return s < 5400.0 ? fmt::format("{:.1f} min", s / 60.0) : fmt::format("{:.1f} h", s / 3600.0);
+}
+
+/// The first line where two case files differ, for the refusal message.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream x(a);
+  std::istringstream y(b);
+  std::string la;
+  std::string lb;
+  while (true) {
+    const bool ga = bool(std::getline(x, la));
+    const bool gb = bool(std::getline(y, lb));
+    if (!ga && !gb) {
+      return "";
+    }
+    if (la != lb) {
+      return fmt::format("stored '{}', now '{}'", la.substr(0, la.find("  #")),
+                         lb.substr(0, lb.find("  #")));
+    }
+  }
+}
+
+} // namespace
+
+nlohmann::json result_json(const CaseResult& r) {
+  const auto real = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  return {{"ok", r.ok},
+          {"message", r.message},
+          {"end", r.end},
+          {"failed", r.failed ? 1.0 : 0.0},
+          {"max_damage", real(r.max_damage)},
+          {"failure_time_ms", real(r.failure_time_ms)},
+          {"max_skin_displacement_mm", real(r.max_skin_displacement_mm)},
+          {"edge_max_stretch", real(r.edge_max_stretch)},
+          {"peak_force_N", real(r.peak_force_N)},
+          {"impactor_rebound_m_s", real(r.impactor_rebound_m_s)},
+          {"cycles", r.cycles},
+          {"elements", r.elements},
+          {"wall_s", r.wall_s}};
+}
+
+CaseResult result_from_json(const nlohmann::json& j) {
+  CaseResult r;
+  r.ok = j.value("ok", true);
+  r.message = j.value("message", "");
+  r.end = j.value("end", "");
+  r.failed = number_or_nan(j, "failed") > 0.5;
+  r.max_damage = number_or_nan(j, "max_damage");
+  r.failure_time_ms = number_or_nan(j, "failure_time_ms");
+  r.max_skin_displacement_mm = number_or_nan(j, "max_skin_displacement_mm");
+  r.edge_max_stretch = number_or_nan(j, "edge_max_stretch");
+  r.peak_force_N = number_or_nan(j, "peak_force_N");
+  r.impactor_rebound_m_s = number_or_nan(j, "impactor_rebound_m_s");
+  r.cycles = j.value("cycles", 0L);
+  r.elements = j.value("elements", 0L);
+  r.wall_s = j.value("wall_s", 0.0);
+  return r;
+}
+
+CaseResult run_task(const std::filesystem::path& out, const Task& task) {
+  const std::filesystem::path dir = out / "cases" / task.id;
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "case.yaml";
+  std::ofstream(file) << task.case_yaml;
+  CaseResult r;
+  try {
+    io::LoadedCase loaded = io::load_case(file.string());
+    std::ostream quiet(nullptr);
+    const io::CaseOutcome o = io::run_case(loaded, dir, 1, quiet);
+    r = result_from_json(o.summary);
+    r.ok = o.end.reason != solver::RunEnd::Reason::failed;
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.end = "failed";
+    r.message = e.what();
+  }
+  return r;
+}
+
+Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress)
+    : study_(study), store_(store), progress_(progress), started_s_(now_s()) {
+  std::map<std::string, CaseResult> known;
+  for (auto& [id, c] : store.cases()) {
+    known.emplace(id, c.result);
+  }
+  scheduler_.emplace(study, std::move(known));
+  from_store_ = int(study_rows(study, scheduler_->results()).size());
+}
+
+std::optional<Task> Coordinator::take() {
+  const std::lock_guard lock(mutex_);
+  const std::optional<CaseSpec> c = scheduler_->next();
+  if (!c) {
+    return std::nullopt;
+  }
+  return Task{*c, case_id(study_, *c), case_file_text(study_, *c)};
+}
+
+void Coordinator::complete(const Task& task, const CaseResult& r, const std::string& worker) {
+  const std::lock_guard lock(mutex_);
+  store_.commit(task.id, {study_.configurations[std::size_t(task.spec.configuration)].name,
+                          task.spec.mass_g, task.spec.velocity_m_s, task.case_yaml, r, worker});
+  scheduler_->record(task.spec, r);
+  ++run_;
+  failures_ += r.ok && r.failed;
+  errors_ += !r.ok;
+  const double elapsed = now_s() - started_s_;
+  const int remaining = std::max(0, scheduler_->planned() - from_store_ - run_);
+  const std::string outcome =
+      !r.ok ? fmt::format("ERROR: {}", r.message)
+            : (r.failed ? fmt::format("skin failed at {:.3g} ms", r.failure_time_ms)
+                        : fmt::format("no failure, max damage {:.3g}", r.max_damage));
+  progress_ << fmt::format("[{} run, {} from store, {} skin failures, {} errors; ETA {}{}] {}: "
+                           "{} ({:.1f} s)\n",
+                           run_, from_store_, failures_, errors_,
+                           study_.mode == Mode::threshold ? "at most " : "",
+                           duration_text(elapsed / run_ * remaining), task.id, outcome, r.wall_s);
+  progress_.flush();
+}
+
+bool Coordinator::finished() {
+  const std::lock_guard lock(mutex_);
+  return aborted_ || scheduler_->finished();
+}
+
+void Coordinator::abort() {
+  const std::lock_guard lock(mutex_);
+  aborted_ = true;
+}
+
+FolderLock::FolderLock(const std::filesystem::path& dir)
+    : fd_(::open((dir / "results.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+  if (fd_ < 0) {
+    throw std::runtime_error(fmt::format("{}: cannot create", (dir / "results.lock").string()));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw std::runtime_error(fmt::format(
+        "{}: another dermadyn study is running in this folder (wait for it, or stop it)",
+        dir.string()));
+  }
+}
+
+FolderLock::~FolderLock() {
+  ::close(fd_); // releases the lock
+}
+
+void check_store(const StudyDefinition& study, const ResultsStore& store) {
+  for (const auto& [id, stored] : store.cases()) {
+    for (int k = 0; k < int(study.configurations.size()); ++k) {
+      if (study.configurations[std::size_t(k)].name != stored.configuration) {
+        continue;
+      }
+      const std::string now = case_file_text(study, {k, stored.mass_g, stored.velocity_m_s});
+      if (now != stored.case_yaml) {
+        throw io::InputError(
+            study.source, study.configurations[std::size_t(k)].line,
+            fmt::format("configurations[{}]", k),
+            "the case files of the results already in the store (run with a new --out, or the "
+            "study file that made them)",
+            fmt::format("case {} changed: {}", id, first_difference(stored.case_yaml, now)));
+      }
+    }
+  }
+}
+
+void check_configurations(const StudyDefinition& study) {
+  const std::filesystem::path probe =
+      std::filesystem::temp_directory_path() / fmt::format("dermadyn-study-check-{}", getpid());
+  std::filesystem::create_directories(probe);
+  const std::filesystem::path file = probe / "case.yaml";
+  for (int k = 0; k < int(study.configurations.size()); ++k) {
+    std::ofstream(file) << case_file_text(study,
+                                          {k, study.masses_g.front(), study.velocity_min_m_s});
+    try {
+      (void)io::load_case(file.string());
+    } catch (const io::InputError& e) {
+      std::filesystem::remove_all(probe);
+      // "<case file>:<line>: key 'K': expected E, found F": keep E and F, at the study's line.
+      const std::string what = e.what();
+      const std::size_t at = what.find(": expected ");
+      const std::size_t found = what.rfind(", found ");
+      const bool parsed = at != std::string::npos && found != std::string::npos && found > at;
+      throw io::InputError(study.source, study.configurations[std::size_t(k)].line,
+                           fmt::format("configurations[{}] ({}) {}", k,
+                                       study.configurations[std::size_t(k)].name, e.key()),
+                           parsed ? what.substr(at + 11, found - at - 11)
+                                  : "a case the sam-impact set-up accepts",
+                           parsed ? what.substr(found + 8) : what);
+    }
+  }
+  std::filesystem::remove_all(probe);
+}
+
+void run_workers(Coordinator& coordinator, const std::filesystem::path& out, int workers,
+                 const std::string& worker_prefix, const std::function<void()>& serve) {
+  std::vector<std::thread> threads;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&, w] {
+      try {
+        const std::string name = fmt::format("{}thread{}", worker_prefix, w);
+        while (!coordinator.finished()) {
+          const std::optional<Task> task = coordinator.take();
+          if (!task) { // every open search waits on a case in flight
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            continue;
+          }
+          coordinator.complete(*task, run_task(out, *task), name);
+        }
+      } catch (...) {
+        coordinator.abort(); // the others stop after their case
+        const std::lock_guard lock(failure_mutex);
+        failure = std::current_exception();
+      }
+    });
+  }
+  if (serve) {
+    serve();
+  }
+  for (std::thread& t : threads) {
+    t.join();
+  }
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
+}
+
+} // namespace dermadyn::study

@@ -1,0 +1,97 @@
+#pragma once
+/// @file runner.hpp
+/// Runs a study into DIR: every case is a sam-impact run in DIR/cases/<id>/ (case.yaml,
+/// history.csv, impactor_force.csv, summary.json) on one thread, and its outcome is committed to
+/// DIR/results.sqlite the moment it ends. Cases already in the store are not run again (resume):
+/// a stored case must have been run with the same case file, else the study is refused.
+/// Locally, `workers` threads each run one case at a time; under MPI, rank 0 coordinates (and
+/// runs cases on its own threads) while every other rank asks it for cases (study/mpi.hpp).
+/// Results do not depend on the number of workers or ranks: each case is deterministic and the
+/// threshold search is a function of the results alone.
+
+#include "study/results_store.hpp"
+#include "study/scheduler.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+
+namespace dermadyn::study {
+
+/// One case handed to a worker.
+struct Task {
+  CaseSpec spec;
+  std::string id;
+  std::string case_yaml;
+};
+
+/// A result as JSON under the summary.json names (NaN as null): the MPI message.
+[[nodiscard]] nlohmann::json result_json(const CaseResult& r);
+/// Reads those names (also a summary.json): missing or null numbers are NaN, `ok` defaults
+/// to true.
+[[nodiscard]] CaseResult result_from_json(const nlohmann::json& j);
+
+/// Runs one case in out/cases/<id>/ on the calling thread (one OpenMP thread). A run that stops
+/// on a numerical failure, or a case file the set-up refuses, gives ok = false and its message.
+[[nodiscard]] CaseResult run_task(const std::filesystem::path& out, const Task& task);
+
+/// The scheduler, the store and the progress line behind one lock: what every worker (a local
+/// thread, or rank 0 on behalf of a remote rank) goes through.
+class Coordinator {
+public:
+  Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress);
+  /// The next case, or nullopt when none can start now.
+  [[nodiscard]] std::optional<Task> take();
+  /// Stores the result (at once) and tells the scheduler.
+  void complete(const Task& task, const CaseResult& result, const std::string& worker);
+  /// True when the study is done, or aborted.
+  [[nodiscard]] bool finished();
+  /// Stops handing out cases (a worker failed outside a case: the store, the disk).
+  void abort();
+  [[nodiscard]] int cases_run() const { return run_; }
+  [[nodiscard]] int cases_from_store() const { return from_store_; }
+  [[nodiscard]] int skin_failures() const { return failures_; }
+  [[nodiscard]] int errors() const { return errors_; }
+
+private:
+  const StudyDefinition& study_; // not owned
+  ResultsStore& store_;          // not owned
+  std::ostream& progress_;
+  std::mutex mutex_;
+  std::optional<Scheduler> scheduler_;
+  int run_ = 0;
+  int from_store_ = 0;
+  int failures_ = 0;
+  int errors_ = 0;
+  bool aborted_ = false;
+  double started_s_;
+};
+
+/// Holds DIR/results.lock (flock) for the life of a study: a second `dermadyn study` on the same
+/// folder is refused instead of running the same cases twice. Throws std::runtime_error.
+class FolderLock {
+public:
+  explicit FolderLock(const std::filesystem::path& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+private:
+  int fd_;
+};
+
+/// Builds each configuration's first case: a refusal by the set-up becomes an InputError at
+/// the configuration's line in the study file.
+void check_configurations(const StudyDefinition& study);
+/// Refuses a store whose cases of this study's configurations ran with other case files.
+void check_store(const StudyDefinition& study, const ResultsStore& store);
+
+/// Runs `workers` local threads until the study is finished (or, under MPI on rank 0, alongside
+/// the remote ranks served by `serve`, which returns when they are done).
+void run_workers(Coordinator& coordinator, const std::filesystem::path& out, int workers,
+                 const std::string& worker_prefix, const std::function<void()>& serve = {});
+
+} // namespace dermadyn::study

@@ -1,0 +1,117 @@
+#include "study/scheduler.hpp"
+
+#include <cmath>
+
+namespace dermadyn::study {
+
+Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
+                 const ResultLookup& lookup) {
+  Bisection b{{}, NAN, NAN};
+  const auto at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
+  const double v_min = study.velocity_min_m_s;
+  const double v_max = study.velocity_max_m_s;
+  const CaseResult* top = at(v_max);
+  const CaseResult* bottom = at(v_min);
+  if (!top) {
+    b.wanted.push_back(v_max);
+  }
+  if (!bottom) {
+    b.wanted.push_back(v_min);
+  }
+  if (!b.wanted.empty()) {
+    return b;
+  }
+  if (!top->ok || !bottom->ok) {
+    b.error = true;
+    return b;
+  }
+  if (top->failed) {
+    b.hi_m_s = v_max;
+  } else {
+    b.lo_m_s = v_max; // no failure within the bounds
+  }
+  if (bottom->failed) {
+    b.hi_m_s = v_min; // fails at the lowest velocity already
+    b.lo_m_s = NAN;
+  } else if (top->failed) {
+    b.lo_m_s = v_min;
+  }
+  if (std::isnan(b.lo_m_s) || std::isnan(b.hi_m_s)) {
+    return b;
+  }
+  while (b.hi_m_s - b.lo_m_s > study.tolerance_m_s * (1.0 + 1e-12)) {
+    const double mid = 0.5 * (b.lo_m_s + b.hi_m_s);
+    const CaseResult* r = at(mid);
+    if (!r) {
+      b.wanted.push_back(mid);
+      return b;
+    }
+    if (!r->ok) {
+      b.error = true;
+      return b;
+    }
+    (r->failed ? b.hi_m_s : b.lo_m_s) = mid;
+  }
+  return b;
+}
+
+Scheduler::Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known)
+    : study_(study), results_(std::move(known)) {}
+
+const CaseResult* Scheduler::find(const CaseSpec& c) const {
+  const auto it = results_.find(case_id(study_, c));
+  return it == results_.end() ? nullptr : &it->second;
+}
+
+std::vector<CaseSpec> Scheduler::wanted() const {
+  std::vector<CaseSpec> out;
+  const auto lookup = [this](const CaseSpec& c) { return find(c); };
+  for (int k = 0; k < int(study_.configurations.size()); ++k) {
+    for (const double m : study_.masses_g) {
+      if (study_.mode == Mode::matrix) {
+        for (const double v : study_.velocities_m_s()) {
+          if (!find({k, m, v})) {
+            out.push_back({k, m, v});
+          }
+        }
+      } else {
+        for (const double v : bisect(study_, k, m, lookup).wanted) {
+          out.push_back({k, m, v});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<CaseSpec> Scheduler::next() {
+  for (const CaseSpec& c : wanted()) {
+    if (in_flight_.insert(case_id(study_, c)).second) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+void Scheduler::record(const CaseSpec& c, const CaseResult& r) {
+  const std::string id = case_id(study_, c);
+  in_flight_.erase(id);
+  results_.insert_or_assign(id, r);
+}
+
+bool Scheduler::finished() const {
+  return in_flight_.empty() && wanted().empty();
+}
+
+int Scheduler::planned() const {
+  const int chains = int(study_.configurations.size() * study_.masses_g.size());
+  if (study_.mode == Mode::matrix) {
+    return chains * int(study_.velocities_m_s().size());
+  }
+  const double span = study_.velocity_max_m_s - study_.velocity_min_m_s;
+  const int halvings =
+      span > study_.tolerance_m_s ? int(std::ceil(std::log2(span / study_.tolerance_m_s))) : 0;
+  return chains * (2 + halvings);
+}
+
+} // namespace dermadyn::study

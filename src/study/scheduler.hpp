@@ -1,0 +1,56 @@
+#pragma once
+/// @file scheduler.hpp
+/// Which case runs next. Matrix mode hands out every case once; threshold mode runs, per
+/// (configuration, mass), the two matrix bounds and then bisects the velocity between the
+/// highest one that did not fail and the lowest one that did, down to the tolerance. The
+/// decisions are a pure function of the results so far, so a resumed study replays the finished
+/// cases from the store and continues exactly where it stopped. Not thread-safe: the runner's
+/// coordinator guards it.
+
+#include "study/study.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace dermadyn::study {
+
+using ResultLookup = std::function<const CaseResult*(const CaseSpec&)>;
+
+/// State of one bisection, from the results known so far.
+struct Bisection {
+  std::vector<double> wanted; ///< velocities to run before the search can go on (empty: done)
+  double lo_m_s;              ///< highest velocity known not to fail (NaN: none)
+  double hi_m_s;              ///< lowest velocity known to fail (NaN: none)
+  bool error = false;         ///< a run of the search stopped on a numerical failure
+};
+
+[[nodiscard]] Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
+                               const ResultLookup& lookup);
+
+class Scheduler {
+public:
+  /// `known`: results already in the store, by case id (they are never handed out again).
+  Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known);
+
+  /// The next case to start, or nullopt when none can start now (every open search waits on
+  /// a case in flight) or the study is finished.
+  [[nodiscard]] std::optional<CaseSpec> next();
+  void record(const CaseSpec& c, const CaseResult& r);
+  [[nodiscard]] bool finished() const;
+  [[nodiscard]] const std::map<std::string, CaseResult>& results() const { return results_; }
+  /// Cases this study will run in all: exact for a matrix, the most a search can need in
+  /// threshold mode (for progress and ETA).
+  [[nodiscard]] int planned() const;
+
+private:
+  [[nodiscard]] const CaseResult* find(const CaseSpec& c) const;
+  [[nodiscard]] std::vector<CaseSpec> wanted() const;
+
+  const StudyDefinition& study_; // not owned; outlives the scheduler
+  std::map<std::string, CaseResult> results_;
+  std::set<std::string> in_flight_;
+};
+
+} // namespace dermadyn::study

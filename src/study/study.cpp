@@ -1,0 +1,76 @@
+#include "study/study.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace dermadyn::study {
+
+std::vector<double> StudyDefinition::velocities_m_s() const {
+  std::vector<double> v;
+  const double span = velocity_max_m_s - velocity_min_m_s;
+  const auto steps = static_cast<long>(std::floor(span / velocity_step_m_s + 1e-9));
+  for (long i = 0; i <= steps; ++i) {
+    v.push_back(velocity_min_m_s + double(i) * velocity_step_m_s);
+  }
+  return v;
+}
+
+std::string case_id(const StudyDefinition& study, const CaseSpec& c) {
+  return fmt::format("{}/m{}g/v{}ms", study.configurations.at(std::size_t(c.configuration)).name,
+                     c.mass_g, c.velocity_m_s);
+}
+
+namespace {
+
+/// The source's ch. 8 impactor: a 0.68 calibre (8.636 mm radius) rigid sphere or flat cylinder.
+constexpr double source_radius_mm = 8.636;
+
+Configuration pm(std::string name, const char* impactor, const char* skin) {
+  return {std::move(name),
+          {{"region", "pectoralis-major"},
+           {"impactor", impactor},
+           {"impactor_radius_mm", "8.636"},
+           {"material", skin}},
+          source_radius_mm,
+          0};
+}
+
+} // namespace
+
+std::vector<std::string> builtin_configuration_names() {
+  return {"baseline",        "pm-cylinder", "pm-sphere-upper",
+          "pm-sphere-lower", "eo-sphere",   "ra-sphere"};
+}
+
+Configuration builtin_configuration(const std::string& name) {
+  if (name == "baseline") {
+    return pm(name, "sphere", "skin-average");
+  }
+  if (name == "pm-cylinder") {
+    return pm(name, "cylinder", "skin-average");
+  }
+  if (name == "pm-sphere-upper") {
+    return pm(name, "sphere", "skin-upper");
+  }
+  if (name == "pm-sphere-lower") {
+    return pm(name, "sphere", "skin-lower");
+  }
+  if (name == "eo-sphere" || name == "ra-sphere") {
+    Configuration c = pm(name, "sphere", "skin-average");
+    c.case_keys[0].second = name == "eo-sphere" ? "external-oblique" : "rectus-abdominis";
+    return c;
+  }
+  throw std::invalid_argument(fmt::format("a built-in configuration: one of {}, or all",
+                                          fmt::join(builtin_configuration_names(), ", ")));
+}
+
+std::vector<double> source_masses_g() {
+  return {1, 3, 5, 10, 20, 40};
+}
+
+std::vector<std::pair<std::string, std::string>> study_case_defaults() {
+  return {{"mesh_size_mm", "2"}, {"field_interval_ms", "0"}};
+}
+
+} // namespace dermadyn::study

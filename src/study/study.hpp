@@ -1,0 +1,77 @@
+#pragma once
+/// @file study.hpp
+/// An impact study (source ch. 8): configurations (a body region, an impactor, a skin set, each
+/// a set of sam-impact case keys) crossed with impactor masses and velocities, run either as the
+/// whole matrix or as a threshold search (bisection on velocity per mass). Cases are named by
+/// stable ids ("baseline/m40g/v12.5ms") so a results store can tell which are done.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dermadyn::study {
+
+enum class Mode { matrix, threshold };
+
+/// One column of the study: a name and the sam-impact keys that differ from the set-up's
+/// defaults (text, already checked against the set-up's declarations).
+struct Configuration {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> case_keys;
+  double impactor_radius_mm; ///< for sectional and energy densities
+  int line = 0;              ///< where it stands in the study file (0: built in)
+};
+
+struct StudyDefinition {
+  std::string source; ///< the study file's path (messages), or "built-in"
+  Mode mode = Mode::threshold;
+  std::vector<double> masses_g;
+  double velocity_min_m_s = 5.0;
+  double velocity_max_m_s = 150.0;
+  double velocity_step_m_s = 5.0;
+  double tolerance_m_s = 1.0; ///< threshold mode: bracket width at which bisection stops
+  /// sam-impact keys for every configuration (a configuration's own keys win).
+  std::vector<std::pair<std::string, std::string>> case_keys;
+  std::vector<Configuration> configurations;
+
+  /// The matrix velocities min, min + step, ..., max.
+  [[nodiscard]] std::vector<double> velocities_m_s() const;
+};
+
+/// One simulation of the study.
+struct CaseSpec {
+  int configuration; ///< index into StudyDefinition::configurations
+  double mass_g;
+  double velocity_m_s;
+};
+
+/// "CONFIG/mMASSg/vVELOCITYms" with the shortest exact decimal of each number.
+[[nodiscard]] std::string case_id(const StudyDefinition& study, const CaseSpec& c);
+
+/// What a study keeps of one case run (the sam-impact summary keys, timing and status).
+struct CaseResult {
+  bool ok = true;      ///< false: the run stopped on a numerical failure (see message)
+  std::string message; ///< the run's end message
+  bool failed = false; ///< skin failed (first erosion): open skin injury
+  double max_damage = 0.0;
+  double failure_time_ms = 0.0; ///< NaN when not failed
+  double max_skin_displacement_mm = 0.0;
+  double edge_max_stretch = 1.0;
+  double peak_force_N = 0.0;
+  double impactor_rebound_m_s = 0.0;
+  std::string end; ///< the summary's end reason
+  long cycles = 0;
+  long elements = 0;
+  double wall_s = 0.0;
+};
+
+/// Names of the six built-in configurations of the source's ch. 8, in its order.
+[[nodiscard]] std::vector<std::string> builtin_configuration_names();
+/// Throws std::invalid_argument naming the known ones.
+[[nodiscard]] Configuration builtin_configuration(const std::string& name);
+/// The source's masses: 1, 3, 5, 10, 20, 40 g.
+[[nodiscard]] std::vector<double> source_masses_g();
+/// sam-impact keys every built-in study sets for all configurations (the study mesh, no fields).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> study_case_defaults();
+
+} // namespace dermadyn::study

@@ -1,0 +1,305 @@
+#include "study/study_file.hpp"
+
+#include "io/case_file.hpp"
+#include "io/yaml_reader.hpp"
+#include "setups/setup.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <set>
+#include <sstream>
+
+namespace dermadyn::study {
+namespace {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+const setups::Setup& impact_setup() {
+  return setups::find_setup("sam-impact");
+}
+
+/// Keys the study sets per case, never a configuration.
+bool set_by_study(std::string_view key) {
+  return key == "setup" || key == "impactor_mass_g" || key == "velocity_m_s";
+}
+
+const setups::CaseKey* find_key(std::string_view key) {
+  static const std::vector<setups::CaseKey> keys = setups::all_keys(impact_setup());
+  const auto it = std::find_if(keys.begin(), keys.end(),
+                               [&](const setups::CaseKey& k) { return k.key == key; });
+  return it == keys.end() || set_by_study(key) ? nullptr : &*it;
+}
+
+/// Checks one sam-impact key and value; returns "expected ..." or "" when it is good.
+std::pair<std::string, std::string> check_case_key(const std::string& key,
+                                                   const std::string& text) {
+  const setups::CaseKey* k = find_key(key);
+  if (!k) {
+    return {set_by_study(key) ? "a sam-impact key the study does not set itself (masses_g and "
+                                "the velocity keys set the mass and velocity)"
+                              : "a key of set-up sam-impact (dermadyn new sam-impact lists them)",
+            fmt::format("'{}'", key)};
+  }
+  auto parsed = setups::parse_value(*k, text);
+  if (const auto* expected = std::get_if<std::string>(&parsed)) {
+    return {*expected, "'" + text + "'"};
+  }
+  return {};
+}
+
+double radius_of(const KeyValues& config, const KeyValues& common) {
+  for (const KeyValues* kv : {&config, &common}) {
+    for (const auto& [key, value] : *kv) {
+      if (key == "impactor_radius_mm") {
+        return std::stod(value);
+      }
+    }
+  }
+  return std::stod(std::string(find_key("impactor_radius_mm")->default_value));
+}
+
+/// Reads a map of sam-impact keys (the `case` map or a configuration).
+KeyValues case_keys(const io::YamlFile& file, const YAML::Node& map, const std::string& where,
+                    const std::filesystem::path& base) {
+  KeyValues out;
+  for (const auto& entry : map) {
+    const std::string key = entry.first.Scalar();
+    if (key == "name") {
+      continue;
+    }
+    const std::string path = where + "." + key;
+    if (!entry.second.IsScalar()) {
+      file.fail(entry.second, path, "a single value", io::describe(entry.second));
+    }
+    std::string text = entry.second.Scalar();
+    const auto [expected, found] = check_case_key(key, text);
+    if (!expected.empty()) {
+      file.fail(expected.starts_with("a key") || expected.starts_with("a sam") ? entry.first
+                                                                               : entry.second,
+                path, expected, found);
+    }
+    if (find_key(key)->kind == setups::KeyKind::material &&
+        (text.ends_with(".yaml") || text.ends_with(".yml")) &&
+        std::filesystem::path(text).is_relative()) {
+      text = std::filesystem::absolute(base / text).lexically_normal().string();
+    }
+    out.emplace_back(key, text);
+  }
+  return out;
+}
+
+void check_positive(const io::YamlFile& file, const std::string& key, double v) {
+  if (!(v > 0.0)) {
+    file.fail(file.line_of(key), key, "a positive number", fmt::format("{}", v));
+  }
+}
+
+Mode mode_of(const std::string& text, const std::function<void()>& fail) {
+  if (text == "matrix") {
+    return Mode::matrix;
+  }
+  if (text != "threshold") {
+    fail();
+  }
+  return Mode::threshold;
+}
+
+} // namespace
+
+StudyDefinition read_study(const std::string& path) {
+  const io::YamlFile file(path);
+  const io::YamlMap root = file.root();
+  root.allow_only({"mode", "masses_g", "velocity_min_m_s", "velocity_max_m_s", "velocity_step_m_s",
+                   "threshold_tolerance_m_s", "case", "configurations"});
+  StudyDefinition s;
+  s.source = path;
+  const std::string mode = root.text("mode");
+  s.mode = mode_of(mode, [&] { root.fail("mode", "matrix or threshold", "'" + mode + "'"); });
+  s.masses_g = root.numbers("masses_g");
+  if (s.masses_g.empty()) {
+    root.fail("masses_g", "at least one mass", "an empty list");
+  }
+  std::set<double> seen;
+  for (std::size_t i = 0; i < s.masses_g.size(); ++i) {
+    const std::string key = fmt::format("masses_g[{}]", i);
+    check_positive(file, key, s.masses_g[i]);
+    if (!seen.insert(s.masses_g[i]).second) {
+      file.fail(file.line_of(key), key, "distinct masses", fmt::format("{} twice", s.masses_g[i]));
+    }
+  }
+  for (const char* key :
+       {"velocity_min_m_s", "velocity_max_m_s", "velocity_step_m_s", "threshold_tolerance_m_s"}) {
+    check_positive(file, key, root.number(key));
+  }
+  s.velocity_min_m_s = root.number("velocity_min_m_s");
+  s.velocity_max_m_s = root.number("velocity_max_m_s");
+  s.velocity_step_m_s = root.number("velocity_step_m_s");
+  s.tolerance_m_s = root.number("threshold_tolerance_m_s");
+  if (!(s.velocity_max_m_s > s.velocity_min_m_s)) {
+    root.fail("velocity_max_m_s",
+              fmt::format("more than velocity_min_m_s ({})", s.velocity_min_m_s),
+              fmt::format("{}", s.velocity_max_m_s));
+  }
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  if (root.has("case")) {
+    const YAML::Node node = file.document()["case"];
+    if (!node.IsMap()) {
+      file.fail(node, "case", "a map of sam-impact keys", io::describe(node));
+    }
+    s.case_keys = case_keys(file, node, "case", base);
+  }
+  const YAML::Node list = file.document()["configurations"];
+  if (!list || !list.IsSequence() || list.size() == 0) {
+    file.fail(list ? file.line_of("configurations") : 1, "configurations",
+              "a list of configurations, each a map with a name and sam-impact keys",
+              list ? io::describe(list) : "it missing");
+  }
+  std::set<std::string> names;
+  std::size_t i = 0;
+  for (const YAML::Node& c : list) {
+    const std::string where = fmt::format("configurations[{}]", i);
+    if (!c.IsMap()) {
+      file.fail(c, where, "a map with a name and sam-impact keys", io::describe(c));
+    }
+    const YAML::Node name = c["name"];
+    const std::string n = name && name.IsScalar() ? name.Scalar() : "";
+    const bool good = !n.empty() && std::all_of(n.begin(), n.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+    });
+    if (!good) {
+      file.fail(name ? name : c, where + ".name",
+                "a name of letters, digits, '-' and '_' (it names the case folders)",
+                name ? io::describe(name) : "it missing");
+    }
+    if (!names.insert(n).second) {
+      file.fail(name, where + ".name", "a name no other configuration has", "'" + n + "' again");
+    }
+    KeyValues keys = case_keys(file, c, where, base);
+    const double radius = radius_of(keys, s.case_keys);
+    s.configurations.push_back({n, std::move(keys), radius, file.line_of(where)});
+    ++i;
+  }
+  return s;
+}
+
+std::string case_file_text(const StudyDefinition& study, const CaseSpec& c) {
+  KeyValues overrides = study.case_keys;
+  const Configuration& config = study.configurations.at(std::size_t(c.configuration));
+  overrides.insert(overrides.end(), config.case_keys.begin(), config.case_keys.end());
+  overrides.emplace_back("impactor_mass_g", fmt::format("{}", c.mass_g));
+  overrides.emplace_back("velocity_m_s", fmt::format("{}", c.velocity_m_s));
+  return io::case_yaml(impact_setup(), overrides);
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    out.push_back(part);
+  }
+  return out;
+}
+
+std::string numbers_text(const std::vector<std::string>& parts) {
+  for (const std::string& p : parts) {
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), v);
+    if (ec != std::errc() || ptr != p.data() + p.size() || !(v > 0.0)) {
+      throw io::InputError("command line", 0, "masses_g", "comma-separated positive masses",
+                           "'" + p + "'");
+    }
+  }
+  return fmt::format("[{}]", fmt::join(parts, ", "));
+}
+
+} // namespace
+
+std::string study_yaml(const KeyValues& assignments) {
+  std::vector<std::string> configs = {"baseline"};
+  std::string mode = "threshold";
+  std::string masses = fmt::format("[{}]", fmt::join(source_masses_g(), ", "));
+  std::map<std::string, std::string> numbers = {{"velocity_min_m_s", "5"},
+                                                {"velocity_max_m_s", "150"},
+                                                {"velocity_step_m_s", "5"},
+                                                {"threshold_tolerance_m_s", "1"}};
+  KeyValues common = study_case_defaults();
+  for (const auto& [key, value] : assignments) {
+    if (key == "configurations") {
+      configs = value == "all" ? builtin_configuration_names() : split(value);
+      for (const std::string& c : configs) {
+        try {
+          (void)builtin_configuration(c);
+        } catch (const std::invalid_argument& e) {
+          throw io::InputError("command line", 0, key, e.what(), "'" + c + "'");
+        }
+      }
+    } else if (key == "mode") {
+      mode_of(value, [&] {
+        throw io::InputError("command line", 0, key, "matrix or threshold", "'" + value + "'");
+      });
+      mode = value;
+    } else if (key == "masses_g") {
+      masses = numbers_text(split(value));
+    } else if (numbers.count(key)) {
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+      if (ec != std::errc() || ptr != value.data() + value.size() || !(v > 0.0)) {
+        throw io::InputError("command line", 0, key, "a positive number", "'" + value + "'");
+      }
+      numbers[key] = value;
+    } else {
+      const auto [expected, found] = check_case_key(key, value);
+      if (!expected.empty()) {
+        throw io::InputError("command line", 0, key,
+                             "a study key (configurations, mode, masses_g, velocity_min_m_s, "
+                             "velocity_max_m_s, velocity_step_m_s, threshold_tolerance_m_s) or " +
+                                 expected,
+                             found);
+      }
+      std::erase_if(common, [&](const auto& kv) { return kv.first == key; });
+      common.emplace_back(key, value);
+    }
+  }
+  std::ostringstream out;
+  out << "# dermadyn impact study (source ch. 8): configurations x masses x velocities.\n"
+         "# Run: dermadyn study FILE.yaml --out DIR   (mpirun -np N dermadyn study ... on a "
+         "cluster)\n"
+         "# Report: dermadyn report DIR\n";
+  out << fmt::format("mode: {}  # matrix: every mass x velocity; threshold: per mass, the bounds "
+                     "then bisection on velocity\n",
+                     mode);
+  out << fmt::format("masses_g: {}  # impactor masses [g]\n", masses);
+  out << fmt::format("velocity_min_m_s: {}  # lowest velocity, and lower bound of the search "
+                     "[m/s]\n",
+                     numbers["velocity_min_m_s"]);
+  out << fmt::format("velocity_max_m_s: {}  # highest velocity, and upper bound of the search "
+                     "[m/s]\n",
+                     numbers["velocity_max_m_s"]);
+  out << fmt::format("velocity_step_m_s: {}  # matrix velocity step [m/s]\n",
+                     numbers["velocity_step_m_s"]);
+  out << fmt::format("threshold_tolerance_m_s: {}  # threshold mode: bisection stops when the "
+                     "bracket is this narrow [m/s]\n",
+                     numbers["threshold_tolerance_m_s"]);
+  out << "case:  # sam-impact keys for every configuration (dermadyn new sam-impact lists them)\n";
+  for (const auto& [key, value] : common) {
+    const setups::CaseKey* k = find_key(key);
+    const std::string unit = k->unit == "-" ? "" : fmt::format(" [{}]", k->unit);
+    out << fmt::format("  {}: {}  # {}{}\n", key, value, k->meaning, unit);
+  }
+  out << "configurations:  # name, then the sam-impact keys that differ from case:\n";
+  for (const std::string& name : configs) {
+    const Configuration c = builtin_configuration(name);
+    out << fmt::format("  - name: {}\n", c.name);
+    for (const auto& [key, value] : c.case_keys) {
+      out << fmt::format("    {}: {}\n", key, value);
+    }
+  }
+  return out.str();
+}
+
+} // namespace dermadyn::study

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# study_cli.sh CHECK DERMADYN OUT — end-to-end checks of `dermadyn study` and `dermadyn report`
+# on a small study (1 configuration, 2 masses x 3 velocities, coarse mesh):
+#   workers    1 and 2 workers give the same cases.csv (no timing in it)
+#   mpi        mpirun -np 2 gives the same cases.csv as 1 worker
+#   threshold  the threshold search's bracket and the matrix bracket overlap, per mass
+#   resume     a study killed after some cases and run again loses and repeats none, and ends
+#              with the results of an uninterrupted run
+#   report     report.md and the five plots are written
+set -euo pipefail
+check=$1 dermadyn=$2 out=$3/study_$1
+py=/usr/bin/python3
+rm -rf "$out" && mkdir -p "$out"
+cd "$out"
+
+small() { # small MODE > file
+  "$dermadyn" new study mode="$1" masses_g=1,40 velocity_min_m_s=10 velocity_max_m_s=70 \
+    velocity_step_m_s=30 threshold_tolerance_m_s=8 mesh_size_mm=3 coarse_size_mm=6
+}
+cases() { "$dermadyn" report "$1" --no-plots > /dev/null && cat "$1/cases.csv"; }
+rows() { $py -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from cases').fetchone()[0])" "$1/results.sqlite" 2>/dev/null || echo 0; }
+
+small matrix > matrix.yaml
+case $check in
+workers)
+  "$dermadyn" study matrix.yaml --out w1 --workers 1
+  "$dermadyn" study matrix.yaml --out w2 --workers 2
+  diff <(cases w1) <(cases w2)
+  test "$(rows w1)" -eq 6
+  ;;
+mpi)
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+  "$dermadyn" study matrix.yaml --out w1 --workers 1
+  mpirun -np 2 --oversubscribe "$dermadyn" study matrix.yaml --out mpi 2>&1 | tee mpi.log
+  grep -q "one on each of 1 other ranks" mpi.log
+  diff <(cases w1) <(cases mpi)
+  $py -c "import sqlite3,sys; w={r[0] for r in sqlite3.connect('mpi/results.sqlite').execute('select worker from cases')}; print(w); sys.exit(not ('rank1' in w and 'rank0/thread0' in w))"
+  ;;
+threshold)
+  small threshold > threshold.yaml
+  "$dermadyn" study matrix.yaml --out m
+  "$dermadyn" study threshold.yaml --out t
+  cases m > /dev/null && cases t > /dev/null
+  $py - m/thresholds.csv t/thresholds.csv <<'PY'
+import csv, math, sys
+m = {r["mass_g"]: r for r in csv.DictReader(open(sys.argv[1]))}
+t = {r["mass_g"]: r for r in csv.DictReader(open(sys.argv[2]))}
+ok = True
+for mass, a in m.items():
+    b = t[mass]
+    print(mass, a["status"], a["no_failure_m_s"], a["failure_m_s"], "|", b["status"], b["no_failure_m_s"], b["failure_m_s"])
+    if a["status"] != b["status"]:
+        ok = False
+    elif a["status"] == "found":
+        lo_m, hi_m, lo_t, hi_t = (float(x) for x in (a["no_failure_m_s"], a["failure_m_s"], b["no_failure_m_s"], b["failure_m_s"]))
+        # Both brackets hold the threshold: they overlap (the search need not land on the grid).
+        ok &= max(lo_m, lo_t) < min(hi_m, hi_t) and hi_t - lo_t <= 8.0
+sys.exit(not ok)
+PY
+  ;;
+resume)
+  "$dermadyn" study matrix.yaml --out whole --workers 1
+  "$dermadyn" study matrix.yaml --out killed --workers 1 > first.log 2>&1 &
+  pid=$!
+  for _ in $(seq 600); do
+    [ "$(rows killed)" -ge 2 ] && break
+    sleep 0.05
+  done
+  # A second study on the same folder meanwhile is refused.
+  ! "$dermadyn" study matrix.yaml --out killed 2> locked.log
+  grep -q "another dermadyn study is running in this folder" locked.log
+  kill -9 $pid
+  wait $pid || true
+  before=$(rows killed)
+  echo "killed after $before stored cases"
+  [ "$before" -ge 2 ] && [ "$before" -lt 6 ]
+  "$dermadyn" study matrix.yaml --out killed --workers 2 | tee second.log
+  grep -q "$((6 - before)) cases run, $before from the store" second.log
+  test "$(rows killed)" -eq 6
+  diff <(cases whole) <(cases killed)
+  # A third run does nothing.
+  "$dermadyn" study matrix.yaml --out killed | grep -q "0 cases run, 6 from the store"
+  # The same folder with another mesh is refused, naming the case and the key.
+  sed 's/mesh_size_mm: 3/mesh_size_mm: 2.5/' matrix.yaml > changed.yaml
+  ! "$dermadyn" study changed.yaml --out killed 2> changed.log
+  grep -q "changed.yaml:[0-9]*: key 'configurations\[0\]': expected the case files of the results already in the store .* changed: stored 'mesh_size_mm: 3', now 'mesh_size_mm: 2.5'" changed.log
+  ;;
+report)
+  "$dermadyn" study matrix.yaml --out r
+  "$dermadyn" report r > report.log
+  grep -q "report: 6 cases" report.log
+  for f in report.md thresholds.png damage_map.png floating_bars.png failure_displacement.png injury_response.png thresholds.csv injury_response.csv munitions.csv; do
+    test -s "r/$f" || { echo "missing r/$f"; exit 1; }
+  done
+  grep -q "## Failure thresholds" r/report.md
+  grep -q "0.68 calibre paintball" r/report.md
+  ;;
+*)
+  echo "unknown check $check"; exit 2 ;;
+esac
+echo "study_cli $check: ok"

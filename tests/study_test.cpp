@@ -1,0 +1,257 @@
+// The impact study's pure parts: densities, the scheduler's matrix and bisection (against a
+// synthetic threshold, with resume and parallel hand-out), the threshold and injury-response
+// analyses, the results store and the study file reader.
+
+#include "io/input_error.hpp"
+#include "study/analysis.hpp"
+#include "study/results_store.hpp"
+#include "study/scheduler.hpp"
+#include "study/study_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <set>
+
+namespace dermadyn::study {
+namespace {
+
+StudyDefinition small_study(Mode mode) {
+  StudyDefinition s;
+  s.source = "test";
+  s.mode = mode;
+  s.masses_g = {1, 40};
+  s.velocity_min_m_s = 5;
+  s.velocity_max_m_s = 150;
+  s.velocity_step_m_s = 5;
+  s.tolerance_m_s = 1;
+  s.configurations = {builtin_configuration("baseline")};
+  return s;
+}
+
+/// A synthetic skin: fails at and above a threshold that falls with mass; damage grows from
+/// half of it.
+CaseResult synthetic(const CaseSpec& c) {
+  const double threshold = c.mass_g < 10 ? 97.3 : 23.1;
+  CaseResult r;
+  r.failed = c.velocity_m_s >= threshold;
+  r.max_damage = r.failed ? 0.45 : std::max(0.0, 0.45 * (2.0 * c.velocity_m_s / threshold - 1));
+  return r;
+}
+
+/// Runs the scheduler to the end; returns every case handed out, in order.
+std::vector<std::string> drive(Scheduler& s, const StudyDefinition& d, int at_most = 1 << 30) {
+  std::vector<std::string> ids;
+  while (!s.finished() && int(ids.size()) < at_most) {
+    const std::optional<CaseSpec> c = s.next();
+    EXPECT_TRUE(c.has_value()); // one worker: never waits
+    ids.push_back(case_id(d, *c));
+    s.record(*c, synthetic(*c));
+  }
+  return ids;
+}
+
+TEST(StudyDensities, SourceImpactorValues) {
+  // Reference data: 0.68 calibre, area 2.343 cm^2; 1 g -> 0.427, 40 g -> 17.07 g/cm^2.
+  EXPECT_NEAR(presented_area_cm2(8.636), 2.343, 5e-4);
+  EXPECT_NEAR(sectional_density_g_cm2(1, 8.636), 0.427, 5e-4);
+  EXPECT_NEAR(sectional_density_g_cm2(40, 8.636), 17.07, 5e-3);
+  // 0.5 * 0.003 kg * (86 m/s)^2 / 2.343 cm^2 (the paintball of table 13).
+  EXPECT_NEAR(energy_density_J_cm2(3, 86, 8.636), 0.5 * 0.003 * 86 * 86 / 2.3430, 1e-3);
+  EXPECT_NEAR(momentum_density_Ns_cm2(3, 86, 8.636), 0.003 * 86 / 2.3430, 1e-4);
+}
+
+TEST(StudyScheduler, MatrixRunsEveryCaseOnce) {
+  const StudyDefinition d = small_study(Mode::matrix);
+  Scheduler s(d, {});
+  const std::vector<std::string> ids = drive(s, d);
+  EXPECT_EQ(ids.size(), 60u);
+  EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()).size(), 60u);
+  EXPECT_EQ(s.planned(), 60);
+}
+
+TEST(StudyScheduler, BisectionBracketsTheThresholdWithinTolerance) {
+  const StudyDefinition d = small_study(Mode::threshold);
+  Scheduler s(d, {});
+  const std::vector<std::string> ids = drive(s, d);
+  EXPECT_LE(int(ids.size()), s.planned());
+  const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
+    const auto it = s.results().find(case_id(d, c));
+    return it == s.results().end() ? nullptr : &it->second;
+  };
+  for (const auto& [mass, threshold] : {std::pair{1.0, 97.3}, std::pair{40.0, 23.1}}) {
+    const Bisection b = bisect(d, 0, mass, lookup);
+    EXPECT_TRUE(b.wanted.empty());
+    EXPECT_LT(b.lo_m_s, threshold);
+    EXPECT_GE(b.hi_m_s, threshold);
+    EXPECT_LE(b.hi_m_s - b.lo_m_s, d.tolerance_m_s);
+  }
+  // The matrix bracket and the bisection's overlap (the analysis reads both the same way).
+  const StudyDefinition m = small_study(Mode::matrix);
+  Scheduler sm(m, {});
+  drive(sm, m);
+  const std::vector<Threshold> tm = thresholds(m, study_rows(m, sm.results()));
+  const std::vector<Threshold> tt = thresholds(d, study_rows(d, s.results()));
+  ASSERT_EQ(tm.size(), tt.size());
+  for (std::size_t i = 0; i < tm.size(); ++i) {
+    EXPECT_EQ(tm[i].status, ThresholdStatus::found);
+    EXPECT_LT(std::max(tm[i].lo_m_s, tt[i].lo_m_s), std::min(tm[i].hi_m_s, tt[i].hi_m_s));
+    EXPECT_LE(tm[i].hi_m_s - tm[i].lo_m_s, d.velocity_step_m_s);
+  }
+}
+
+TEST(StudyScheduler, BoundsOutsideTheThreshold) {
+  StudyDefinition d = small_study(Mode::threshold);
+  d.velocity_max_m_s = 20; // 1 g never fails; 40 g fails at neither end
+  d.velocity_min_m_s = 5;
+  Scheduler s(d, {});
+  EXPECT_EQ(drive(s, d).size(), 4u); // both ends of each mass, no bisection
+  const std::vector<Threshold> t = thresholds(d, study_rows(d, s.results()));
+  EXPECT_EQ(t[0].status, ThresholdStatus::above_max);
+  EXPECT_EQ(t[1].status, ThresholdStatus::above_max);
+  d.velocity_min_m_s = 30;
+  d.velocity_max_m_s = 40; // 40 g fails at the lowest already
+  Scheduler s2(d, {});
+  drive(s2, d);
+  EXPECT_EQ(thresholds(d, study_rows(d, s2.results()))[1].status, ThresholdStatus::below_min);
+}
+
+TEST(StudyScheduler, ResumeContinuesWithoutRepeating) {
+  const StudyDefinition d = small_study(Mode::threshold);
+  Scheduler whole(d, {});
+  const std::vector<std::string> all = drive(whole, d);
+  Scheduler first(d, {});
+  const std::vector<std::string> before = drive(first, d, 5);
+  Scheduler resumed(d, first.results()); // what the store holds
+  const std::vector<std::string> after = drive(resumed, d);
+  std::vector<std::string> joined = before;
+  joined.insert(joined.end(), after.begin(), after.end());
+  EXPECT_EQ(std::set<std::string>(joined.begin(), joined.end()),
+            std::set<std::string>(all.begin(), all.end()));
+  EXPECT_EQ(joined.size(), all.size()); // nothing run twice
+}
+
+TEST(StudyScheduler, HandsOutBothBoundsAtOnceThenWaits) {
+  StudyDefinition d = small_study(Mode::threshold);
+  d.masses_g = {40};
+  Scheduler s(d, {});
+  const auto a = s.next();
+  const auto b = s.next();
+  ASSERT_TRUE(a && b);
+  EXPECT_NE(a->velocity_m_s, b->velocity_m_s);
+  EXPECT_FALSE(s.next()); // the search waits on both
+  EXPECT_FALSE(s.finished());
+  s.record(*a, synthetic(*a));
+  EXPECT_FALSE(s.next());
+  s.record(*b, synthetic(*b));
+  const auto c = s.next();
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->velocity_m_s, 77.5);
+}
+
+TEST(StudyAnalysis, InjuryResponseRecoversAWeibull) {
+  // Normalised damage laid on a known Weibull in energy density.
+  StudyDefinition d = small_study(Mode::matrix);
+  std::map<std::string, CaseResult> results;
+  const double r = d.configurations[0].impactor_radius_mm;
+  for (const double m : d.masses_g) {
+    for (const double v : d.velocities_m_s()) {
+      CaseResult c;
+      const double p = fit::weibull_cdf(energy_density_J_cm2(m, v, r), 20.0, 2.5);
+      c.failed = p > 0.999;
+      c.max_damage = 0.45 * p;
+      results.emplace(case_id(d, {0, m, v}), c);
+    }
+  }
+  const std::vector<InjuryResponse> ir = injury_responses(d, study_rows(d, results));
+  ASSERT_EQ(ir.size(), 1u);
+  ASSERT_TRUE(ir[0].fit);
+  EXPECT_NEAR(ir[0].fit->scale, 20.0, 0.2);
+  EXPECT_NEAR(ir[0].fit->shape, 2.5, 0.1);
+  EXPECT_GT(ir[0].fit->r2, 0.999);
+}
+
+TEST(StudyAnalysis, DamageInitiationAndFailureDisplacement) {
+  const StudyDefinition d = small_study(Mode::matrix);
+  Scheduler s(d, {});
+  drive(s, d);
+  const std::vector<Threshold> t = thresholds(d, study_rows(d, s.results()));
+  EXPECT_DOUBLE_EQ(t[1].hi_m_s, 25);         // 40 g: first grid velocity >= 23.1
+  EXPECT_DOUBLE_EQ(t[1].initiation_m_s, 15); // damage from half the threshold
+  EXPECT_NEAR(t[1].energy_density_J_cm2, energy_density_J_cm2(40, 25, 8.636), 1e-12);
+}
+
+std::filesystem::path temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("dermadyn_study_test_" + name);
+}
+
+TEST(StudyStore, RoundTripAndOneRowPerCase) {
+  const std::filesystem::path file = temp("store.sqlite");
+  std::filesystem::remove(file);
+  const StudyDefinition d = small_study(Mode::threshold);
+  {
+    ResultsStore store(file);
+    CaseResult r = synthetic({0, 40, 30});
+    r.failure_time_ms = NAN;
+    r.cycles = 1234;
+    store.commit("baseline/m40g/v30ms", {"baseline", 40, 30, "setup: sam-impact\n", r, "t0"});
+    EXPECT_THROW(store.commit("baseline/m40g/v30ms", {"baseline", 40, 30, "x", r, "t1"}),
+                 std::runtime_error);
+    store.save_study(d);
+  }
+  const ResultsStore again(file);
+  const auto cases = again.cases();
+  ASSERT_EQ(cases.size(), 1u);
+  const StoredCase& c = cases.at("baseline/m40g/v30ms");
+  EXPECT_TRUE(c.result.failed);
+  EXPECT_TRUE(std::isnan(c.result.failure_time_ms));
+  EXPECT_EQ(c.result.cycles, 1234);
+  EXPECT_EQ(c.worker, "t0");
+  const StudyDefinition back = again.study();
+  EXPECT_EQ(back.masses_g, d.masses_g);
+  EXPECT_EQ(back.mode, Mode::threshold);
+  EXPECT_EQ(back.configurations[0].case_keys, d.configurations[0].case_keys);
+  std::filesystem::remove(file);
+}
+
+TEST(StudyFile, NewStudyReadsBack) {
+  const std::filesystem::path file = temp("all.yaml");
+  std::ofstream(file) << study_yaml({{"configurations", "all"}, {"mesh_size_mm", "3"}});
+  const StudyDefinition s = read_study(file.string());
+  EXPECT_EQ(s.configurations.size(), 6u);
+  EXPECT_EQ(s.mode, Mode::threshold);
+  EXPECT_EQ(s.masses_g, source_masses_g());
+  EXPECT_EQ(s.velocities_m_s().size(), 30u);
+  EXPECT_DOUBLE_EQ(s.configurations[0].impactor_radius_mm, 8.636);
+  EXPECT_NE(case_file_text(s, {5, 40, 35}).find("region: rectus-abdominis"), std::string::npos);
+  EXPECT_NE(case_file_text(s, {5, 40, 35}).find("mesh_size_mm: 3"), std::string::npos);
+  EXPECT_NE(case_file_text(s, {5, 40, 35}).find("velocity_m_s: 35"), std::string::npos);
+  std::filesystem::remove(file);
+}
+
+TEST(StudyFile, RefusesWithLineAndKey) {
+  const std::filesystem::path file = temp("bad.yaml");
+  const auto refuses = [&](const std::string& text, int line, const std::string& key) {
+    std::ofstream(file) << text;
+    try {
+      (void)read_study(file.string());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const io::InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  const std::string head = "mode: matrix\nmasses_g: [1]\nvelocity_min_m_s: 5\nvelocity_max_m_s: "
+                           "10\nvelocity_step_m_s: 5\nthreshold_tolerance_m_s: 1\n";
+  refuses(head + "configurations:\n  - name: a\n    friction: -1\n", 9,
+          "configurations[0].friction");
+  refuses(head + "configurations:\n  - name: a b\n", 8, "configurations[0].name");
+  refuses(head + "configurations: []\n", 7, "configurations");
+  refuses(head + "case: 3\nconfigurations:\n  - name: a\n", 7, "case");
+  refuses("mode: sweep\n" + head.substr(13) + "configurations:\n  - name: a\n", 1, "mode");
+  std::filesystem::remove(file);
+}
+
+} // namespace
+} // namespace dermadyn::study
