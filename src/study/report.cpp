@@ -63,14 +63,15 @@ void write_cases(const std::filesystem::path& dir, const StudyDefinition& s,
   std::ofstream out = open(dir / "cases.csv");
   out << "id,configuration,mass_g,velocity_m_s,sectional_density_g_cm2,energy_density_J_cm2,"
          "momentum_density_Ns_cm2,ok,failed,max_damage,failure_time_ms,max_skin_displacement_mm,"
-         "edge_max_stretch,edge_ok,peak_force_N,impactor_rebound_m_s,end\n";
+         "edge_max_stretch,edge_ok,peak_force_N,impactor_rebound_m_s,hourglass_to_internal,"
+         "energy_balance_error,end\n";
   std::ofstream timing = open(dir / "timing.csv");
   timing << "id,worker,elements,cycles,wall_s,element_cycles_per_s\n";
   for (const CaseRow& c : rows) {
     const double r = s.configurations[std::size_t(c.configuration)].impactor_radius_mm;
     const CaseResult& x = c.result;
     const std::string id = case_id(s, {c.configuration, c.mass_g, c.velocity_m_s});
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", id,
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", id,
                        s.configurations[std::size_t(c.configuration)].name, c.mass_g,
                        c.velocity_m_s, num(sectional_density_g_cm2(c.mass_g, r)),
                        num(energy_density_J_cm2(c.mass_g, c.velocity_m_s, r)),
@@ -78,7 +79,8 @@ void write_cases(const std::filesystem::path& dir, const StudyDefinition& s,
                        int(x.failed), num(x.max_damage), num(x.failure_time_ms),
                        num(x.max_skin_displacement_mm), num(x.edge_max_stretch),
                        int(x.edge_max_stretch < edge_limit), num(x.peak_force_N),
-                       num(x.impactor_rebound_m_s), x.end);
+                       num(x.impactor_rebound_m_s), num(x.hourglass_to_internal),
+                       num(x.energy_balance_error), x.end);
     timing << fmt::format("{},{},{},{},{:.3f},{:.4g}\n", id, stored.at(id).worker, x.elements,
                           x.cycles, x.wall_s,
                           x.wall_s > 0 ? double(x.elements) * double(x.cycles) / x.wall_s : 0.0);
@@ -271,6 +273,27 @@ ReportFiles write_report(const std::filesystem::path& dir) {
     }
   }
   md << "\nEvery case with its edge stretch: cases.csv (edge_ok).\n";
+  md << "\n## Numerical quality\n\nHourglass energy over internal energy (before any erosion; "
+        "the usual limit is 0.1) and the largest energy-balance error, per configuration.\n\n"
+        "| configuration | hourglass/internal median | max | cases over 0.1 | balance error max "
+        "|\n|---|---|---|---|---|\n";
+  for (int k = 0; k < int(s.configurations.size()); ++k) {
+    std::vector<double> hg;
+    double balance = 0.0;
+    for (const CaseRow& c : rows) {
+      if (c.configuration == k && c.result.ok && std::isfinite(c.result.hourglass_to_internal)) {
+        hg.push_back(c.result.hourglass_to_internal);
+        balance = std::max(balance, c.result.energy_balance_error);
+      }
+    }
+    if (hg.empty()) {
+      continue;
+    }
+    std::sort(hg.begin(), hg.end());
+    md << fmt::format(
+        "| {} | {:.3f} | {:.3f} | {} of {} | {:.2g} |\n", name(k), hg[hg.size() / 2], hg.back(),
+        std::count_if(hg.begin(), hg.end(), [](double h) { return h > 0.1; }), hg.size(), balance);
+  }
   return {int(rows.size()), found, dir / "report.md"};
 }
 

@@ -28,6 +28,8 @@ CREATE TABLE IF NOT EXISTS cases (
   edge_max_stretch REAL,
   peak_force_N REAL,
   impactor_rebound_m_s REAL,
+  hourglass_to_internal REAL,
+  energy_balance_error REAL,
   cycles INTEGER NOT NULL,
   elements INTEGER NOT NULL,
   wall_s REAL NOT NULL,
@@ -143,8 +145,8 @@ std::map<std::string, StoredCase> ResultsStore::cases() const {
   Statement q(db_,
               "SELECT id, configuration, mass_g, velocity_m_s, case_yaml, ok, message, "
               "end_reason, failed, max_damage, failure_time_ms, max_skin_displacement_mm, "
-              "edge_max_stretch, peak_force_N, impactor_rebound_m_s, cycles, elements, wall_s, "
-              "worker FROM cases",
+              "edge_max_stretch, peak_force_N, impactor_rebound_m_s, hourglass_to_internal, "
+              "energy_balance_error, cycles, elements, wall_s, worker FROM cases",
               file_);
   std::map<std::string, StoredCase> out;
   int rc = 0;
@@ -165,10 +167,12 @@ std::map<std::string, StoredCase> ResultsStore::cases() const {
     r.edge_max_stretch = q.column_real(12);
     r.peak_force_N = q.column_real(13);
     r.impactor_rebound_m_s = q.column_real(14);
-    r.cycles = q.column_integer(15);
-    r.elements = q.column_integer(16);
-    r.wall_s = q.column_real(17);
-    c.worker = q.column_text(18);
+    r.hourglass_to_internal = q.column_real(15);
+    r.energy_balance_error = q.column_real(16);
+    r.cycles = q.column_integer(17);
+    r.elements = q.column_integer(18);
+    r.wall_s = q.column_real(19);
+    c.worker = q.column_text(20);
     out.emplace(q.column_text(0), std::move(c));
   }
   if (rc != SQLITE_DONE) {
@@ -180,7 +184,7 @@ std::map<std::string, StoredCase> ResultsStore::cases() const {
 void ResultsStore::commit(const std::string& id, const StoredCase& c) {
   Statement q(db_,
               "INSERT INTO cases VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
-              "?14, ?15, ?16, ?17, ?18, ?19, ?20)",
+              "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22)",
               file_);
   const CaseResult& r = c.result;
   q.text(1, id);
@@ -198,11 +202,13 @@ void ResultsStore::commit(const std::string& id, const StoredCase& c) {
   q.real(13, r.edge_max_stretch);
   q.real(14, r.peak_force_N);
   q.real(15, r.impactor_rebound_m_s);
-  q.integer(16, r.cycles);
-  q.integer(17, r.elements);
-  q.real(18, r.wall_s);
-  q.text(19, c.worker);
-  q.text(20, fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr))));
+  q.real(16, r.hourglass_to_internal);
+  q.real(17, r.energy_balance_error);
+  q.integer(18, r.cycles);
+  q.integer(19, r.elements);
+  q.real(20, r.wall_s);
+  q.text(21, c.worker);
+  q.text(22, fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr))));
   if (sqlite3_step(q.get()) != SQLITE_DONE) {
     throw std::runtime_error(
         fmt::format("{}: cannot store case {}: {}", file_.string(), id, sqlite3_errmsg(db_)));

@@ -69,6 +69,8 @@ nlohmann::json result_json(const CaseResult& r) {
           {"edge_max_stretch", real(r.edge_max_stretch)},
           {"peak_force_N", real(r.peak_force_N)},
           {"impactor_rebound_m_s", real(r.impactor_rebound_m_s)},
+          {"hourglass_to_internal", real(r.hourglass_to_internal)},
+          {"energy_balance_error_max", real(r.energy_balance_error)},
           {"cycles", r.cycles},
           {"elements", r.elements},
           {"wall_s", r.wall_s}};
@@ -86,6 +88,8 @@ CaseResult result_from_json(const nlohmann::json& j) {
   r.edge_max_stretch = number_or_nan(j, "edge_max_stretch");
   r.peak_force_N = number_or_nan(j, "peak_force_N");
   r.impactor_rebound_m_s = number_or_nan(j, "impactor_rebound_m_s");
+  r.hourglass_to_internal = number_or_nan(j, "hourglass_to_internal");
+  r.energy_balance_error = number_or_nan(j, "energy_balance_error_max");
   r.cycles = j.value("cycles", 0L);
   r.elements = j.value("elements", 0L);
   r.wall_s = j.value("wall_s", 0.0);

@@ -59,7 +59,9 @@ struct CaseResult {
   double edge_max_stretch = 1.0;
   double peak_force_N = 0.0;
   double impactor_rebound_m_s = 0.0;
-  std::string end; ///< the summary's end reason
+  double hourglass_to_internal = 0.0; ///< before any erosion: a quality check (< 0.1)
+  double energy_balance_error = 0.0;  ///< the largest, relative to the total
+  std::string end;                    ///< the summary's end reason
   long cycles = 0;
   long elements = 0;
   double wall_s = 0.0;
