@@ -113,20 +113,22 @@ def plot_damage_map(directory, cases, munitions):
 def plot_floating_bars(directory, thresholds):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     groups = by_configuration(thresholds)
+    densities = sorted({number(r["sectional_density_g_cm2"]) for r in thresholds})
+    slot = {sd: i for i, sd in enumerate(densities)}  # every configuration at its own density
     width = 0.8 / max(1, len(groups))
     for k, (name, rows) in enumerate(groups.items()):
         rows = [r for r in rows if r["status"] == "found"]
         lo = [number(r["damage_initiation_m_s"]) for r in rows]
         hi = [number(r["failure_m_s"]) for r in rows]
-        x = [i + k * width for i in range(len(rows))]
+        x = [slot[number(r["sectional_density_g_cm2"])] + (k - (len(groups) - 1) / 2) * width
+             for r in rows]
         top = max(hi) if hi else 1.0
         axes[0].bar(x, [h - l for h, l in zip(hi, lo)], width, bottom=lo, label=name)
         axes[1].bar(x, [(h - l) / top for h, l in zip(hi, lo)], width,
                     bottom=[l / top for l in lo], label=name)
-        labels = [f"{number(r['sectional_density_g_cm2']):.3g}" for r in rows]
-        for ax in axes:
-            ax.set_xticks(range(len(rows)))
-            ax.set_xticklabels(labels)
+    for ax in axes:
+        ax.set_xticks(range(len(densities)))
+        ax.set_xticklabels([f"{sd:.3g}" for sd in densities])
     axes[0].set_ylabel("velocity, damage initiation to failure (m/s)")
     axes[1].set_ylabel("normalised to each curve's maximum")
     for ax in axes:
