@@ -14,8 +14,8 @@ rm -rf "$out" && mkdir -p "$out"
 cd "$out"
 
 small() { # small MODE > file
-  "$dermadyn" new study mode="$1" masses_g=1,40 velocity_min_m_s=10 velocity_max_m_s=70 \
-    velocity_step_m_s=30 threshold_tolerance_m_s=8 mesh_size_mm=3 coarse_size_mm=6
+  "$dermadyn" new study mode="$1" masses_g=1,40 velocity_min_m_s=20 velocity_max_m_s=110 \
+    velocity_step_m_s=45 threshold_tolerance_m_s=8 mesh_size_mm=3 coarse_size_mm=6
 }
 cases() { "$dermadyn" report "$1" --no-plots > /dev/null && cat "$1/cases.csv"; }
 rows() { $py -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from cases').fetchone()[0])" "$1/results.sqlite" 2>/dev/null || echo 0; }
@@ -55,6 +55,7 @@ for mass, a in m.items():
         lo_m, hi_m, lo_t, hi_t = (float(x) for x in (a["no_failure_m_s"], a["failure_m_s"], b["no_failure_m_s"], b["failure_m_s"]))
         # Both brackets hold the threshold: they overlap (the search need not land on the grid).
         ok &= max(lo_m, lo_t) < min(hi_m, hi_t) and hi_t - lo_t <= 8.0
+ok &= any(r["status"] == "found" for r in t.values())
 sys.exit(not ok)
 PY
   ;;
