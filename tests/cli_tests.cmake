@@ -60,6 +60,8 @@ cli_test(new_list 0 "dogbone +quarter dogbone" new --list)
 cli_test(new_bad_key nonzero "command line: key 'mesh_size': expected a key of set-up dogbone" new dogbone mesh_size=2)
 cli_test(new_bad_value nonzero "key 'mesh_size_mm': expected a number in \\[0.05, 20\\] mm, found '-1'" new dogbone mesh_size_mm=-1)
 cli_test(new_bad_setup nonzero "key 'SETUP': expected a set-up: one of single-element, dogbone, indentation, sam-relaxation, sam-impact, found 'drop-test'" new drop-test)
+cli_test(run_bad_formulation_blocks nonzero "case_bad_blocks.yaml:34: key 'formulation_blocks': expected all, or block names of this set-up separated by commas \\(muscle, adipose, skin\\), found 'fat'"
+         run ${DATA}/case_bad_blocks.yaml --out ${OUT}/bad_blocks)
 cli_test(run_bad_case nonzero "case_bad_range.yaml:12: key 'time_step_safety'" run ${DATA}/case_bad_range.yaml --out ${OUT}/bad)
 cli_test(run_missing_case nonzero "nothere.yaml: expected a readable YAML file" run ${DATA}/nothere.yaml)
 

@@ -1,4 +1,5 @@
-// One-point hex8: the mean gradient, the patch test on a distorted mesh, hourglass shapes.
+// Hex8: the one-point mean gradient, the patch test on a distorted mesh, hourglass shapes; the
+// 2x2x2 quadrature and forces of the selectively reduced element.
 #include "material/material.hpp"
 #include "mesh/block_generator.hpp"
 #include "solver/hex8.hpp"
@@ -157,6 +158,73 @@ TEST(Hex8, PatchTestOnADistortedMeshGivesUniformStress) {
     if (interior[n]) {
       EXPECT_LE(force[n].norm(), 1e-10 * first.norm()) << "node " << n;
       worst.add(force[n].norm() / first.norm());
+    }
+  }
+}
+
+TEST(Hex8, QuadratureWeightsSumToTheVolumeAndGiveTheMeanGradient) {
+  // Exact for the trilinear map: sum_p dV0_p = V0 and sum_p dN_a/dX(p) dV0_p = b0_a.
+  const Nodes8 x = distorted_hex();
+  const Hex8Gradient g = hex8_gradient(x);
+  const Hex8Quadrature q = hex8_quadrature(x);
+  double volume = 0.0;
+  for (std::size_t p = 0; p < 8; ++p) {
+    EXPECT_GT(q.volume_mm3[p], 0.0);
+    volume += q.volume_mm3[p];
+  }
+  EXPECT_NEAR(volume, g.volume_mm3, 1e-13 * g.volume_mm3);
+  for (std::size_t a = 0; a < 8; ++a) {
+    Vec3 b = Vec3::Zero();
+    for (std::size_t p = 0; p < 8; ++p) {
+      b += q.volume_mm3[p] * q.dN_dX[p][a];
+    }
+    EXPECT_LE((b - g.b[a]).norm(), 1e-13 * g.b[a].norm()) << "node " << a;
+  }
+}
+
+TEST(Hex8, SelectiveForcesPassThePatchTestOnADistortedMesh) {
+  // x = c + A X on a 3x3x3 block with moved interior nodes: F = A at every Gauss point, the
+  // element forces equal sigma b_a, and the interior nodes' forces vanish.
+  mesh::Mesh m = mesh::block_mesh({Vec3::Zero(), Vec3(3, 3, 3), {3, 3, 3}, 0, "patch"});
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  std::vector<bool> interior(static_cast<std::size_t>(m.node_count()), false);
+  for (int n = 0; n < m.node_count(); ++n) {
+    const Vec3& p = m.coordinates_mm[static_cast<std::size_t>(n)];
+    interior[static_cast<std::size_t>(n)] = (p.array() > 0.5).all() && (p.array() < 2.5).all();
+    if (interior[static_cast<std::size_t>(n)]) {
+      m.coordinates_mm[static_cast<std::size_t>(n)] += Vec3(u(rng), u(rng), u(rng));
+    }
+  }
+  const Mat3 A = (Mat3() << 1.2, 0.05, 0.0, -0.03, 0.9, 0.02, 0.01, 0.04, 0.95).finished();
+  const Mat3 sigma = (Mat3() << 0.4, 0.1, -0.05, 0.1, -0.2, 0.03, -0.05, 0.03, 0.7).finished();
+  std::array<Mat3, 8> cauchy;
+  cauchy.fill(sigma);
+  std::vector<Vec3> force(static_cast<std::size_t>(m.node_count()), Vec3::Zero());
+  test::Worst worst("selective patch test: |F_p - A| and interior force / (|sigma| h^2)");
+  for (const mesh::Hex8& e : m.blocks[0].elements) {
+    const Nodes8 X = nodes_of(m, e, m.coordinates_mm);
+    Nodes8 x;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = Vec3(0.1, 0.2, -0.1) + A * X[a];
+    }
+    const Hex8Quadrature q = hex8_quadrature(X);
+    const std::array<Mat3, 8> F = point_deformation_gradients(x, q);
+    for (const Mat3& Fp : F) {
+      EXPECT_LE((Fp - A).norm(), 1e-13);
+      worst.add((Fp - A).norm());
+    }
+    const Hex8Gradient g = hex8_gradient(x);
+    const auto f = selective_forces(F, cauchy, q, g, g.volume_mm3 / hex8_gradient(X).volume_mm3);
+    for (std::size_t a = 0; a < 8; ++a) {
+      EXPECT_LE((f[a] - sigma * g.b[a]).norm(), 1e-12 * sigma.norm()) << "node " << a;
+      force[static_cast<std::size_t>(e[a])] += f[a];
+    }
+  }
+  for (std::size_t n = 0; n < force.size(); ++n) {
+    if (interior[n]) {
+      EXPECT_LE(force[n].norm(), 1e-12 * sigma.norm()) << "node " << n;
+      worst.add(force[n].norm() / sigma.norm());
     }
   }
 }

@@ -40,7 +40,7 @@ double driver_stress(const std::vector<point::PointRow>& rows, double stretch) {
   return rows.back().true_stress_MPa;
 }
 
-TEST(ExplicitSolver, SingleSkinElementFollowsThePointDriverAndErodesAtFailure) {
+void single_element_follows_the_point_driver(ElementFormulation formulation) {
   const material::Material law = material::builtin("skin-average");
   point::PathOptions path;
   path.rate_per_s = 180.0;
@@ -51,6 +51,7 @@ TEST(ExplicitSolver, SingleSkinElementFollowsThePointDriverAndErodesAtFailure) {
 
   Model model = single_element(law, 180.0, 5.0);
   model.controls.end_at_first_erosion = true;
+  model.controls.element_formulation = formulation;
   ExplicitSolver solver(model);
   std::vector<HistoryRow> rows;
   std::vector<double> stretch;
@@ -75,6 +76,76 @@ TEST(ExplicitSolver, SingleSkinElementFollowsThePointDriverAndErodesAtFailure) {
   EXPECT_GE(stretch.back(), failure);
   EXPECT_LT(stretch.back(), failure + 0.002);
   EXPECT_LT(rows.back().energy.balance_error(), 0.01);
+}
+
+TEST(ExplicitSolver, SingleSkinElementFollowsThePointDriverAndErodesAtFailure) {
+  single_element_follows_the_point_driver(ElementFormulation::one_point);
+}
+
+TEST(ExplicitSolver, SelectiveSingleElementFollowsThePointDriverAndErodesAtFailure) {
+  // Uniform stretch: every Gauss point sees the same F, so the fully integrated element
+  // gives the one-point answer.
+  single_element_follows_the_point_driver(ElementFormulation::selective_reduced);
+}
+
+/// A free linear-elastic unit cube set moving in the hourglass mode u = A (eta zeta, -xi zeta, 0)
+/// (nodal speeds 1e-3 mm/ms), without hourglass control: the time at which node 0's x velocity
+/// first comes through zero (a quarter period), or -1 if it has not by `end_ms`.
+double hourglass_quarter_period(ElementFormulation formulation, double G, double rho,
+                                double end_ms) {
+  Model m;
+  m.mesh = mesh::block_mesh({});
+  m.materials.push_back(
+      material::LinearViscoelastic({"elastic", "test", rho, 2.0 * G / 3.0, G, G, 1.0e-3}));
+  for (int n = 0; n < 8; ++n) {
+    const Vec3 s = 2.0 * m.mesh.coordinates_mm[static_cast<std::size_t>(n)] - Vec3(1, 1, 1);
+    m.mesh.node_sets.push_back({"node" + std::to_string(n), {n}});
+    m.initial_velocities.push_back(
+        {"node" + std::to_string(n), 1.0e-3 * Vec3(s(1) * s(2), -s(0) * s(2), 0.0)});
+  }
+  m.controls.element_formulation = formulation;
+  m.controls.hourglass_coefficient = 0.0;
+  m.controls.bulk_viscosity_linear = 0.0;
+  m.controls.bulk_viscosity_quadratic = 0.0;
+  // About 500 steps a period: the central-difference frequency error (omega dt)^2 / 24 is 1e-5.
+  m.controls.time_step_safety = 0.02;
+  m.controls.end_time_ms = end_ms;
+  m.controls.history_interval_ms = 1.0e-9; // every cycle
+  ExplicitSolver solver(m);
+  double previous_t = 0.0;
+  double previous_v = solver.velocity_mm_per_ms()[0](0);
+  double crossing = -1.0;
+  double previous_row = 0.0;
+  solver.run([&](const HistoryRow& r) {
+    // The velocities of a row at t(n+1) are v(n+1/2): they belong to the middle of the step.
+    const double t = 0.5 * (previous_row + r.time_ms);
+    previous_row = r.time_ms;
+    const double v = solver.velocity_mm_per_ms()[0](0);
+    if (crossing < 0.0 && r.time_ms > 0.0 && v * previous_v <= 0.0 && previous_v != 0.0) {
+      crossing = previous_t + (t - previous_t) * previous_v / (previous_v - v);
+    }
+    previous_t = t;
+    previous_v = v;
+  });
+  return crossing;
+}
+
+TEST(ExplicitSolver, SelectiveElementResistsTheHourglassModeAtItsAnalyticFrequency) {
+  // u = (a eta zeta, b xi zeta, c xi eta) on the unit cube has no normal strain (F-bar changes
+  // nothing) and eps_xy = (a + b) zeta, eps_xz = (a + c) eta, eps_yz = (b + c) xi: the fully
+  // integrated element stores G int |eps|^2 dV = (2 G / 3) q^T M q, M = [[2,1,1],[1,2,1],
+  // [1,1,2]] (the 2x2x2 rule is exact for it), against the lumped rho |q'|^2 / 2. The mode
+  // a = -b, c = 0 is M's eigenvector of eigenvalue 1: omega^2 = 4 G / (3 rho). The one-point
+  // element without hourglass control does not resist it at all.
+  const double G = 1.0;
+  const double rho = 1.0e-3;
+  const double quarter = 0.5 * std::acos(-1.0) / std::sqrt(4.0 * G / (3.0 * rho));
+  const double measured =
+      hourglass_quarter_period(ElementFormulation::selective_reduced, G, rho, 2.0 * quarter);
+  test::Worst worst("selective hex8 hourglass-mode quarter period vs analytic");
+  worst.relative(measured, quarter);
+  EXPECT_NEAR(measured, quarter, 1e-4 * quarter);
+  EXPECT_LT(hourglass_quarter_period(ElementFormulation::one_point, G, rho, 2.0 * quarter), 0.0);
 }
 
 TEST(ExplicitSolver, DilatationalWaveArrivesAtTheMaterialWaveSpeed) {
@@ -122,19 +193,29 @@ TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {
              {"z_min", {false, false, true}}};
   m.velocities = {{"z_max", 2, Curve({{0.0, 0.36}})}};
   m.controls.end_time_ms = 1.6;
-  ExplicitSolver solver(m);
-  HistoryRow last{};
-  const RunEnd end = solver.run([&](const HistoryRow& r) { last = r; });
-  ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
-  EXPECT_GT(last.energy.external_work, 0.0);
-  test::Worst worst("energy balance error, stretched skin block");
-  worst.add(last.energy.balance_error());
-  EXPECT_LT(last.energy.balance_error(), 0.01);
-  EXPECT_LT(last.energy.hourglass, 0.1 * last.energy.internal);
+  for (const ElementFormulation formulation :
+       {ElementFormulation::one_point, ElementFormulation::selective_reduced}) {
+    m.controls.element_formulation = formulation;
+    ExplicitSolver solver(m);
+    HistoryRow last{};
+    const RunEnd end = solver.run([&](const HistoryRow& r) { last = r; });
+    ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+    EXPECT_GT(last.energy.external_work, 0.0);
+    const bool selective = formulation == ElementFormulation::selective_reduced;
+    test::Worst worst(selective ? "energy balance error, stretched skin block, selective"
+                                : "energy balance error, stretched skin block, one-point");
+    worst.add(last.energy.balance_error());
+    EXPECT_LT(last.energy.balance_error(), 0.01);
+    EXPECT_LT(last.energy.hourglass, 0.1 * last.energy.internal);
+    if (selective) {
+      EXPECT_EQ(last.energy.hourglass, 0.0);
+    }
+  }
 }
 
 /// History and final fields of a 4 x 4 x 4 skin block pulled at 180 /s on `threads` threads.
-std::pair<std::vector<HistoryRow>, std::vector<Vec3>> run_block(int threads) {
+std::pair<std::vector<HistoryRow>, std::vector<Vec3>>
+run_block(int threads, ElementFormulation formulation = ElementFormulation::one_point) {
   omp_set_num_threads(threads);
   Model m;
   m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(4, 4, 4), {4, 4, 4}, 0, "block"});
@@ -142,6 +223,7 @@ std::pair<std::vector<HistoryRow>, std::vector<Vec3>> run_block(int threads) {
   m.fixed = {{"z_min", {true, true, true}}};
   m.velocities = {{"z_max", 2, Curve({{0.0, 0.72}})}};
   m.controls.end_time_ms = 0.5;
+  m.controls.element_formulation = formulation;
   ExplicitSolver solver(m);
   std::vector<HistoryRow> rows;
   solver.run([&](const HistoryRow& r) { rows.push_back(r); });
@@ -149,9 +231,11 @@ std::pair<std::vector<HistoryRow>, std::vector<Vec3>> run_block(int threads) {
   return {rows, solver.displacement_mm()};
 }
 
-TEST(ExplicitSolver, BitwiseIdenticalOnOneAndTwoThreads) {
-  const auto [rows1, u1] = run_block(1);
-  const auto [rows2, u2] = run_block(2);
+class ThreadCount : public ::testing::TestWithParam<ElementFormulation> {};
+
+TEST_P(ThreadCount, BitwiseIdenticalOnOneAndTwoThreads) {
+  const auto [rows1, u1] = run_block(1, GetParam());
+  const auto [rows2, u2] = run_block(2, GetParam());
   ASSERT_EQ(rows1.size(), rows2.size());
   for (std::size_t i = 0; i < rows1.size(); ++i) {
     EXPECT_EQ(rows1[i].time_ms, rows2[i].time_ms);
@@ -163,6 +247,10 @@ TEST(ExplicitSolver, BitwiseIdenticalOnOneAndTwoThreads) {
     EXPECT_EQ(u1[n], u2[n]);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ExplicitSolver, ThreadCount,
+                         ::testing::Values(ElementFormulation::one_point,
+                                           ElementFormulation::selective_reduced));
 
 /// Two identical elastic blocks meeting head-on at +-v are, by symmetry, one block hitting a
 /// rigid frictionless plane: modelled so, without hourglass control or bulk viscosity, the

@@ -11,6 +11,8 @@ unload_from_stretch: 1.5  # load-unload-reload: stretch where unloading starts; 
 unload_to_stretch: 1.2  # load-unload-reload: stretch where reloading starts; a number in [1, 5]
 time_step_safety: 0.9  # factor on the stable time step of the stiffest element; a number in [0.01, 1]
 hourglass_form: viscous  # Flanagan-Belytschko hourglass control form; one of viscous, stiffness
+element_formulation: one-point  # hex8 formulation: one-point with hourglass control (LS-DYNA ELFORM 1) or fully integrated, selectively reduced (ELFORM 2: 2x2x2 points, F-bar, no hourglass modes); one of one-point, selective-reduced
+formulation_blocks: all  # element blocks that take element_formulation, comma-separated (all: every block); the others are one-point; a text value
 hourglass_coefficient: 0.1  # hourglass coefficient (LS-DYNA default 0.1); a number in [0, 1]
 bulk_viscosity_linear: 0.06  # linear bulk viscosity coefficient; a number in [0, 1]
 bulk_viscosity_quadratic: 1.5  # quadratic bulk viscosity coefficient; a number in [0, 10]

@@ -90,6 +90,7 @@ LoadedCase load_case(const std::string& path) {
   }
   try {
     out.run = out.setup->build(out.values, std::move(law));
+    setups::check_controls(out.run.model);
   } catch (const material::InvalidParameter& e) {
     throw InputError(path, file.line_of(e.key()), e.key(), e.expected(), e.found());
   }

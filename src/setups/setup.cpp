@@ -6,6 +6,7 @@
 #include "setups/sam_relaxation.hpp"
 #include "setups/single_element.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -18,6 +19,13 @@ const std::vector<CaseKey>& common_keys() {
        "factor on the stable time step of the stiffest element", 0.01, 1.0},
       {"hourglass_form", KeyKind::choice, "viscous", "-",
        "Flanagan-Belytschko hourglass control form", 0, 0, "viscous|stiffness"},
+      {"element_formulation", KeyKind::choice, "one-point", "-",
+       "hex8 formulation: one-point with hourglass control (LS-DYNA ELFORM 1) or fully "
+       "integrated, selectively reduced (ELFORM 2: 2x2x2 points, F-bar, no hourglass modes)",
+       0, 0, "one-point|selective-reduced"},
+      {"formulation_blocks", KeyKind::text, "all", "-",
+       "element blocks that take element_formulation, comma-separated (all: every block); "
+       "the others are one-point"},
       {"hourglass_coefficient", KeyKind::number, "0.1", "-",
        "hourglass coefficient (LS-DYNA default 0.1)", 0.0, 1.0},
       {"bulk_viscosity_linear", KeyKind::number, "0.06", "-", "linear bulk viscosity coefficient",
@@ -69,12 +77,43 @@ solver::Controls controls_from(const CaseValues& v) {
   c.time_step_safety = v.number("time_step_safety");
   c.hourglass_form = v.text("hourglass_form") == "stiffness" ? solver::HourglassForm::stiffness
                                                              : solver::HourglassForm::viscous;
+  c.element_formulation = v.text("element_formulation") == "selective-reduced"
+                              ? solver::ElementFormulation::selective_reduced
+                              : solver::ElementFormulation::one_point;
+  if (const std::string& blocks = v.text("formulation_blocks"); blocks != "all") {
+    std::size_t start = 0;
+    while (start <= blocks.size()) {
+      const std::size_t comma = std::min(blocks.find(',', start), blocks.size());
+      std::string name = blocks.substr(start, comma - start);
+      const auto first = name.find_first_not_of(' ');
+      const auto last = name.find_last_not_of(' ');
+      c.formulation_blocks.push_back(
+          first == std::string::npos ? std::string() : name.substr(first, last - first + 1));
+      start = comma + 1;
+    }
+  }
   c.hourglass_coefficient = v.number("hourglass_coefficient");
   c.bulk_viscosity_linear = v.number("bulk_viscosity_linear");
   c.bulk_viscosity_quadratic = v.number("bulk_viscosity_quadratic");
   c.end_at_first_erosion = v.boolean("end_at_first_erosion");
   c.history_interval_ms = v.number("history_interval_ms");
   return c;
+}
+
+void check_controls(const solver::Model& model) {
+  std::vector<std::string> names;
+  for (const mesh::ElementBlock& b : model.mesh.blocks) {
+    names.push_back(b.name);
+  }
+  for (const std::string& name : model.controls.formulation_blocks) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw material::InvalidParameter(
+          "formulation_blocks",
+          fmt::format("all, or block names of this set-up separated by commas ({})",
+                      fmt::join(names, ", ")),
+          fmt::format("'{}'", name));
+    }
+  }
 }
 
 } // namespace dermadyn::setups

@@ -71,5 +71,8 @@ struct Setup {
 [[nodiscard]] std::vector<CaseKey> all_keys(const Setup& setup);
 /// Solver controls from the common keys.
 [[nodiscard]] solver::Controls controls_from(const CaseValues& values);
+/// Checks the controls against the built model: every `formulation_blocks` name is a block
+/// (material::InvalidParameter on that key).
+void check_controls(const solver::Model& model);
 
 } // namespace dermadyn::setups

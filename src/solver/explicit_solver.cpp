@@ -61,6 +61,25 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   const mesh::Mesh& m = model_.mesh;
   m.validate();
   const int nodes = m.node_count();
+  const Controls& controls = model_.controls;
+  for (const std::string& name : controls.formulation_blocks) {
+    if (std::none_of(m.blocks.begin(), m.blocks.end(),
+                     [&](const mesh::ElementBlock& b) { return b.name == name; })) {
+      std::vector<std::string> names;
+      for (const mesh::ElementBlock& b : m.blocks) {
+        names.push_back(b.name);
+      }
+      throw std::invalid_argument(
+          fmt::format("element formulation blocks: expected one of {}, found '{}'",
+                      fmt::join(names, ", "), name));
+    }
+  }
+  const auto selective = [&](const mesh::ElementBlock& block) {
+    return controls.element_formulation == ElementFormulation::selective_reduced &&
+           (controls.formulation_blocks.empty() ||
+            std::find(controls.formulation_blocks.begin(), controls.formulation_blocks.end(),
+                      block.name) != controls.formulation_blocks.end());
+  };
   for (std::size_t b = 0; b < m.blocks.size(); ++b) {
     const mesh::ElementBlock& block = m.blocks[b];
     if (block.material < 0 || block.material >= static_cast<int>(model_.materials.size())) {
@@ -68,7 +87,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
                                               block.name, block.material, model_.materials.size()));
     }
     for (const mesh::Hex8& e : block.elements) {
-      elements_.push_back({static_cast<int>(b), block.material, e});
+      elements_.push_back({static_cast<int>(b), block.material, e, selective(block) ? 0 : -1});
     }
   }
   const std::size_t ne = elements_.size();
@@ -159,14 +178,29 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
     }
+    if (elements_[e].quadrature >= 0) {
+      elements_[e].quadrature = static_cast<int>(quadrature_.size());
+      quadrature_.push_back(hex8_quadrature(x));
+      for (const double w : quadrature_.back().volume_mm3) {
+        if (!(w > 0.0)) {
+          throw std::invalid_argument(
+              fmt::format("element {} (block {}): inverted at a Gauss point of the reference mesh",
+                          e, m.blocks[static_cast<std::size_t>(elements_[e].block)].name));
+        }
+      }
+    }
     state_offset_.push_back(offset);
-    offset += material::state_layout(mat).size();
+    offset += material::state_layout(mat).size() * (elements_[e].quadrature >= 0 ? 8 : 1);
   }
   state_old_.resize(offset);
   for (std::size_t e = 0; e < ne; ++e) {
     const auto& layout =
         material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
-    layout.initialise(std::span<double>(state_old_).subspan(state_offset_[e], layout.size()));
+    const std::size_t points = elements_[e].quadrature >= 0 ? 8 : 1;
+    for (std::size_t p = 0; p < points; ++p) {
+      layout.initialise(std::span<double>(state_old_)
+                            .subspan(state_offset_[e] + p * layout.size(), layout.size()));
+    }
   }
   state_new_ = state_old_;
 
@@ -254,80 +288,155 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   return stable;
 }
 
+std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const Nodes8& x,
+                                                            const Hex8Gradient& g,
+                                                            StressForces& out) {
+  const ElementRef& ref = elements_[e];
+  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
+  const std::size_t size = material::state_layout(mat).size();
+  material::Response r;
+  try {
+    r = material::update(mat, deformation_gradient(x, reference_[e]),
+                         step_factors_[static_cast<std::size_t>(ref.material)],
+                         std::span<const double>(state_old_).subspan(state_offset_[e], size),
+                         std::span<double>(state_new_).subspan(state_offset_[e], size));
+  } catch (const std::domain_error& err) {
+    return fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
+  }
+  if (!r.cauchy_MPa.allFinite()) {
+    return fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time step "
+                       "may be too large for this material",
+                       e, t_);
+  }
+  for (std::size_t a = 0; a < 8; ++a) {
+    out.force[a] = r.cauchy_MPa * g.b[a];
+  }
+  out.cauchy_MPa = r.cauchy_MPa;
+  out.damage = r.damage;
+  out.max_stretch = r.max_stretch;
+  out.failed = r.failed;
+  out.wave_speed_mm_per_ms = r.wave_speed_mm_per_ms;
+  out.hourglass_wave_speed_mm_per_ms = r.hourglass_wave_speed_mm_per_ms;
+  return std::nullopt;
+}
+
+std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const Nodes8& x,
+                                                            const Hex8Gradient& g,
+                                                            StressForces& out) {
+  const ElementRef& ref = elements_[e];
+  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
+  const std::size_t size = material::state_layout(mat).size();
+  const Hex8Quadrature& quadrature = quadrature_[static_cast<std::size_t>(ref.quadrature)];
+  // F-bar (hex8.hpp, selective_forces): each point keeps its isochoric part and takes the
+  // element's mean dilatation J_bar = V / V0.
+  const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
+  const std::array<Mat3, 8> F = point_deformation_gradients(x, quadrature);
+  std::array<Mat3, 8> cauchy;
+  out.cauchy_MPa = Mat3::Zero();
+  out.damage = 0.0;
+  out.max_stretch = 0.0;
+  out.failed = false;
+  out.wave_speed_mm_per_ms = 0.0;
+  out.hourglass_wave_speed_mm_per_ms = 0.0;
+  for (std::size_t p = 0; p < 8; ++p) {
+    const double J = F[p].determinant();
+    if (!(J > 0.0)) {
+      return fmt::format("element {} (block {}) inverted at Gauss point {} (det F {:.3g}) at "
+                         "t = {:.6g} ms; hint: refine the mesh or lower the time-step safety "
+                         "factor",
+                         e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name, p, J, t_);
+    }
+    const std::size_t offset = state_offset_[e] + p * size;
+    material::Response r;
+    try {
+      r = material::update(mat, std::cbrt(j_bar / J) * F[p],
+                           step_factors_[static_cast<std::size_t>(ref.material)],
+                           std::span<const double>(state_old_).subspan(offset, size),
+                           std::span<double>(state_new_).subspan(offset, size));
+    } catch (const std::domain_error& err) {
+      return fmt::format("element {} point {}: {} at t = {:.6g} ms", e, p, err.what(), t_);
+    }
+    if (!r.cauchy_MPa.allFinite()) {
+      return fmt::format("element {} point {}: non-finite stress at t = {:.6g} ms; hint: the "
+                         "time step may be too large for this material",
+                         e, p, t_);
+    }
+    cauchy[p] = r.cauchy_MPa;
+    out.cauchy_MPa += quadrature.volume_mm3[p] * r.cauchy_MPa;
+    out.damage = std::max(out.damage, r.damage);
+    out.max_stretch = std::max(out.max_stretch, r.max_stretch);
+    out.failed = out.failed || r.failed;
+    out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms);
+  }
+  out.cauchy_MPa /= reference_[e].volume_mm3;
+  out.force = selective_forces(F, cauchy, quadrature, g, j_bar);
+  return std::nullopt;
+}
+
 std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double material_dt_ms,
                                                          double& stable) {
   const Controls& c = model_.controls;
-  {
-    element_hourglass_power_[e] = 0.0;
-    element_bulk_power_[e] = 0.0;
-    if (eroded_[e] != 0) {
-      return std::nullopt;
-    }
-    const ElementRef& ref = elements_[e];
-    const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
-    Nodes8 x;
-    Nodes8 v;
-    for (std::size_t a = 0; a < 8; ++a) {
-      x[a] = x_[static_cast<std::size_t>(ref.nodes[a])];
-      v[a] = v_[static_cast<std::size_t>(ref.nodes[a])];
-    }
-    const Hex8Gradient g = hex8_gradient(x);
-    if (!(g.volume_mm3 > 0.0)) {
-      return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
-                         "hint: refine the mesh, raise the hourglass coefficient or lower the "
-                         "time-step safety factor",
-                         e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
-                         g.volume_mm3, t_);
-    }
-    const std::size_t size = material::state_layout(mat).size();
-    material::Response r;
-    try {
-      r = material::update(mat, deformation_gradient(x, reference_[e]),
-                           step_factors_[static_cast<std::size_t>(ref.material)],
-                           std::span<const double>(state_old_).subspan(state_offset_[e], size),
-                           std::span<double>(state_new_).subspan(state_offset_[e], size));
-    } catch (const std::domain_error& err) {
-      return fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
-    }
-    if (!r.cauchy_MPa.allFinite()) {
-      return fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time step "
-                         "may be too large for this material",
-                         e, t_);
-    }
-    // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
-    double divergence = 0.0;
-    for (std::size_t a = 0; a < 8; ++a) {
-      divergence += v[a].dot(g.b[a]);
-    }
-    divergence /= g.volume_mm3;
-    const double length = divergence < 0.0 ? characteristic_length(x, g.volume_mm3) : 0.0;
-    const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
-    const double wave = r.wave_speed_mm_per_ms;
-    double q = 0.0;
-    double q_speed = 0.0;
-    if (divergence < 0.0) {
-      q = rho * length *
-          (c.bulk_viscosity_quadratic * length * divergence * divergence -
-           c.bulk_viscosity_linear * wave * divergence);
-      q_speed = c.bulk_viscosity_linear * wave +
-                c.bulk_viscosity_quadratic * length * std::abs(divergence);
-    }
-    // Forces accumulate in registers and are stored once (the element's entries alias).
-    std::array<Vec3, 8> force;
-    double stress_power = 0.0;
-    for (std::size_t a = 0; a < 8; ++a) {
-      const Vec3 f = r.cauchy_MPa * g.b[a];
-      stress_power += v[a].dot(f);
-      force[a] = f - q * g.b[a];
-    }
-    element_bulk_power_[e] = q * -divergence * g.volume_mm3;
+  element_hourglass_power_[e] = 0.0;
+  element_bulk_power_[e] = 0.0;
+  if (eroded_[e] != 0) {
+    return std::nullopt;
+  }
+  const ElementRef& ref = elements_[e];
+  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
+  Nodes8 x;
+  Nodes8 v;
+  for (std::size_t a = 0; a < 8; ++a) {
+    x[a] = x_[static_cast<std::size_t>(ref.nodes[a])];
+    v[a] = v_[static_cast<std::size_t>(ref.nodes[a])];
+  }
+  const Hex8Gradient g = hex8_gradient(x);
+  if (!(g.volume_mm3 > 0.0)) {
+    return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
+                       "hint: refine the mesh, raise the hourglass coefficient or lower the "
+                       "time-step safety factor",
+                       e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
+                       g.volume_mm3, t_);
+  }
+  StressForces r;
+  if (std::optional<std::string> error =
+          ref.quadrature >= 0 ? selective_stress(e, x, g, r) : one_point_stress(e, x, g, r)) {
+    return error;
+  }
+  // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
+  double divergence = 0.0;
+  for (std::size_t a = 0; a < 8; ++a) {
+    divergence += v[a].dot(g.b[a]);
+  }
+  divergence /= g.volume_mm3;
+  const double length = divergence < 0.0 ? characteristic_length(x, g.volume_mm3) : 0.0;
+  const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
+  const double wave = r.wave_speed_mm_per_ms;
+  double q = 0.0;
+  double q_speed = 0.0;
+  if (divergence < 0.0) {
+    q = rho * length *
+        (c.bulk_viscosity_quadratic * length * divergence * divergence -
+         c.bulk_viscosity_linear * wave * divergence);
+    q_speed =
+        c.bulk_viscosity_linear * wave + c.bulk_viscosity_quadratic * length * std::abs(divergence);
+  }
+  // Forces accumulate in registers and are stored once (the element's entries alias).
+  std::array<Vec3, 8> force;
+  double stress_power = 0.0;
+  for (std::size_t a = 0; a < 8; ++a) {
+    stress_power += v[a].dot(r.force[a]);
+    force[a] = r.force[a] - q * g.b[a];
+  }
+  element_bulk_power_[e] = q * -divergence * g.volume_mm3;
+  double bb = 0.0;
+  for (const Vec3& b : g.b) {
+    bb += b.squaredNorm();
+  }
 
-    // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha.
+  // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha
+  // (the fully integrated element has no hourglass modes).
+  if (ref.quadrature < 0) {
     const std::array<Nodal8, 4> gamma = hourglass_shapes(x, g);
-    double bb = 0.0;
-    for (const Vec3& b : g.b) {
-      bb += b.squaredNorm();
-    }
     const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
     const double hg_wave =
         r.hourglass_wave_speed_mm_per_ms > 0.0 ? r.hourglass_wave_speed_mm_per_ms : wave;
@@ -357,24 +466,24 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
         force[a] += gamma[m][a] * resisting;
       }
     }
-    element_force_[e] = force;
     element_hourglass_power_[e] = hourglass_power;
-    element_energy_[e] += material_dt_ms * stress_power;
-    stress_[e] = r.cauchy_MPa;
-    damage_[e] = r.damage;
-    max_stretch_[e] = r.max_stretch;
-    if (r.failed && material::erodes(mat)) {
-      eroded_[e] = 2; // eroded in this cycle: its energy is booked after the loop
-      element_force_[e].fill(Vec3::Zero());
-      return std::nullopt;
-    }
-    // Stable step from the element's own eigenvalue bound (FB 1981 eq. 55:
-    // omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2), i.e. the length V / sqrt(2 sum|b_a|^2): 1/sqrt(3)
-    // of the edge of a cube. LS-DYNA's V / (largest face area) overestimates it by sqrt(3) and
-    // lets free corners of a mesh go unstable (tests/solver_test.cpp, colliding blocks).
-    const double step_length = g.volume_mm3 / std::sqrt(2.0 * bb);
-    stable = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
   }
+  element_force_[e] = force;
+  element_energy_[e] += material_dt_ms * stress_power;
+  stress_[e] = r.cauchy_MPa;
+  damage_[e] = r.damage;
+  max_stretch_[e] = r.max_stretch;
+  if (r.failed && material::erodes(mat)) {
+    eroded_[e] = 2; // eroded in this cycle: its energy is booked after the loop
+    element_force_[e].fill(Vec3::Zero());
+    return std::nullopt;
+  }
+  // Stable step from the element's own eigenvalue bound (FB 1981 eq. 55:
+  // omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2), i.e. the length V / sqrt(2 sum|b_a|^2): 1/sqrt(3)
+  // of the edge of a cube. LS-DYNA's V / (largest face area) overestimates it by sqrt(3) and
+  // lets free corners of a mesh go unstable (tests/solver_test.cpp, colliding blocks).
+  const double step_length = g.volume_mm3 / std::sqrt(2.0 * bb);
+  stable = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
   return std::nullopt;
 }
 

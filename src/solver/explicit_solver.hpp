@@ -100,7 +100,25 @@ private:
     int block;
     int material;
     mesh::Hex8 nodes;
+    int quadrature = -1; ///< index into quadrature_ for a selectively reduced element
   };
+  /// The law's response of one element and the stress part of its nodal forces.
+  struct StressForces {
+    std::array<tensor::Vec3, 8> force;
+    tensor::Mat3 cauchy_MPa; ///< volume mean
+    double damage;           ///< largest of the element's points
+    double max_stretch;
+    bool failed; ///< at any point
+    double wave_speed_mm_per_ms;
+    double hourglass_wave_speed_mm_per_ms;
+  };
+  /// One-point: the law at the mean F, forces sigma b_a.
+  std::optional<std::string> one_point_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                              StressForces& out);
+  /// Selectively reduced: the law at F-bar in each of the eight points; forces from each
+  /// point's deviatoric stress and the mean pressure.
+  std::optional<std::string> selective_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                              StressForces& out);
   /// Element forces at the current positions and half-step velocities; returns the stable
   /// step, or sets `failure_` and returns 0.
   double element_forces(double material_dt_ms);
@@ -113,6 +131,7 @@ private:
   Model model_;
   std::vector<ElementRef> elements_;
   std::vector<Hex8Gradient> reference_;
+  std::vector<Hex8Quadrature> quadrature_;
   std::vector<double> density_;
   std::vector<std::size_t> state_offset_;
   std::vector<material::StepFactors> step_factors_; ///< per material, this cycle

@@ -97,6 +97,78 @@ Hex8Gradient hex8_gradient(const Nodes8& x) {
   return out;
 }
 
+Hex8Quadrature hex8_quadrature(const Nodes8& x0) {
+  const double g = 1.0 / std::sqrt(3.0);
+  Hex8Quadrature out;
+  for (std::size_t p = 0; p < 8; ++p) {
+    const double xi = g * kXi[p];
+    const double eta = g * kEta[p];
+    const double zeta = g * kZeta[p];
+    std::array<tensor::Vec3, 8> dn; // dN_a / d(xi, eta, zeta)
+    tensor::Mat3 J = tensor::Mat3::Zero();
+    for (std::size_t a = 0; a < 8; ++a) {
+      dn[a] = 0.125 * tensor::Vec3(kXi[a] * (1 + eta * kEta[a]) * (1 + zeta * kZeta[a]),
+                                   kEta[a] * (1 + xi * kXi[a]) * (1 + zeta * kZeta[a]),
+                                   kZeta[a] * (1 + xi * kXi[a]) * (1 + eta * kEta[a]));
+      J += x0[a] * dn[a].transpose(); // J_ij = dX_i / dxi_j
+    }
+    const double det = J.determinant();
+    out.volume_mm3[p] = det; // unit weights
+    const tensor::Mat3 inverse_transpose = J.inverse().transpose();
+    for (std::size_t a = 0; a < 8; ++a) {
+      out.dN_dX[p][a] = inverse_transpose * dn[a];
+    }
+  }
+  return out;
+}
+
+std::array<tensor::Mat3, 8> point_deformation_gradients(const Nodes8& x, const Hex8Quadrature& q) {
+  // Plain accumulators (as in deformation_gradient): the compiler keeps them in registers.
+  std::array<tensor::Mat3, 8> F;
+  for (std::size_t p = 0; p < 8; ++p) {
+    std::array<double, 9> f{};
+    for (std::size_t a = 0; a < 8; ++a) {
+      const tensor::Vec3& d = q.dN_dX[p][a];
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          f[static_cast<std::size_t>(3 * i + j)] += x[a](i) * d(j);
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        F[p](i, j) = f[static_cast<std::size_t>(3 * i + j)];
+      }
+    }
+  }
+  return F;
+}
+
+std::array<tensor::Vec3, 8> selective_forces(const std::array<tensor::Mat3, 8>& F,
+                                             const std::array<tensor::Mat3, 8>& cauchy_MPa,
+                                             const Hex8Quadrature& q, const Hex8Gradient& current,
+                                             double j_bar) {
+  std::array<tensor::Vec3, 8> force;
+  force.fill(tensor::Vec3::Zero());
+  double pressure_volume = 0.0;
+  for (std::size_t p = 0; p < 8; ++p) {
+    const double volume = j_bar * q.volume_mm3[p];
+    const double pressure = cauchy_MPa[p].trace() / 3.0;
+    const tensor::Mat3 deviatoric = cauchy_MPa[p] - pressure * tensor::Mat3::Identity();
+    // dev(sigma) F^-T, scaled by the point's volume: one matrix for the eight nodes.
+    const tensor::Mat3 weighted = volume * deviatoric * F[p].inverse().transpose();
+    for (std::size_t a = 0; a < 8; ++a) {
+      force[a] += weighted * q.dN_dX[p][a];
+    }
+    pressure_volume += pressure * volume;
+  }
+  const double mean_pressure = pressure_volume / current.volume_mm3;
+  for (std::size_t a = 0; a < 8; ++a) {
+    force[a] += mean_pressure * current.b[a];
+  }
+  return force;
+}
+
 Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x) {
   const double g = 1.0 / std::sqrt(3.0);
   Hex8Gradient out{0.0, {}};

@@ -40,6 +40,31 @@ struct Hex8Gradient {
 /// coordinate, so exact): the independent check of the closed form.
 [[nodiscard]] Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x);
 
+/// Reference shape-function gradients dN_a/dX and volume weights det(J0) w at the 2x2x2 Gauss
+/// points (points in the node order of the natural signs): what the fully integrated,
+/// selectively reduced element (LS-DYNA ELFORM 2) evaluates its laws at.
+struct Hex8Quadrature {
+  std::array<std::array<tensor::Vec3, 8>, 8> dN_dX; ///< [point][node], 1/mm
+  std::array<double, 8> volume_mm3;                 ///< per point; they sum to V0
+};
+
+/// Throws nothing; a weight <= 0 means the reference element is inverted at that point.
+[[nodiscard]] Hex8Quadrature hex8_quadrature(const Nodes8& x0);
+
+/// F at each Gauss point, sum_a x_a (x) dN_a/dX(p).
+[[nodiscard]] std::array<tensor::Mat3, 8> point_deformation_gradients(const Nodes8& x,
+                                                                      const Hex8Quadrature& q);
+
+/// Nodal forces of the selectively reduced element (F-bar: the laws saw
+/// (J_bar / det F_p)^(1/3) F_p, J_bar = V / V0): f_a = sum_p dev(sigma_p) grad N_a(p) J_bar dV0_p
+/// + p_bar b_a, with grad N_a(p) = F_p^-T dN_a/dX(p) and p_bar the volume-weighted mean
+/// pressure. Their power is sum_p sigma_p : D_bar_p J_bar dV0_p, the deviatoric rate of each
+/// point plus the element's mean dilatation rate. For a uniform F they equal sigma b_a.
+[[nodiscard]] std::array<tensor::Vec3, 8>
+selective_forces(const std::array<tensor::Mat3, 8>& F,
+                 const std::array<tensor::Mat3, 8>& cauchy_MPa, const Hex8Quadrature& q,
+                 const Hex8Gradient& current, double j_bar);
+
 /// F = sum_a x_a (x) B0_a with B0 the reference mean gradient: exact for linear fields.
 [[nodiscard]] tensor::Mat3 deformation_gradient(const Nodes8& x, const Hex8Gradient& reference);
 

@@ -26,6 +26,12 @@ private:
 
 enum class HourglassForm { viscous, stiffness };
 
+/// One-point hex8 with hourglass control (LS-DYNA ELFORM 1), or the fully integrated 2x2x2
+/// element with the volumetric part of F taken from the element's mean (F-bar, de Souza Neto
+/// et al. 1996), LS-DYNA's selectively reduced ELFORM 2: no hourglass modes, eight law
+/// updates per element.
+enum class ElementFormulation { one_point, selective_reduced };
+
 /// Degrees of freedom held at zero velocity (fixed supports, symmetry planes).
 struct FixedBc {
   std::string node_set;
@@ -44,6 +50,10 @@ struct Controls {
   double time_step_safety = 0.9;
   double hourglass_coefficient = 0.1;
   HourglassForm hourglass_form = HourglassForm::viscous;
+  /// The formulation of the blocks named in `formulation_blocks` (empty: every block); the
+  /// other blocks are one-point.
+  ElementFormulation element_formulation = ElementFormulation::one_point;
+  std::vector<std::string> formulation_blocks;
   double bulk_viscosity_linear = 0.06;
   double bulk_viscosity_quadratic = 1.5;
   /// A stable step below this stops the run (time-step collapse), ms.

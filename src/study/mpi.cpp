@@ -101,7 +101,9 @@ void serve_ranks(Coordinator& coordinator, const MpiSession& mpi) {
 }
 
 void work_for_rank0(const std::filesystem::path& out, const MpiSession& mpi) {
-  (void)mpi;
+  if (mpi.rank() == 0) {
+    throw std::logic_error("work_for_rank0: rank 0 coordinates; only ranks above it work");
+  }
   nlohmann::json message = nlohmann::json::object();
   while (true) {
     send(message.dump(), 0, Tag::request);

@@ -37,7 +37,8 @@ private:
 /// told to stop.
 void serve_ranks(Coordinator& coordinator, const MpiSession& mpi);
 
-/// Ranks above 0: runs the cases rank 0 hands out until told to stop.
+/// Ranks above 0: runs the cases rank 0 hands out until told to stop (std::logic_error on
+/// rank 0, which coordinates instead).
 void work_for_rank0(const std::filesystem::path& out, const MpiSession& mpi);
 
 } // namespace dermadyn::study

@@ -14,18 +14,6 @@ std::string num(double v, const char* format) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "";
 }
 
-/// A CSV text field, quoted when it holds a comma or a quote (RFC 4180).
-std::string field(const std::string& text) {
-  if (text.find_first_of(",\"") == std::string::npos) {
-    return text;
-  }
-  std::string out = "\"";
-  for (const char c : text) {
-    out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return out + '"';
-}
-
 std::ofstream open(const std::filesystem::path& p) {
   std::ofstream out(p);
   if (!out) {
@@ -58,6 +46,18 @@ double threshold_at(const std::vector<Threshold>& ts, int configuration, double 
 namespace {
 
 using namespace report_detail;
+
+/// A CSV text field, quoted when it holds a comma or a quote (RFC 4180).
+std::string field(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) {
+    return text;
+  }
+  std::string out = "\"";
+  for (const char c : text) {
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return out + '"';
+}
 
 /// cases.csv (no timing: two runs of a study compare equal) and timing.csv.
 void write_cases(const std::filesystem::path& dir, const StudyAnalysis& a) {
