@@ -66,6 +66,31 @@ TEST(CaseFile, CoarseDogboneFailsWithLittleHourglassEnergy) {
   EXPECT_TRUE(std::filesystem::exists(out / "history.csv"));
 }
 
+TEST(CaseFile, SelectiveSkinAndAdiposeCarryNoHourglassEnergyInAnImpact) {
+  // The keys reach the solver per block: a light sphere that cuts the skin at once, skin and
+  // adipose fully integrated (no hourglass control), the muscle one-point.
+  const std::vector<std::pair<std::string, std::string>> keys{
+      {"impactor", "sphere"},
+      {"impactor_radius_mm", "8.636"},
+      {"impactor_mass_g", "1"},
+      {"velocity_m_s", "110"},
+      {"mesh_size_mm", "3"},
+      {"coarse_size_mm", "6"},
+      {"field_interval_ms", "0"},
+      {"element_formulation", "selective-reduced"},
+      {"formulation_blocks", "skin, adipose"}};
+  const nlohmann::json s =
+      run_and_summarise(case_yaml(setups::find_setup("sam-impact"), keys), "sam_selective");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_EQ(s["failed"], 1.0);
+  const nlohmann::json& blocks = s["energy_by_block_mJ"];
+  EXPECT_EQ(blocks["skin"]["hourglass"].get<double>(), 0.0);
+  EXPECT_EQ(blocks["adipose"]["hourglass"].get<double>(), 0.0);
+  EXPECT_GT(blocks["muscle"]["hourglass"].get<double>(), 0.0);
+  EXPECT_GT(blocks["skin"]["stress_work"].get<double>(), 0.0);
+  EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.01);
+}
+
 struct BadCase {
   const char* file;
   int line;

@@ -17,6 +17,6 @@ std::string message(const std::string& file, int line, const std::string& key,
 InputError::InputError(std::string file, int line, std::string key, std::string expected,
                        std::string found)
     : std::runtime_error(message(file, line, key, expected, found)), file_(std::move(file)),
-      line_(line), key_(std::move(key)) {}
+      line_(line), key_(std::move(key)), expected_(std::move(expected)), found_(std::move(found)) {}
 
 } // namespace dermadyn::io

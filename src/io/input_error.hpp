@@ -15,11 +15,15 @@ public:
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
   [[nodiscard]] const std::string& key() const { return key_; }
+  [[nodiscard]] const std::string& expected() const { return expected_; }
+  [[nodiscard]] const std::string& found() const { return found_; }
 
 private:
   std::string file_;
   int line_;
   std::string key_;
+  std::string expected_;
+  std::string found_;
 };
 
 } // namespace dermadyn::io

@@ -215,17 +215,11 @@ void check_configurations(const StudyDefinition& study) {
       (void)io::load_case(file.string());
     } catch (const io::InputError& e) {
       std::filesystem::remove_all(probe);
-      // "<case file>:<line>: key 'K': expected E, found F": keep E and F, at the study's line.
-      const std::string what = e.what();
-      const std::size_t at = what.find(": expected ");
-      const std::size_t found = what.rfind(", found ");
-      const bool parsed = at != std::string::npos && found != std::string::npos && found > at;
+      // The case file's error at the study's line for the configuration.
       throw io::InputError(study.source, study.configurations[std::size_t(k)].line,
                            fmt::format("configurations[{}] ({}) {}", k,
                                        study.configurations[std::size_t(k)].name, e.key()),
-                           parsed ? what.substr(at + 11, found - at - 11)
-                                  : "a case the sam-impact set-up accepts",
-                           parsed ? what.substr(found + 8) : what);
+                           e.expected(), e.found());
     }
   }
   std::filesystem::remove_all(probe);

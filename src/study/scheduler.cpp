@@ -63,7 +63,10 @@ const CaseResult* Scheduler::find(const CaseSpec& c) const {
   return it == results_.end() ? nullptr : &it->second;
 }
 
-std::vector<CaseSpec> Scheduler::wanted() const {
+const std::vector<CaseSpec>& Scheduler::wanted() const {
+  if (wanted_) {
+    return *wanted_;
+  }
   std::vector<CaseSpec> out;
   const auto lookup = [this](const CaseSpec& c) { return find(c); };
   for (int k = 0; k < int(study_.configurations.size()); ++k) {
@@ -81,7 +84,8 @@ std::vector<CaseSpec> Scheduler::wanted() const {
       }
     }
   }
-  return out;
+  wanted_ = std::move(out);
+  return *wanted_;
 }
 
 std::optional<CaseSpec> Scheduler::next() {
@@ -97,6 +101,7 @@ void Scheduler::record(const CaseSpec& c, const CaseResult& r) {
   const std::string id = case_id(study_, c);
   in_flight_.erase(id);
   results_.insert_or_assign(id, r);
+  wanted_.reset();
 }
 
 bool Scheduler::finished() const {

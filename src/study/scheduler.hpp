@@ -46,11 +46,14 @@ public:
 
 private:
   [[nodiscard]] const CaseResult* find(const CaseSpec& c) const;
-  [[nodiscard]] std::vector<CaseSpec> wanted() const;
+  /// The cases the study still needs, from the results so far: recomputed (every bisection
+  /// replayed) only after record() changed them, not on every poll of next() or finished().
+  [[nodiscard]] const std::vector<CaseSpec>& wanted() const;
 
   const StudyDefinition& study_; // not owned; outlives the scheduler
   std::map<std::string, CaseResult> results_;
   std::set<std::string> in_flight_;
+  mutable std::optional<std::vector<CaseSpec>> wanted_; ///< cache of wanted()
 };
 
 } // namespace dermadyn::study

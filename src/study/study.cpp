@@ -70,7 +70,13 @@ std::vector<double> source_masses_g() {
 }
 
 std::vector<std::pair<std::string, std::string>> study_case_defaults() {
-  return {{"mesh_size_mm", "2"}, {"field_interval_ms", "0"}};
+  // The fully integrated element in every tissue: with the one-point element the hourglass
+  // energy is 0.6-0.9 of the internal energy in these impacts and the light impactors'
+  // thresholds come out 1.8 times higher (docs/notes/study-mesh-sensitivity.md).
+  return {{"mesh_size_mm", "2"},
+          {"field_interval_ms", "0"},
+          {"element_formulation", "selective-reduced"},
+          {"formulation_blocks", "all"}};
 }
 
 } // namespace dermadyn::study
