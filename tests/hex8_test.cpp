@@ -36,6 +36,23 @@ Nodes8 distorted_hex() {
   return x;
 }
 
+/// A 3x3x3 block of 1 mm elements whose interior nodes are moved at random by up to 0.25 mm,
+/// and which nodes are interior.
+std::pair<mesh::Mesh, std::vector<bool>> distorted_block(unsigned seed) {
+  mesh::Mesh m = mesh::block_mesh({Vec3::Zero(), Vec3(3, 3, 3), {3, 3, 3}, 0, "patch"});
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  std::vector<bool> interior(static_cast<std::size_t>(m.node_count()), false);
+  for (int n = 0; n < m.node_count(); ++n) {
+    const Vec3& p = m.coordinates_mm[static_cast<std::size_t>(n)];
+    interior[static_cast<std::size_t>(n)] = (p.array() > 0.5).all() && (p.array() < 2.5).all();
+    if (interior[static_cast<std::size_t>(n)]) {
+      m.coordinates_mm[static_cast<std::size_t>(n)] += Vec3(u(rng), u(rng), u(rng));
+    }
+  }
+  return {std::move(m), std::move(interior)};
+}
+
 TEST(Hex8, UnitCubeGradientAndLength) {
   const mesh::Mesh m = mesh::block_mesh({});
   const Nodes8 x = nodes_of(m, m.blocks[0].elements[0], m.coordinates_mm);
@@ -113,18 +130,7 @@ TEST(Hex8, HourglassShapesAreOrthogonalToLinearFields) {
 TEST(Hex8, PatchTestOnADistortedMeshGivesUniformStress) {
   // A 3x3x3 block with randomly moved interior nodes under x = c + A X: every element has F = A
   // and the same stress, and the internal force at every interior node vanishes.
-  mesh::Mesh m = mesh::block_mesh({Vec3::Zero(), Vec3(3, 3, 3), {3, 3, 3}, 0, "patch"});
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<double> u(-0.25, 0.25);
-  std::vector<bool> interior(static_cast<std::size_t>(m.node_count()), false);
-  for (int n = 0; n < m.node_count(); ++n) {
-    const Vec3& p = m.coordinates_mm[static_cast<std::size_t>(n)];
-    const bool inside = (p.array() > 0.5).all() && (p.array() < 2.5).all();
-    interior[static_cast<std::size_t>(n)] = inside;
-    if (inside) {
-      m.coordinates_mm[static_cast<std::size_t>(n)] += Vec3(u(rng), u(rng), u(rng));
-    }
-  }
+  const auto [m, interior] = distorted_block(2);
   const Mat3 A = (Mat3() << 1.2, 0.05, 0.0, -0.03, 0.9, 0.02, 0.01, 0.04, 0.95).finished();
   std::vector<Vec3> current;
   for (const Vec3& X : m.coordinates_mm) {
@@ -162,40 +168,10 @@ TEST(Hex8, PatchTestOnADistortedMeshGivesUniformStress) {
   }
 }
 
-TEST(Hex8, QuadratureWeightsSumToTheVolumeAndGiveTheMeanGradient) {
-  // Exact for the trilinear map: sum_p dV0_p = V0 and sum_p dN_a/dX(p) dV0_p = b0_a.
-  const Nodes8 x = distorted_hex();
-  const Hex8Gradient g = hex8_gradient(x);
-  const Hex8Quadrature q = hex8_quadrature(x);
-  double volume = 0.0;
-  for (std::size_t p = 0; p < 8; ++p) {
-    EXPECT_GT(q.volume_mm3[p], 0.0);
-    volume += q.volume_mm3[p];
-  }
-  EXPECT_NEAR(volume, g.volume_mm3, 1e-13 * g.volume_mm3);
-  for (std::size_t a = 0; a < 8; ++a) {
-    Vec3 b = Vec3::Zero();
-    for (std::size_t p = 0; p < 8; ++p) {
-      b += q.volume_mm3[p] * q.dN_dX[p][a];
-    }
-    EXPECT_LE((b - g.b[a]).norm(), 1e-13 * g.b[a].norm()) << "node " << a;
-  }
-}
-
 TEST(Hex8, SelectiveForcesPassThePatchTestOnADistortedMesh) {
   // x = c + A X on a 3x3x3 block with moved interior nodes: F = A at every Gauss point, the
   // element forces equal sigma b_a, and the interior nodes' forces vanish.
-  mesh::Mesh m = mesh::block_mesh({Vec3::Zero(), Vec3(3, 3, 3), {3, 3, 3}, 0, "patch"});
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> u(-0.25, 0.25);
-  std::vector<bool> interior(static_cast<std::size_t>(m.node_count()), false);
-  for (int n = 0; n < m.node_count(); ++n) {
-    const Vec3& p = m.coordinates_mm[static_cast<std::size_t>(n)];
-    interior[static_cast<std::size_t>(n)] = (p.array() > 0.5).all() && (p.array() < 2.5).all();
-    if (interior[static_cast<std::size_t>(n)]) {
-      m.coordinates_mm[static_cast<std::size_t>(n)] += Vec3(u(rng), u(rng), u(rng));
-    }
-  }
+  const auto [m, interior] = distorted_block(4);
   const Mat3 A = (Mat3() << 1.2, 0.05, 0.0, -0.03, 0.9, 0.02, 0.01, 0.04, 0.95).finished();
   const Mat3 sigma = (Mat3() << 0.4, 0.1, -0.05, 0.1, -0.2, 0.03, -0.05, 0.03, 0.7).finished();
   std::array<Mat3, 8> cauchy;

@@ -170,26 +170,14 @@ std::array<tensor::Vec3, 8> selective_forces(const std::array<tensor::Mat3, 8>& 
 }
 
 Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x) {
-  const double g = 1.0 / std::sqrt(3.0);
+  // b_a = int dN_a/dx dV = sum_p dN_a/dx(p) det J(p): the 2x2x2 rule at the current nodes.
+  const Hex8Quadrature q = hex8_quadrature(x);
   Hex8Gradient out{0.0, {}};
   out.b.fill(tensor::Vec3::Zero());
-  for (int p = 0; p < 8; ++p) {
-    const double xi = g * kXi[static_cast<std::size_t>(p)];
-    const double eta = g * kEta[static_cast<std::size_t>(p)];
-    const double zeta = g * kZeta[static_cast<std::size_t>(p)];
-    std::array<tensor::Vec3, 8> dn; // dN_a / d(xi, eta, zeta)
-    tensor::Mat3 J = tensor::Mat3::Zero();
+  for (std::size_t p = 0; p < 8; ++p) {
+    out.volume_mm3 += q.volume_mm3[p];
     for (std::size_t a = 0; a < 8; ++a) {
-      dn[a] = 0.125 * tensor::Vec3(kXi[a] * (1 + eta * kEta[a]) * (1 + zeta * kZeta[a]),
-                                   kEta[a] * (1 + xi * kXi[a]) * (1 + zeta * kZeta[a]),
-                                   kZeta[a] * (1 + xi * kXi[a]) * (1 + eta * kEta[a]));
-      J += x[a] * dn[a].transpose(); // J_ij = dx_i / dxi_j
-    }
-    const double det = J.determinant();
-    const tensor::Mat3 cofactor = det * J.inverse().transpose();
-    out.volume_mm3 += det;
-    for (std::size_t a = 0; a < 8; ++a) {
-      out.b[a] += cofactor * dn[a];
+      out.b[a] += q.volume_mm3[p] * q.dN_dX[p][a];
     }
   }
   return out;

@@ -36,8 +36,9 @@ struct Hex8Gradient {
 /// (V is homogeneous of degree 3). Volume <= 0 means an inverted element.
 [[nodiscard]] Hex8Gradient hex8_gradient(const Nodes8& x);
 
-/// The same by 2x2x2 Gauss quadrature of cof(J) dN/dxi (degree <= 3 in each natural
-/// coordinate, so exact): the independent check of the closed form.
+/// The same by the 2x2x2 rule of hex8_quadrature at these nodes, sum_p dN_a/dx(p) det J(p)
+/// (cof(J) dN/dxi has degree <= 3 in each natural coordinate, so the rule is exact): the
+/// independent check of the closed form, and of the quadrature the selective element uses.
 [[nodiscard]] Hex8Gradient hex8_gradient_by_quadrature(const Nodes8& x);
 
 /// Reference shape-function gradients dN_a/dX and volume weights det(J0) w at the 2x2x2 Gauss
