@@ -350,6 +350,10 @@ TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {
   Model bad = single_element(material::builtin("skin-average"), 180.0, 1.0);
   bad.mesh.blocks[0].material = 3;
   EXPECT_THROW(ExplicitSolver{bad}, std::invalid_argument);
+  Model unknown_block = single_element(material::builtin("skin-average"), 180.0, 1.0);
+  unknown_block.controls.element_formulation = ElementFormulation::selective_reduced;
+  unknown_block.controls.formulation_blocks = {"fat"};
+  EXPECT_THROW(ExplicitSolver{unknown_block}, std::invalid_argument);
 }
 
 } // namespace

@@ -74,12 +74,14 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
                       fmt::join(names, ", "), name));
     }
   }
-  const auto selective = [&](const mesh::ElementBlock& block) {
-    return controls.element_formulation == ElementFormulation::selective_reduced &&
-           (controls.formulation_blocks.empty() ||
-            std::find(controls.formulation_blocks.begin(), controls.formulation_blocks.end(),
-                      block.name) != controls.formulation_blocks.end());
-  };
+  std::vector<bool> selective_block;
+  for (const mesh::ElementBlock& block : m.blocks) {
+    selective_block.push_back(
+        controls.element_formulation == ElementFormulation::selective_reduced &&
+        (controls.formulation_blocks.empty() ||
+         std::find(controls.formulation_blocks.begin(), controls.formulation_blocks.end(),
+                   block.name) != controls.formulation_blocks.end()));
+  }
   for (std::size_t b = 0; b < m.blocks.size(); ++b) {
     const mesh::ElementBlock& block = m.blocks[b];
     if (block.material < 0 || block.material >= static_cast<int>(model_.materials.size())) {
@@ -87,7 +89,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
                                               block.name, block.material, model_.materials.size()));
     }
     for (const mesh::Hex8& e : block.elements) {
-      elements_.push_back({static_cast<int>(b), block.material, e, selective(block) ? 0 : -1});
+      elements_.push_back({static_cast<int>(b), block.material, e});
     }
   }
   const std::size_t ne = elements_.size();
@@ -178,7 +180,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
     }
-    if (elements_[e].quadrature >= 0) {
+    if (selective_block[static_cast<std::size_t>(elements_[e].block)]) {
       elements_[e].quadrature = static_cast<int>(quadrature_.size());
       quadrature_.push_back(hex8_quadrature(x));
       for (const double w : quadrature_.back().volume_mm3) {
