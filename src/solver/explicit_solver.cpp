@@ -290,25 +290,38 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   return stable;
 }
 
-std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const Nodes8& x,
-                                                            const Hex8Gradient& g,
-                                                            StressForces& out) {
+std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, const Mat3& F,
+                                                      material::Response& r) {
   const ElementRef& ref = elements_[e];
   const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
   const std::size_t size = material::state_layout(mat).size();
-  material::Response r;
+  const std::size_t offset = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
+  // Formatted only on an error: this runs for every element (point) every cycle.
+  const auto where = [&] {
+    return point < 0 ? fmt::format("element {}", e) : fmt::format("element {} point {}", e, point);
+  };
   try {
-    r = material::update(mat, deformation_gradient(x, reference_[e]),
-                         step_factors_[static_cast<std::size_t>(ref.material)],
-                         std::span<const double>(state_old_).subspan(state_offset_[e], size),
-                         std::span<double>(state_new_).subspan(state_offset_[e], size));
+    r = material::update(mat, F, step_factors_[static_cast<std::size_t>(ref.material)],
+                         std::span<const double>(state_old_).subspan(offset, size),
+                         std::span<double>(state_new_).subspan(offset, size));
   } catch (const std::domain_error& err) {
-    return fmt::format("element {}: {} at t = {:.6g} ms", e, err.what(), t_);
+    return fmt::format("{}: {} at t = {:.6g} ms", where(), err.what(), t_);
   }
   if (!r.cauchy_MPa.allFinite()) {
-    return fmt::format("element {}: non-finite stress at t = {:.6g} ms; hint: the time step "
-                       "may be too large for this material",
-                       e, t_);
+    return fmt::format("{}: non-finite stress at t = {:.6g} ms; hint: the time step may be too "
+                       "large for this material",
+                       where(), t_);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const Nodes8& x,
+                                                            const Hex8Gradient& g,
+                                                            StressForces& out) {
+  material::Response r;
+  if (std::optional<std::string> error =
+          law_update(e, -1, deformation_gradient(x, reference_[e]), r)) {
+    return error;
   }
   for (std::size_t a = 0; a < 8; ++a) {
     out.force[a] = r.cauchy_MPa * g.b[a];
@@ -326,8 +339,6 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
                                                             const Hex8Gradient& g,
                                                             StressForces& out) {
   const ElementRef& ref = elements_[e];
-  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
-  const std::size_t size = material::state_layout(mat).size();
   const Hex8Quadrature& quadrature = quadrature_[static_cast<std::size_t>(ref.quadrature)];
   // F-bar (hex8.hpp, selective_forces): each point keeps its isochoric part and takes the
   // element's mean dilatation J_bar = V / V0.
@@ -348,20 +359,10 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
                          "factor",
                          e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name, p, J, t_);
     }
-    const std::size_t offset = state_offset_[e] + p * size;
     material::Response r;
-    try {
-      r = material::update(mat, std::cbrt(j_bar / J) * F[p],
-                           step_factors_[static_cast<std::size_t>(ref.material)],
-                           std::span<const double>(state_old_).subspan(offset, size),
-                           std::span<double>(state_new_).subspan(offset, size));
-    } catch (const std::domain_error& err) {
-      return fmt::format("element {} point {}: {} at t = {:.6g} ms", e, p, err.what(), t_);
-    }
-    if (!r.cauchy_MPa.allFinite()) {
-      return fmt::format("element {} point {}: non-finite stress at t = {:.6g} ms; hint: the "
-                         "time step may be too large for this material",
-                         e, p, t_);
+    if (std::optional<std::string> error =
+            law_update(e, static_cast<int>(p), std::cbrt(j_bar / J) * F[p], r)) {
+      return error;
     }
     cauchy[p] = r.cauchy_MPa;
     out.cauchy_MPa += quadrature.volume_mm3[p] * r.cauchy_MPa;

@@ -112,6 +112,10 @@ private:
     double wave_speed_mm_per_ms;
     double hourglass_wave_speed_mm_per_ms;
   };
+  /// The law of element e at F, with the state of `point` (-1: the one-point element's single
+  /// state); an error message for a failed update or a non-finite stress.
+  std::optional<std::string> law_update(std::size_t e, int point, const tensor::Mat3& F,
+                                        material::Response& r);
   /// One-point: the law at the mean F, forces sigma b_a.
   std::optional<std::string> one_point_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
                                               StressForces& out);
