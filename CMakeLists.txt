@@ -16,6 +16,14 @@ option(DERMADYN_BENCH "Build the Google Benchmark programs in bench/" ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # The code never reads errno: let sqrt and friends compile to single instructions.
 add_compile_options(-fno-math-errno)
+# The packed kernels (tensor/lanes.hpp) are plain loops over lanes: FP exceptions never trap,
+# so the vectoriser may evaluate both sides of a select. No fused multiply-add
+# contraction: a build for a machine with FMA gives the same bits as one without.
+add_compile_options(-fno-trapping-math -ffp-contract=off)
+option(DERMADYN_NATIVE "Compile for this machine's instruction set (AVX2 / AVX-512 for the packed kernels)" ON)
+if(DERMADYN_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(DERMADYN_SANITIZE)
   # ASan instrumentation makes GCC 12 report -Wmaybe-uninitialized falsely (std::variant
   # holding a std::string in setups/case_keys.cpp); the optimised build keeps the warning.

@@ -40,6 +40,8 @@ public:
   [[nodiscard]] const StretchDamage& damage_law() const { return damage_; }
   /// elastic_stress_unrotated_MPa (6), prony_h1..n_MPa (6 each), max_stretch (1, initial 1).
   [[nodiscard]] const StateLayout& state_layout() const { return layout_; }
+  /// Offset of the largest principal stretch so far in the state.
+  [[nodiscard]] std::size_t max_stretch_offset() const { return max_stretch_at_; }
 
   /// One step to deformation gradient F over dt (ms). `state_old` and `state_new` have
   /// state_layout().size() entries and must not overlap. Throws std::domain_error if det F <= 0.

@@ -195,6 +195,21 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     offset += material::state_layout(mat).size() * (elements_[e].quadrature >= 0 ? 8 : 1);
   }
   state_old_.resize(offset);
+  // Packed batches: kLanes one-point skin elements of one block in a row (their states then
+  // sit one after the other); the rest one by one.
+  const auto packable = [&](std::size_t e) {
+    return controls.packed_elements && elements_[e].quadrature < 0 &&
+           std::holds_alternative<material::QlvOgdenDamage>(
+               model_.materials[static_cast<std::size_t>(elements_[e].material)]);
+  };
+  for (std::size_t e = 0; e < ne;) {
+    bool batch = e + tensor::kLanes <= ne;
+    for (std::size_t l = 0; batch && l < tensor::kLanes; ++l) {
+      batch = packable(e + l) && elements_[e + l].block == elements_[e].block;
+    }
+    work_.push_back({e, batch});
+    e += batch ? tensor::kLanes : 1;
+  }
   for (std::size_t e = 0; e < ne; ++e) {
     const auto& layout =
         material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
@@ -261,20 +276,31 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   for (const material::Material& m : model_.materials) {
     step_factors_.push_back(material::step_factors(m, material_dt_ms));
   }
-  // Every element writes only its own entries; the lowest failing element is reported.
+  // Every element writes only its own entries; the lowest failing element is reported. The
+  // work items are fixed at construction, so each element's arithmetic is the same on any
+  // number of threads.
+  const auto items = static_cast<std::ptrdiff_t>(work_.size());
 #pragma omp parallel for schedule(static) reduction(min : stable) if (count >= kParallelMinimum)
-  for (std::ptrdiff_t e = 0; e < count; ++e) {
-    double element_stable = kInf;
-    std::optional<std::string> error =
-        element_force(static_cast<std::size_t>(e), material_dt_ms, element_stable);
-    if (error) {
-#pragma omp critical(dermadyn_element_error)
-      if (e < first_bad) {
-        first_bad = e;
-        message = std::move(*error);
-      }
+  for (std::ptrdiff_t i = 0; i < items; ++i) {
+    const WorkItem& item = work_[static_cast<std::size_t>(i)];
+    double item_stable = kInf;
+    if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
+      stable = std::min(stable, item_stable);
+      continue;
     }
-    stable = std::min(stable, element_stable);
+    const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
+    for (std::size_t e = item.first; e < last; ++e) {
+      double element_stable = kInf;
+      std::optional<std::string> error = element_force(e, material_dt_ms, element_stable);
+      if (error) {
+#pragma omp critical(dermadyn_element_error)
+        if (static_cast<std::ptrdiff_t>(e) < first_bad) {
+          first_bad = static_cast<std::ptrdiff_t>(e);
+          message = std::move(*error);
+        }
+      }
+      stable = std::min(stable, element_stable);
+    }
   }
   if (first_bad < count) {
     failure_ = message;

@@ -129,11 +129,23 @@ private:
   /// One element's forces; sets `stable` to its stable step; returns an error message for an
   /// inverted element, a failed material update or a non-finite stress.
   std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable);
+  /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
+  /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
+  /// Returns false, having changed nothing but the batch's new states, when a lane needs
+  /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
+  /// stress): the caller then runs element_force on each element of the batch.
+  bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
   void gather_forces();
   [[nodiscard]] HistoryRow history_row() const;
 
   Model model_;
   std::vector<ElementRef> elements_;
+  /// The element loop's work: the first element of a packed batch, or a single element.
+  struct WorkItem {
+    std::size_t first;
+    bool packed;
+  };
+  std::vector<WorkItem> work_;
   std::vector<Hex8Gradient> reference_;
   std::vector<Hex8Quadrature> quadrature_;
   std::vector<double> density_;

@@ -48,10 +48,11 @@ constexpr std::array<std::array<int, 8>, 8> kReflection = make_reflections();
 /// FB 1981 eq. 79 for node A: with the nodes renumbered by the reflection that carries node 1
 /// (here 0) onto A, 12 b_x = y2((z6-z3)-(z4-z5)) + y3(z2-z4) + y4((z3-z8)-(z5-z2))
 /// + y5((z8-z6)-(z2-z4)) + y6(z5-z2) + y8(z4-z5) (1-based), and cyclically for y and z. The
-/// renumbering is a compile-time constant, so the nodes are read in place.
-template <std::size_t A> void fb_gradient_times_12(const Nodes8& x, double* out) {
+/// renumbering is a compile-time constant, so the nodes are read in place: `node(n, d)` is
+/// coordinate d of node n, `out(a, d)` takes 12 b_a(d).
+template <std::size_t A, class Node, class Out> void fb_gradient_times_12(Node&& node, Out&& out) {
   constexpr auto& o = kReflection[A];
-  const auto at = [&](std::size_t k, int d) { return x[static_cast<std::size_t>(o[k])](d); };
+  const auto at = [&](std::size_t k, int d) { return node(o[k], d); };
   const auto component = [&](int y, int z) {
     return at(1, y) * ((at(5, z) - at(2, z)) - (at(3, z) - at(4, z))) +
            at(2, y) * (at(1, z) - at(3, z)) +
@@ -59,14 +60,19 @@ template <std::size_t A> void fb_gradient_times_12(const Nodes8& x, double* out)
            at(4, y) * ((at(7, z) - at(5, z)) - (at(1, z) - at(3, z))) +
            at(5, y) * (at(4, z) - at(1, z)) + at(7, y) * (at(3, z) - at(4, z));
   };
-  out[3 * A] = component(1, 2);
-  out[3 * A + 1] = component(2, 0);
-  out[3 * A + 2] = component(0, 1);
+  out(A, 0, component(1, 2));
+  out(A, 1, component(2, 0));
+  out(A, 2, component(0, 1));
 }
 
-template <std::size_t... A>
-void all_fb_gradients_times_12(const Nodes8& x, double* out, std::index_sequence<A...>) {
-  (fb_gradient_times_12<A>(x, out), ...);
+template <class Node, class Out, std::size_t... A>
+void all_fb_gradients_times_12(Node&& node, Out&& out, std::index_sequence<A...>) {
+  (fb_gradient_times_12<A>(node, out), ...);
+}
+
+/// An odd number of flipped axes reverses the orientation and the sign of V.
+constexpr double reflection_sign(std::size_t a) {
+  return kXi[a] * kEta[a] * kZeta[a] < 0 ? 1.0 : -1.0;
 }
 
 } // namespace
@@ -75,15 +81,17 @@ Hex8Gradient hex8_gradient(const Nodes8& x) {
   // The 24 sums first, then the divisions in one loop (packed) and the reflection's sign:
   // the same bits as dividing each sum in place.
   std::array<double, 24> raw;
-  all_fb_gradients_times_12(x, raw.data(), std::make_index_sequence<8>{});
+  all_fb_gradients_times_12(
+      [&](std::size_t n, int d) { return x[n](d); },
+      [&](std::size_t a, int d, double value) { raw[3 * a + static_cast<std::size_t>(d)] = value; },
+      std::make_index_sequence<8>{});
   for (double& r : raw) {
     r /= 12.0;
   }
   Hex8Gradient out;
   std::array<double, 8> third; // x_a . b_a / 3
   for (std::size_t a = 0; a < 8; ++a) {
-    // An odd number of flipped axes reverses the orientation and the sign of V.
-    const double sign = kXi[a] * kEta[a] * kZeta[a] < 0 ? 1.0 : -1.0;
+    const double sign = reflection_sign(a);
     out.b[a] = tensor::Vec3(sign * raw[3 * a], sign * raw[3 * a + 1], sign * raw[3 * a + 2]);
     third[a] = x[a].dot(out.b[a]);
   }
@@ -95,6 +103,27 @@ Hex8Gradient hex8_gradient(const Nodes8& x) {
     out.volume_mm3 += t;
   }
   return out;
+}
+
+void hex8_gradient_lanes(const LaneNodes& x, LaneNodes& b, tensor::Lanes& volume_mm3) {
+  // hex8_gradient lane by lane, in the same order of operations: the same bits.
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+    all_fb_gradients_times_12(
+        [&x, l](std::size_t n, int d) { return x[n][static_cast<std::size_t>(d)][l]; },
+        [&b, l](std::size_t a, int d, double value) {
+          b[a][static_cast<std::size_t>(d)][l] = reflection_sign(a) * (value / 12.0);
+        },
+        std::make_index_sequence<8>{});
+    double volume = 0.0;
+#pragma GCC unroll 24
+    for (std::size_t a = 0; a < 8; ++a) {
+      const double dot =
+          x[a][0][l] * b[a][0][l] + x[a][1][l] * b[a][1][l] + x[a][2][l] * b[a][2][l];
+      volume += dot / 3.0;
+    }
+    volume_mm3[l] = volume;
+  }
 }
 
 Hex8Quadrature hex8_quadrature(const Nodes8& x0) {

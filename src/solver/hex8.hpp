@@ -5,6 +5,7 @@
 /// hourglass shape vectors gamma and the characteristic length for the time step.
 /// Node order as in mesh/mesh.hpp; natural coordinates of node a are (XI[a], ETA[a], ZETA[a]).
 
+#include "tensor/lanes.hpp"
 #include "tensor/tensor.hpp"
 
 #include <array>
@@ -35,6 +36,12 @@ struct Hex8Gradient {
 /// that carry node 1 onto them, with the sign of the reflection); V = (1/3) sum_a x_a . b_a
 /// (V is homogeneous of degree 3). Volume <= 0 means an inverted element.
 [[nodiscard]] Hex8Gradient hex8_gradient(const Nodes8& x);
+
+/// Coordinates of the eight nodes of tensor::kLanes elements: x[a][d][lane].
+using LaneNodes = std::array<std::array<tensor::Lanes, 3>, 8>;
+
+/// hex8_gradient of kLanes elements at once, lane by lane the same bits.
+void hex8_gradient_lanes(const LaneNodes& x, LaneNodes& b, tensor::Lanes& volume_mm3);
 
 /// The same by the 2x2x2 rule of hex8_quadrature at these nodes, sum_p dN_a/dx(p) det J(p)
 /// (cof(J) dN/dxi has degree <= 3 in each natural coordinate, so the rule is exact): the

@@ -54,6 +54,9 @@ struct Controls {
   /// other blocks are one-point.
   ElementFormulation element_formulation = ElementFormulation::one_point;
   std::vector<std::string> formulation_blocks;
+  /// One-point skin elements go through the packed kernel in batches of tensor::kLanes (same
+  /// equations, stresses equal to rounding); false: element by element, the reference path.
+  bool packed_elements = true;
   double bulk_viscosity_linear = 0.06;
   double bulk_viscosity_quadratic = 1.5;
   /// A stable step below this stops the run (time-step collapse), ms.

@@ -1,0 +1,288 @@
+// The packed one-point element: tensor::kLanes consecutive skin elements of one block at once
+// (ExplicitSolver::packed_forces). The same equations as element_force and one_point_stress,
+// in lane loops; element_force stays the reference and the fallback.
+
+#include "material/qlv_ogden_damage_lanes.hpp"
+#include "solver/explicit_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dermadyn::solver {
+
+using tensor::kLanes;
+using tensor::Lanes;
+using tensor::Mat3;
+using tensor::Vec3;
+
+namespace {
+
+/// Four times the squared area of face (a, b, c, d) of lane l (face_area_squared_times_4).
+[[gnu::always_inline]] inline double face_area_squared_times_4(const LaneNodes& x, std::size_t l,
+                                                               std::size_t a, std::size_t b,
+                                                               std::size_t c, std::size_t d) {
+  const double p0 = x[c][0][l] - x[a][0][l];
+  const double p1 = x[c][1][l] - x[a][1][l];
+  const double p2 = x[c][2][l] - x[a][2][l];
+  const double q0 = x[d][0][l] - x[b][0][l];
+  const double q1 = x[d][1][l] - x[b][1][l];
+  const double q2 = x[d][2][l] - x[b][2][l];
+  const double n0 = p1 * q2 - p2 * q1;
+  const double n1 = p2 * q0 - p0 * q2;
+  const double n2 = p0 * q1 - p1 * q0;
+  return n0 * n0 + n1 * n1 + n2 * n2;
+}
+
+} // namespace
+
+bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
+  const Controls& c = model_.controls;
+  const auto material = static_cast<std::size_t>(elements_[first].material);
+  const auto& law = std::get<material::QlvOgdenDamage>(model_.materials[material]);
+
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    if (eroded_[first + l] != 0) {
+      return false;
+    }
+  }
+  LaneNodes x;
+  LaneNodes v;
+  LaneNodes b0;
+  Lanes volume0;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const ElementRef& ref = elements_[first + l];
+    const Hex8Gradient& reference = reference_[first + l];
+    for (std::size_t a = 0; a < 8; ++a) {
+      const Vec3& xa = x_[static_cast<std::size_t>(ref.nodes[a])];
+      const Vec3& va = v_[static_cast<std::size_t>(ref.nodes[a])];
+      for (std::size_t d = 0; d < 3; ++d) {
+        x[a][d][l] = xa(static_cast<int>(d));
+        v[a][d][l] = va(static_cast<int>(d));
+        b0[a][d][l] = reference.b[a](static_cast<int>(d));
+      }
+    }
+    volume0[l] = reference.volume_mm3;
+  }
+  LaneNodes b;
+  Lanes volume;
+  hex8_gradient_lanes(x, b, volume);
+  int inverted = 0;
+  tensor::LaneMatrix F;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    inverted += volume[l] > 0.0 ? 0 : 1;
+    // deformation_gradient: F = sum_a x_a b0_a^T / V0.
+#pragma GCC unroll 24
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 24
+      for (std::size_t j = 0; j < 3; ++j) {
+        double f = 0.0;
+#pragma GCC unroll 24
+        for (std::size_t a = 0; a < 8; ++a) {
+          f += x[a][i][l] * b0[a][j][l];
+        }
+        F[3 * i + j][l] = f / volume0[l];
+      }
+    }
+  }
+  if (inverted > 0) {
+    return false;
+  }
+  const std::size_t size = material::state_layout(model_.materials[material]).size();
+  material::LaneResponse r;
+  if (!material::update_lanes(law, step_factors_[material].prony, F,
+                              state_old_.data() + state_offset_[first],
+                              state_new_.data() + state_offset_[first], size, r)) {
+    return false;
+  }
+
+  // Stress forces, bulk viscosity, FB hourglass control and the stable step, lane by lane as
+  // in element_force. Intermediate values live in lane arrays between short loops: what the
+  // vectoriser handles.
+  std::array<std::array<Lanes, 3>, 8> force;
+  Lanes stress_power;
+  Lanes divergence;
+  Lanes bb;
+  int non_finite = 0;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const auto sigma = [&r, l](std::size_t voigt) { return r.cauchy_MPa[voigt][l]; };
+    const double sxx = sigma(0);
+    const double syy = sigma(1);
+    const double szz = sigma(2);
+    const double syz = sigma(3);
+    const double sxz = sigma(4);
+    const double sxy = sigma(5);
+    non_finite += std::isfinite(sxx + syy + szz + syz + sxz + sxy) ? 0 : 1;
+    double div = 0.0;
+    double squares = 0.0;
+    double power = 0.0;
+#pragma GCC unroll 8
+    for (std::size_t n = 0; n < 8; ++n) {
+      const double b0 = b[n][0][l];
+      const double b1 = b[n][1][l];
+      const double b2 = b[n][2][l];
+      const double f0 = sxx * b0 + sxy * b1 + sxz * b2;
+      const double f1 = sxy * b0 + syy * b1 + syz * b2;
+      const double f2 = sxz * b0 + syz * b1 + szz * b2;
+      force[n][0][l] = f0;
+      force[n][1][l] = f1;
+      force[n][2][l] = f2;
+      div += v[n][0][l] * b0 + v[n][1][l] * b1 + v[n][2][l] * b2;
+      squares += b0 * b0 + b1 * b1 + b2 * b2;
+      power += v[n][0][l] * f0 + v[n][1][l] * f1 + v[n][2][l] * f2;
+    }
+    stress_power[l] = power;
+    divergence[l] = div / volume[l];
+    bb[l] = squares;
+  }
+  if (non_finite > 0) {
+    return false; // element_force reports the element
+  }
+
+  // Linear + quadratic bulk viscosity on compression, the hourglass coefficient and the
+  // stable step.
+  Lanes bulk_q;
+  Lanes bulk_power;
+  Lanes coefficient;
+  Lanes step;
+  const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
+  // Controls as locals: a load under a condition would need a masked load.
+  const double linear = c.bulk_viscosity_linear;
+  const double quadratic = c.bulk_viscosity_quadratic;
+  const double hourglass_coefficient = c.hourglass_coefficient;
+  Lanes density;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    density[l] = density_[first + l];
+  }
+  Lanes largest_area;      // the largest face area squared times 4
+  Lanes volume_two_thirds; // V^(2/3) as exp(2/3 ln V), for the viscous hourglass coefficient
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    volume_two_thirds[l] = tensor::exp_in_range(2.0 / 3.0 * tensor::log_in_range(volume[l]));
+    largest_area[l] = std::max(tensor::max3(face_area_squared_times_4(x, l, 0, 1, 2, 3),
+                                            face_area_squared_times_4(x, l, 4, 5, 6, 7),
+                                            face_area_squared_times_4(x, l, 0, 1, 5, 4)),
+                               tensor::max3(face_area_squared_times_4(x, l, 1, 2, 6, 5),
+                                            face_area_squared_times_4(x, l, 2, 3, 7, 6),
+                                            face_area_squared_times_4(x, l, 3, 0, 4, 7)));
+  }
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double V = volume[l];
+    const double largest = largest_area[l];
+    const double div = divergence[l];
+    const bool compressing = div < 0.0;
+    const double length = compressing ? V / (0.5 * std::sqrt(largest)) : 0.0;
+    const double rho = density[l] * volume0[l] / V;
+    const double wave = r.wave_speed_mm_per_ms[l];
+    const double q =
+        compressing ? rho * length * (quadratic * length * div * div - linear * wave * div) : 0.0;
+    const double q_speed = compressing ? linear * wave + quadratic * length * std::abs(div) : 0.0;
+    bulk_q[l] = q;
+    bulk_power[l] = q * -div * V;
+    coefficient[l] = viscous_form ? hourglass_coefficient * rho * wave * volume_two_thirds[l] / 4.0
+                                  : hourglass_coefficient * rho * wave * wave * bb[l] / (8.0 * V) *
+                                        material_dt_ms;
+    const double step_length = V / std::sqrt(2.0 * bb[l]);
+    step[l] = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
+  }
+  for (std::size_t n = 0; n < 8; ++n) {
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC ivdep
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        force[n][i][l] -= bulk_q[l] * b[n][i][l];
+      }
+    }
+  }
+
+  // FB hourglass control, mode by mode: gamma_m = Gamma_m - (Gamma_m . x) . b / V, modal
+  // velocities q_m = v . gamma_m, resisting forces Q_m (viscous: c q_m; stiffness: the sum of
+  // c q_m over the steps). The stiffness form's stresses are committed with the rest.
+  std::array<Lanes, 12> hourglass;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    for (std::size_t k = 0; k < 12; ++k) {
+      hourglass[k][l] = hourglass_stress_[first + l][k];
+    }
+  }
+  Lanes hourglass_power{};
+  for (std::size_t m = 0; m < 4; ++m) {
+    const Nodal8& G = kGamma[m];
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      double gx0 = 0.0;
+      double gx1 = 0.0;
+      double gx2 = 0.0;
+#pragma GCC unroll 8
+      for (std::size_t n = 0; n < 8; ++n) {
+        gx0 += G[n] * x[n][0][l];
+        gx1 += G[n] * x[n][1][l];
+        gx2 += G[n] * x[n][2][l];
+      }
+      const double inverse_volume = 1.0 / volume[l];
+      double q0 = 0.0;
+      double q1 = 0.0;
+      double q2 = 0.0;
+#pragma GCC unroll 8
+      for (std::size_t n = 0; n < 8; ++n) {
+        const double gamma =
+            G[n] - (gx0 * b[n][0][l] + gx1 * b[n][1][l] + gx2 * b[n][2][l]) * inverse_volume;
+        q0 += gamma * v[n][0][l];
+        q1 += gamma * v[n][1][l];
+        q2 += gamma * v[n][2][l];
+      }
+      const double k = coefficient[l];
+      const double h0 = hourglass[3 * m][l] + k * q0;
+      const double h1 = hourglass[3 * m + 1][l] + k * q1;
+      const double h2 = hourglass[3 * m + 2][l] + k * q2;
+      hourglass[3 * m][l] = h0;
+      hourglass[3 * m + 1][l] = h1;
+      hourglass[3 * m + 2][l] = h2;
+      const double r0 = viscous_form ? k * q0 : h0;
+      const double r1 = viscous_form ? k * q1 : h1;
+      const double r2 = viscous_form ? k * q2 : h2;
+      hourglass_power[l] += q0 * r0 + q1 * r1 + q2 * r2;
+#pragma GCC unroll 8
+      for (std::size_t n = 0; n < 8; ++n) {
+        const double gamma =
+            G[n] - (gx0 * b[n][0][l] + gx1 * b[n][1][l] + gx2 * b[n][2][l]) * inverse_volume;
+        force[n][0][l] += gamma * r0;
+        force[n][1][l] += gamma * r1;
+        force[n][2][l] += gamma * r2;
+      }
+    }
+  }
+  if (!viscous_form) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      for (std::size_t k = 0; k < 12; ++k) {
+        hourglass_stress_[first + l][k] = hourglass[k][l];
+      }
+    }
+  }
+
+  const bool erodes = material::erodes(model_.materials[material]);
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const std::size_t e = first + l;
+    for (std::size_t a = 0; a < 8; ++a) {
+      element_force_[e][a] = Vec3(force[a][0][l], force[a][1][l], force[a][2][l]);
+    }
+    element_energy_[e] += material_dt_ms * stress_power[l];
+    element_bulk_power_[e] = bulk_power[l];
+    element_hourglass_power_[e] = hourglass_power[l];
+    Mat3& s = stress_[e];
+    s << r.cauchy_MPa[0][l], r.cauchy_MPa[5][l], r.cauchy_MPa[4][l], r.cauchy_MPa[5][l],
+        r.cauchy_MPa[1][l], r.cauchy_MPa[3][l], r.cauchy_MPa[4][l], r.cauchy_MPa[3][l],
+        r.cauchy_MPa[2][l];
+    damage_[e] = r.damage[l];
+    max_stretch_[e] = r.max_stretch[l];
+    if (r.failed[l] && erodes) {
+      eroded_[e] = 2;
+      element_force_[e].fill(Vec3::Zero());
+      continue;
+    }
+    stable = std::min(stable, step[l]);
+  }
+  return true;
+}
+
+} // namespace dermadyn::solver
