@@ -5,7 +5,7 @@
 //   build/release/bench/dermadyn_bench --benchmark_filter=Qlv
 
 #include "material/material.hpp"
-#include "material/qlv_ogden_damage_block.hpp"
+#include "material/qlv_ogden_damage_lanes.hpp"
 
 #include <benchmark/benchmark.h>
 #include <random>
@@ -79,24 +79,40 @@ void BM_EigenSymmetric(benchmark::State& state) {
 }
 BENCHMARK(BM_EigenSymmetric);
 
-void BM_QlvOgdenDamageBlockUpdate(benchmark::State& state) {
+/// The packed law (qlv_ogden_damage_lanes.hpp): 8 points per call, as the solver's batches.
+void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
   const auto& law = std::get<QlvOgdenDamage>(m);
+  constexpr std::size_t kLanes = dermadyn::tensor::kLanes;
+  const std::size_t size = law.state_layout().size();
   const auto points = static_cast<std::size_t>(state.range(0));
-  dermadyn::material::QlvOgdenDamageBlock block(law, points);
-  const std::vector<Mat3> f = deformations(points);
+  std::vector<double> old_state;
   for (std::size_t p = 0; p < points; ++p) {
-    for (int k = 0; k < 9; ++k) {
-      block.deformation_gradient[static_cast<std::size_t>(k)][p] = f[p](k / 3, k % 3);
+    const std::vector<double> s = law.state_layout().initial_state();
+    old_state.insert(old_state.end(), s.begin(), s.end());
+  }
+  std::vector<double> new_state(old_state.size());
+  const std::vector<Mat3> f = deformations(points);
+  std::vector<dermadyn::tensor::LaneMatrix> F(points / kLanes);
+  for (std::size_t p = 0; p < points; ++p) {
+    for (std::size_t k = 0; k < 9; ++k) {
+      F[p / kLanes][k][p % kLanes] = f[p](static_cast<int>(k / 3), static_cast<int>(k % 3));
     }
   }
+  const dermadyn::material::StepFactors factors = dermadyn::material::step_factors(m, 1.0e-4);
+  dermadyn::material::LaneResponse r;
   for (auto _ : state) {
-    block.update(1.0e-4);
-    benchmark::DoNotOptimize(block.cauchy_MPa[0].data());
+    for (std::size_t batch = 0; batch < F.size(); ++batch) {
+      const bool ok = dermadyn::material::update_lanes(
+          law, factors.prony, F[batch], old_state.data() + batch * kLanes * size,
+          new_state.data() + batch * kLanes * size, size, r);
+      benchmark::DoNotOptimize(ok);
+      benchmark::DoNotOptimize(r.cauchy_MPa[0][0]);
+    }
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points));
 }
-BENCHMARK(BM_QlvOgdenDamageBlockUpdate)->Arg(1024)->Arg(16384);
+BENCHMARK(BM_QlvOgdenDamageLaneUpdate)->Arg(1024)->Arg(16384);
 
 } // namespace
 

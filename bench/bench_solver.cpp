@@ -1,6 +1,9 @@
 // Element-cycles per second of the explicit solver on a >= 50 000-element block of the skin
 // law pulled at one end (issue 3 target: >= 2.5 M element-cycles/s per thread on the 2-core dev
-// machine). One thread so far.
+// machine, and >= 1.8x on 2 threads). Arguments: block size n (n x n x 32 elements), cycles,
+// threads, packed (1: the one-point skin elements in packed batches, the default; 0: element by
+// element, the reference path). Paired runs of the two paths in one process are the fair
+// comparison on a shared machine.
 //
 //   build/release/bench/dermadyn_bench_solver
 
@@ -8,6 +11,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 namespace {
 
@@ -23,6 +27,8 @@ void BM_SolverElementCycles(benchmark::State& state) {
   m.controls.end_time_ms = 1.0e6;
   m.controls.end_cycle = static_cast<int>(state.range(1));
   m.controls.history_interval_ms = 1.0e6;
+  m.controls.packed_elements = state.range(3) != 0;
+  omp_set_num_threads(static_cast<int>(state.range(2)));
   const double elements = m.mesh.element_count();
   double element_cycles = 0.0;
   for (auto _ : state) {
@@ -32,11 +38,21 @@ void BM_SolverElementCycles(benchmark::State& state) {
     s.run([](const solver::HistoryRow&) {});
     element_cycles += elements * static_cast<double>(s.cycles() + 1); // + the t = 0 forces
   }
+  omp_set_num_threads(1);
   state.counters["elements"] = elements;
   state.counters["element_cycles_per_s"] =
       benchmark::Counter(element_cycles, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SolverElementCycles)->Args({40, 100})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SolverElementCycles)
+    ->ArgNames({"n", "cycles", "threads", "packed"})
+    ->Args({40, 100, 1, 1})
+    ->Args({40, 100, 1, 0})
+    ->Args({40, 100, 2, 1})
+    ->Args({40, 100, 2, 0})
+    ->Args({12, 400, 1, 1})
+    ->Args({12, 400, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 } // namespace
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <random>
 
 namespace dermadyn::solver {
 namespace {
@@ -213,16 +214,17 @@ TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {
   }
 }
 
-/// History and final fields of a 4 x 4 x 4 skin block pulled at 180 /s on `threads` threads.
+/// History and final fields of an 8 x 8 x 10 skin block (above the solver's threshold for a
+/// parallel element loop) pulled at 180 /s on `threads` threads.
 std::pair<std::vector<HistoryRow>, std::vector<Vec3>>
 run_block(int threads, ElementFormulation formulation = ElementFormulation::one_point) {
   omp_set_num_threads(threads);
   Model m;
-  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(4, 4, 4), {4, 4, 4}, 0, "block"});
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(4, 4, 5), {8, 8, 10}, 0, "block"});
   m.materials.push_back(material::builtin("skin-average"));
   m.fixed = {{"z_min", {true, true, true}}};
-  m.velocities = {{"z_max", 2, Curve({{0.0, 0.72}})}};
-  m.controls.end_time_ms = 0.5;
+  m.velocities = {{"z_max", 2, Curve({{0.0, 0.9}})}};
+  m.controls.end_time_ms = 0.2;
   m.controls.element_formulation = formulation;
   ExplicitSolver solver(m);
   std::vector<HistoryRow> rows;
@@ -251,6 +253,94 @@ TEST_P(ThreadCount, BitwiseIdenticalOnOneAndTwoThreads) {
 INSTANTIATE_TEST_SUITE_P(ExplicitSolver, ThreadCount,
                          ::testing::Values(ElementFormulation::one_point,
                                            ElementFormulation::selective_reduced));
+
+/// A 5 x 4 x 3 skin block (60 elements: seven packed batches and four single elements) with
+/// its nodes moved at random, pulled along z and sheared along x past the failure stretch.
+Model sheared_skin_block(bool packed, HourglassForm form) {
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(5, 4, 3), {5, 4, 3}, 0, "block"});
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-0.15, 0.15);
+  for (Vec3& x : m.mesh.coordinates_mm) {
+    if (x(2) > 0.5 && x(2) < 2.5) {
+      x += Vec3(u(rng), u(rng), u(rng));
+    }
+  }
+  m.materials.push_back(material::builtin("skin-average"));
+  m.fixed = {{"z_min", {true, true, true}}};
+  m.velocities = {{"z_max", 2, Curve({{0.0, 1.2}})}, {"z_max", 0, Curve({{0.0, 0.3}})}};
+  m.controls.end_time_ms = 1.5;
+  m.controls.history_interval_ms = 0.05;
+  m.controls.hourglass_form = form;
+  m.controls.packed_elements = packed;
+  return m;
+}
+
+TEST(ExplicitSolver, PackedSkinElementsFollowTheElementByElementPath) {
+  // The packed batches (explicit_solver_lanes.cpp) against element_force on the same model:
+  // histories and fields agree to rounding, erosion included.
+  for (const HourglassForm form : {HourglassForm::viscous, HourglassForm::stiffness}) {
+    std::vector<std::vector<HistoryRow>> rows(2);
+    std::vector<std::vector<Vec3>> u(2);
+    std::vector<std::vector<std::uint8_t>> eroded(2);
+    for (int packed = 0; packed < 2; ++packed) {
+      ExplicitSolver solver(sheared_skin_block(packed == 1, form));
+      const RunEnd end = solver.run([&](const HistoryRow& r) { rows[packed].push_back(r); });
+      ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+      u[packed] = solver.displacement_mm();
+      eroded[packed] = solver.eroded();
+      // The packed run does run packed: the seven batches until the first erosion at least.
+      if (packed == 1) {
+        EXPECT_GT(solver.packed_element_cycles(), 56 * solver.cycles() / 2);
+      } else {
+        EXPECT_EQ(solver.packed_element_cycles(), 0);
+      }
+    }
+    test::Worst worst(form == HourglassForm::viscous
+                          ? "packed vs element by element: internal energy, viscous hourglass"
+                          : "packed vs element by element: internal energy, stiffness hourglass");
+    ASSERT_EQ(rows[0].size(), rows[1].size());
+    for (std::size_t i = 0; i < rows[0].size(); ++i) {
+      const Energy& a = rows[0][i].energy;
+      const Energy& b = rows[1][i].energy;
+      const double scale = std::max(a.external_work, 1.0e-9);
+      worst.add(std::abs(a.internal - b.internal) / scale);
+      EXPECT_NEAR(a.internal, b.internal, 1.0e-8 * scale) << "t = " << rows[0][i].time_ms;
+      EXPECT_NEAR(a.hourglass, b.hourglass, 1.0e-8 * scale) << "t = " << rows[0][i].time_ms;
+      EXPECT_NEAR(a.bulk_viscous, b.bulk_viscous, 1.0e-8 * scale);
+      EXPECT_NEAR(rows[0][i].time_ms, rows[1][i].time_ms, 1.0e-12);
+    }
+    for (std::size_t n = 0; n < u[0].size(); ++n) {
+      EXPECT_LT((u[0][n] - u[1][n]).norm(), 1.0e-9) << "node " << n;
+    }
+    EXPECT_EQ(eroded[0], eroded[1]);
+    EXPECT_GT(std::count(eroded[1].begin(), eroded[1].end(), 1), 0) << "the pull should erode";
+    EXPECT_GT(rows[1].back().energy.eroded, 0.0);
+  }
+}
+
+TEST(ExplicitSolver, InvertedElementInAPackedBatchIsReportedByTheElementPath) {
+  // Crushing a skin block: the packed batch hands the inverted element to element_force,
+  // which names it as the element-by-element run does.
+  std::vector<std::string> messages;
+  for (const bool packed : {false, true}) {
+    Model m;
+    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 2), {2, 2, 2}, 0, "block"});
+    m.materials.push_back(material::builtin("skin-average"));
+    m.fixed = {{"z_min", {true, true, true}}};
+    m.velocities = {{"z_max", 2, Curve({{0.0, -300.0}})}};
+    m.controls.end_time_ms = 0.05;
+    m.controls.time_step_safety = 1.0;
+    m.controls.packed_elements = packed;
+    ExplicitSolver solver(m);
+    const RunEnd end = solver.run([](const HistoryRow&) {});
+    ASSERT_EQ(end.reason, RunEnd::Reason::failed);
+    EXPECT_NE(end.message.find("inverted"), std::string::npos) << end.message;
+    EXPECT_NE(end.message.find("hint"), std::string::npos) << end.message;
+    messages.push_back(end.message.substr(0, end.message.find(" (block")));
+  }
+  EXPECT_EQ(messages[0], messages[1]);
+}
 
 /// Two identical elastic blocks meeting head-on at +-v are, by symmetry, one block hitting a
 /// rigid frictionless plane: modelled so, without hourglass control or bulk viscosity, the

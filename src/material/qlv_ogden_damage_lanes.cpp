@@ -148,6 +148,9 @@ bool update_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> facto
   }
   for (std::size_t i = 0; i < terms; ++i) {
     const PronyFactors f = factors[i];
+    if (!viscoelastic || prony.parameters().terms[i].g == 0.0) {
+      continue; // h_i keeps its initial value in both state buffers: no memory traffic
+    }
     for (std::size_t v = 0; v < 6; ++v) {
       const std::size_t at = 6 + 6 * i + v;
       Lanes h;
@@ -156,8 +159,8 @@ bool update_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> facto
       }
 #pragma GCC ivdep
       for (std::size_t l = 0; l < kLanes; ++l) {
-        h[l] = viscoelastic ? f.decay * h[l] + f.weight * increment[v][l] : h[l];
-        total[v][l] += viscoelastic ? h[l] : 0.0;
+        h[l] = f.decay * h[l] + f.weight * increment[v][l];
+        total[v][l] += h[l];
       }
       for (std::size_t l = 0; l < kLanes; ++l) {
         state_new[l * stride + at] = h[l];

@@ -280,12 +280,15 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   // work items are fixed at construction, so each element's arithmetic is the same on any
   // number of threads.
   const auto items = static_cast<std::ptrdiff_t>(work_.size());
-#pragma omp parallel for schedule(static) reduction(min : stable) if (count >= kParallelMinimum)
+  long packed = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(min : stable) reduction(+ : packed) \
+    if (count >= kParallelMinimum)
   for (std::ptrdiff_t i = 0; i < items; ++i) {
     const WorkItem& item = work_[static_cast<std::size_t>(i)];
     double item_stable = kInf;
     if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
       stable = std::min(stable, item_stable);
+      packed += static_cast<long>(tensor::kLanes);
       continue;
     }
     const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
@@ -302,6 +305,7 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
       stable = std::min(stable, element_stable);
     }
   }
+  packed_element_cycles_ += packed;
   if (first_bad < count) {
     failure_ = message;
     return 0.0;
@@ -517,6 +521,9 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
 }
 
 void ExplicitSolver::contact_forces(double dt_ms) {
+  if (pairs_.empty()) {
+    return; // contact_force_ stays zero
+  }
   for (Vec3& f : contact_force_) {
     f = Vec3::Zero();
   }

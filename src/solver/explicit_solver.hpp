@@ -92,6 +92,8 @@ public:
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
   [[nodiscard]] double time_ms() const { return t_; }
   [[nodiscard]] long cycles() const { return cycle_; }
+  /// Element updates (elements times force evaluations) done by the packed kernel so far.
+  [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
 
 private:
   /// Controls::end_at_body met after this cycle (nullopt: go on).
@@ -189,6 +191,7 @@ private:
   double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
   double t_ = 0.0;
   long cycle_ = 0;
+  long packed_element_cycles_ = 0;
   double dt_ = 0.0;
   std::optional<std::string> failure_;
 };

@@ -45,24 +45,50 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
       return false;
     }
   }
+  // The next batch's state, forces and stresses, streams the hardware prefetcher loses among
+  // the dozen the element loop walks: asked for a batch ahead.
+  const std::size_t next = first + kLanes;
+  if (next + kLanes <= elements_.size()) {
+    const auto prefetch = [](const void* begin, std::size_t bytes) {
+      const auto* p = static_cast<const char*>(begin);
+      for (std::size_t at = 0; at < bytes; at += 64) {
+        __builtin_prefetch(p + at);
+      }
+    };
+    const auto prefetch_write = [](void* begin, std::size_t bytes) {
+      auto* p = static_cast<char*>(begin);
+      for (std::size_t at = 0; at < bytes; at += 64) {
+        __builtin_prefetch(p + at, 1);
+      }
+    };
+    const std::size_t size = material::state_layout(model_.materials[material]).size();
+    prefetch(state_old_.data() + state_offset_[next], kLanes * size * sizeof(double));
+    prefetch_write(state_new_.data() + state_offset_[next], kLanes * size * sizeof(double));
+    prefetch_write(&element_force_[next], kLanes * sizeof(element_force_[0]));
+    prefetch_write(&stress_[next], kLanes * sizeof(Mat3));
+  }
+  // Current and reference coordinates and velocities of the nodes, lane by lane. The
+  // reference gradient is recomputed from the reference nodes (the same bits as reference_,
+  // hex8_gradient_lanes being hex8_gradient lane by lane): cached node reads instead of a
+  // 200-byte stream per element.
+  const std::vector<Vec3>& x_reference = model_.mesh.coordinates_mm;
   LaneNodes x;
   LaneNodes v;
-  LaneNodes b0;
-  Lanes volume0;
+  LaneNodes X;
   for (std::size_t l = 0; l < kLanes; ++l) {
     const ElementRef& ref = elements_[first + l];
-    const Hex8Gradient& reference = reference_[first + l];
     for (std::size_t a = 0; a < 8; ++a) {
-      const Vec3& xa = x_[static_cast<std::size_t>(ref.nodes[a])];
-      const Vec3& va = v_[static_cast<std::size_t>(ref.nodes[a])];
+      const auto node = static_cast<std::size_t>(ref.nodes[a]);
       for (std::size_t d = 0; d < 3; ++d) {
-        x[a][d][l] = xa(static_cast<int>(d));
-        v[a][d][l] = va(static_cast<int>(d));
-        b0[a][d][l] = reference.b[a](static_cast<int>(d));
+        x[a][d][l] = x_[node](static_cast<int>(d));
+        v[a][d][l] = v_[node](static_cast<int>(d));
+        X[a][d][l] = x_reference[node](static_cast<int>(d));
       }
     }
-    volume0[l] = reference.volume_mm3;
   }
+  LaneNodes b0;
+  Lanes volume0;
+  hex8_gradient_lanes(X, b0, volume0);
   LaneNodes b;
   Lanes volume;
   hex8_gradient_lanes(x, b, volume);
@@ -199,10 +225,12 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   // FB hourglass control, mode by mode: gamma_m = Gamma_m - (Gamma_m . x) . b / V, modal
   // velocities q_m = v . gamma_m, resisting forces Q_m (viscous: c q_m; stiffness: the sum of
   // c q_m over the steps). The stiffness form's stresses are committed with the rest.
-  std::array<Lanes, 12> hourglass;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    for (std::size_t k = 0; k < 12; ++k) {
-      hourglass[k][l] = hourglass_stress_[first + l][k];
+  std::array<Lanes, 12> hourglass{};
+  if (!viscous_form) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      for (std::size_t k = 0; k < 12; ++k) {
+        hourglass[k][l] = hourglass_stress_[first + l][k];
+      }
     }
   }
   Lanes hourglass_power{};
