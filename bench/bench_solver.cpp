@@ -2,7 +2,8 @@
 // law pulled at one end (issue 3 target: >= 2.5 M element-cycles/s per thread on the 2-core dev
 // machine, and >= 1.8x on 2 threads). Arguments: block size n (n x n x 32 elements), cycles,
 // threads, packed (1: the one-point skin elements in packed batches, the default; 0: element by
-// element, the reference path). Paired runs of the two paths in one process are the fair
+// element, the reference path), selective (1: the selectively reduced element, whose eight
+// points run packed). Paired runs of the two paths in one process are the fair
 // comparison on a shared machine.
 //
 //   build/release/bench/dermadyn_bench_solver
@@ -28,6 +29,9 @@ void BM_SolverElementCycles(benchmark::State& state) {
   m.controls.end_cycle = static_cast<int>(state.range(1));
   m.controls.history_interval_ms = 1.0e6;
   m.controls.packed_elements = state.range(3) != 0;
+  if (state.range(4) != 0) {
+    m.controls.element_formulation = solver::ElementFormulation::selective_reduced;
+  }
   omp_set_num_threads(static_cast<int>(state.range(2)));
   const double elements = m.mesh.element_count();
   double element_cycles = 0.0;
@@ -44,13 +48,13 @@ void BM_SolverElementCycles(benchmark::State& state) {
       benchmark::Counter(element_cycles, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SolverElementCycles)
-    ->ArgNames({"n", "cycles", "threads", "packed"})
-    ->Args({40, 100, 1, 1})
-    ->Args({40, 100, 1, 0})
-    ->Args({40, 100, 2, 1})
-    ->Args({40, 100, 2, 0})
-    ->Args({12, 400, 1, 1})
-    ->Args({12, 400, 2, 1})
+    ->ArgNames({"n", "cycles", "threads", "packed", "selective"})
+    ->Args({40, 100, 1, 1, 0})
+    ->Args({40, 100, 1, 0, 0})
+    ->Args({40, 100, 2, 1, 0})
+    ->Args({40, 100, 2, 0, 0})
+    ->Args({40, 20, 1, 1, 1})
+    ->Args({40, 20, 1, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

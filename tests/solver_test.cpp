@@ -256,7 +256,8 @@ INSTANTIATE_TEST_SUITE_P(ExplicitSolver, ThreadCount,
 
 /// A 5 x 4 x 3 skin block (60 elements: seven packed batches and four single elements) with
 /// its nodes moved at random, pulled along z and sheared along x past the failure stretch.
-Model sheared_skin_block(bool packed, HourglassForm form) {
+Model sheared_skin_block(bool packed, HourglassForm form,
+                         ElementFormulation formulation = ElementFormulation::one_point) {
   Model m;
   m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(5, 4, 3), {5, 4, 3}, 0, "block"});
   std::mt19937 rng(31);
@@ -273,32 +274,43 @@ Model sheared_skin_block(bool packed, HourglassForm form) {
   m.controls.history_interval_ms = 0.05;
   m.controls.hourglass_form = form;
   m.controls.packed_elements = packed;
+  m.controls.element_formulation = formulation;
   return m;
 }
 
 TEST(ExplicitSolver, PackedSkinElementsFollowTheElementByElementPath) {
   // The packed batches (explicit_solver_lanes.cpp) against element_force on the same model:
   // histories and fields agree to rounding, erosion included.
-  for (const HourglassForm form : {HourglassForm::viscous, HourglassForm::stiffness}) {
+  struct Variant {
+    HourglassForm form;
+    ElementFormulation formulation;
+    const char* name;
+  };
+  for (const Variant& variant :
+       {Variant{HourglassForm::viscous, ElementFormulation::one_point, "one-point, viscous"},
+        Variant{HourglassForm::stiffness, ElementFormulation::one_point, "one-point, stiffness"},
+        Variant{HourglassForm::viscous, ElementFormulation::selective_reduced, "selective"}}) {
+    const HourglassForm form = variant.form;
+    const bool selective = variant.formulation == ElementFormulation::selective_reduced;
     std::vector<std::vector<HistoryRow>> rows(2);
     std::vector<std::vector<Vec3>> u(2);
     std::vector<std::vector<std::uint8_t>> eroded(2);
     for (int packed = 0; packed < 2; ++packed) {
-      ExplicitSolver solver(sheared_skin_block(packed == 1, form));
+      ExplicitSolver solver(sheared_skin_block(packed == 1, form, variant.formulation));
       const RunEnd end = solver.run([&](const HistoryRow& r) { rows[packed].push_back(r); });
       ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
       u[packed] = solver.displacement_mm();
       eroded[packed] = solver.eroded();
-      // The packed run does run packed: the seven batches until the first erosion at least.
+      // The packed run does run packed: the seven batches (one-point) or all 60 elements
+      // (selective) until the first erosion at least.
       if (packed == 1) {
-        EXPECT_GT(solver.packed_element_cycles(), 56 * solver.cycles() / 2);
+        EXPECT_GT(solver.packed_element_cycles(), (selective ? 60 : 56) * solver.cycles() / 2);
       } else {
         EXPECT_EQ(solver.packed_element_cycles(), 0);
       }
     }
-    test::Worst worst(form == HourglassForm::viscous
-                          ? "packed vs element by element: internal energy, viscous hourglass"
-                          : "packed vs element by element: internal energy, stiffness hourglass");
+    test::Worst worst(std::string("packed vs element by element: internal energy, ") +
+                      variant.name);
     ASSERT_EQ(rows[0].size(), rows[1].size());
     for (std::size_t i = 0; i < rows[0].size(); ++i) {
       const Energy& a = rows[0][i].energy;

@@ -294,7 +294,7 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
     for (std::size_t e = item.first; e < last; ++e) {
       double element_stable = kInf;
-      std::optional<std::string> error = element_force(e, material_dt_ms, element_stable);
+      std::optional<std::string> error = element_force(e, material_dt_ms, element_stable, packed);
       if (error) {
 #pragma omp critical(dermadyn_element_error)
         if (static_cast<std::ptrdiff_t>(e) < first_bad) {
@@ -381,6 +381,7 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
   out.failed = false;
   out.wave_speed_mm_per_ms = 0.0;
   out.hourglass_wave_speed_mm_per_ms = 0.0;
+  std::array<Mat3, 8> F_bar;
   for (std::size_t p = 0; p < 8; ++p) {
     const double J = F[p].determinant();
     if (!(J > 0.0)) {
@@ -389,17 +390,22 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
                          "factor",
                          e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name, p, J, t_);
     }
+    F_bar[p] = std::cbrt(j_bar / J) * F[p];
+  }
+  out.packed = model_.controls.packed_elements && packed_points(e, F_bar, cauchy, out);
+  for (std::size_t p = 0; p < 8 && !out.packed; ++p) {
     material::Response r;
-    if (std::optional<std::string> error =
-            law_update(e, static_cast<int>(p), std::cbrt(j_bar / J) * F[p], r)) {
+    if (std::optional<std::string> error = law_update(e, static_cast<int>(p), F_bar[p], r)) {
       return error;
     }
     cauchy[p] = r.cauchy_MPa;
-    out.cauchy_MPa += quadrature.volume_mm3[p] * r.cauchy_MPa;
     out.damage = std::max(out.damage, r.damage);
     out.max_stretch = std::max(out.max_stretch, r.max_stretch);
     out.failed = out.failed || r.failed;
     out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms);
+  }
+  for (std::size_t p = 0; p < 8; ++p) {
+    out.cauchy_MPa += quadrature.volume_mm3[p] * cauchy[p];
   }
   out.cauchy_MPa /= reference_[e].volume_mm3;
   out.force = selective_forces(F, cauchy, quadrature, g, j_bar);
@@ -407,7 +413,7 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
 }
 
 std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double material_dt_ms,
-                                                         double& stable) {
+                                                         double& stable, long& packed) {
   const Controls& c = model_.controls;
   element_hourglass_power_[e] = 0.0;
   element_bulk_power_[e] = 0.0;
@@ -435,6 +441,7 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
           ref.quadrature >= 0 ? selective_stress(e, x, g, r) : one_point_stress(e, x, g, r)) {
     return error;
   }
+  packed += r.packed ? 1 : 0;
   // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
   double divergence = 0.0;
   for (std::size_t a = 0; a < 8; ++a) {

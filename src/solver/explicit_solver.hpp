@@ -92,7 +92,8 @@ public:
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
   [[nodiscard]] double time_ms() const { return t_; }
   [[nodiscard]] long cycles() const { return cycle_; }
-  /// Element updates (elements times force evaluations) done by the packed kernel so far.
+  /// Element updates (elements times force evaluations) done by a packed kernel so far: the
+  /// batches of one-point skin elements and the selective skin elements' eight points.
   [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
 
 private:
@@ -113,6 +114,7 @@ private:
     bool failed; ///< at any point
     double wave_speed_mm_per_ms;
     double hourglass_wave_speed_mm_per_ms;
+    bool packed = false; ///< the law ran packed (the selective element's eight points)
   };
   /// The law of element e at F, with the state of `point` (-1: the one-point element's single
   /// state); an error message for a failed update or a non-finite stress.
@@ -128,9 +130,15 @@ private:
   /// Element forces at the current positions and half-step velocities; returns the stable
   /// step, or sets `failure_` and returns 0.
   double element_forces(double material_dt_ms);
-  /// One element's forces; sets `stable` to its stable step; returns an error message for an
-  /// inverted element, a failed material update or a non-finite stress.
-  std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable);
+  /// One element's forces; sets `stable` to its stable step and adds 1 to `packed` if its law
+  /// ran packed; returns an error message for an inverted element, a failed material update or
+  /// a non-finite stress.
+  std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
+                                           long& packed);
+  /// The skin law at the eight points of a selective element, packed; false (states aside,
+  /// nothing changed) where a point needs the point law.
+  bool packed_points(std::size_t e, const std::array<tensor::Mat3, 8>& F_bar,
+                     std::array<tensor::Mat3, 8>& cauchy, StressForces& out);
   /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
   /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
   /// Returns false, having changed nothing but the batch's new states, when a lane needs

@@ -1,6 +1,7 @@
-// The packed one-point element: tensor::kLanes consecutive skin elements of one block at once
-// (ExplicitSolver::packed_forces). The same equations as element_force and one_point_stress,
-// in lane loops; element_force stays the reference and the fallback.
+// The packed kernels of the solver: tensor::kLanes consecutive one-point skin elements of one
+// block at once (ExplicitSolver::packed_forces), and the eight points of a selective skin
+// element at once (packed_points). The same equations as element_force, one_point_stress and
+// selective_stress in lane loops; those stay the reference and the fallback.
 
 #include "material/qlv_ogden_damage_lanes.hpp"
 #include "solver/explicit_solver.hpp"
@@ -309,6 +310,46 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
       continue;
     }
     stable = std::min(stable, step[l]);
+  }
+  return true;
+}
+
+bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_bar,
+                                   std::array<Mat3, 8>& cauchy, StressForces& out) {
+  static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
+  const auto material = static_cast<std::size_t>(elements_[e].material);
+  const auto* law = std::get_if<material::QlvOgdenDamage>(&model_.materials[material]);
+  if (law == nullptr) {
+    return false;
+  }
+  tensor::LaneMatrix F;
+  for (std::size_t p = 0; p < 8; ++p) {
+    for (std::size_t k = 0; k < 9; ++k) {
+      F[k][p] = F_bar[p](static_cast<int>(k / 3), static_cast<int>(k % 3));
+    }
+  }
+  // The element's eight point states are adjacent (state_offset_ + p * size).
+  const std::size_t size = material::state_layout(model_.materials[material]).size();
+  material::LaneResponse r;
+  if (!material::update_lanes(*law, step_factors_[material].prony, F,
+                              state_old_.data() + state_offset_[e],
+                              state_new_.data() + state_offset_[e], size, r)) {
+    return false;
+  }
+  for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t p = 0; p < 8; ++p) {
+      if (!std::isfinite(r.cauchy_MPa[k][p])) {
+        return false; // law_update reports the point
+      }
+    }
+  }
+  for (std::size_t p = 0; p < 8; ++p) {
+    const auto s = [&](std::size_t voigt) { return r.cauchy_MPa[voigt][p]; };
+    cauchy[p] << s(0), s(5), s(4), s(5), s(1), s(3), s(4), s(3), s(2);
+    out.damage = std::max(out.damage, r.damage[p]);
+    out.max_stretch = std::max(out.max_stretch, r.max_stretch[p]);
+    out.failed = out.failed || r.failed[p];
+    out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms[p]);
   }
   return true;
 }
