@@ -4,8 +4,8 @@
 //
 //   build/release/bench/dermadyn_bench --benchmark_filter=Qlv
 
+#include "material/law_lanes.hpp"
 #include "material/material.hpp"
-#include "material/qlv_ogden_damage_lanes.hpp"
 
 #include <benchmark/benchmark.h>
 #include <random>
@@ -79,7 +79,7 @@ void BM_EigenSymmetric(benchmark::State& state) {
 }
 BENCHMARK(BM_EigenSymmetric);
 
-/// The packed law (qlv_ogden_damage_lanes.hpp): 8 points per call, as the solver's batches.
+/// The packed law (law_lanes.hpp): 8 points per call, as the solver's batches.
 void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
   const auto& law = std::get<QlvOgdenDamage>(m);
@@ -104,7 +104,7 @@ void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t batch = 0; batch < F.size(); ++batch) {
       const bool ok = dermadyn::material::update_lanes(
-          law, factors.prony, F[batch], old_state.data() + batch * kLanes * size,
+          m, factors.prony, F[batch], old_state.data() + batch * kLanes * size,
           new_state.data() + batch * kLanes * size, size, r);
       benchmark::DoNotOptimize(ok);
       benchmark::DoNotOptimize(r.cauchy_MPa[0][0]);

@@ -1,7 +1,7 @@
 // The packed (lane) kernels against their scalar references: exp and log, the Jacobi
 // eigen-decomposition, the FB gradient, and the skin law over a loading history.
+#include "material/law_lanes.hpp"
 #include "material/material.hpp"
-#include "material/qlv_ogden_damage_lanes.hpp"
 #include "solver/hex8.hpp"
 #include "tensor/fast_math.hpp"
 #include "tensor/lanes.hpp"
@@ -169,18 +169,19 @@ TEST(Lanes, FbGradientOfEightElementsIsTheScalarOneBitForBit) {
 namespace dermadyn::material {
 namespace {
 
-/// Eight points of the skin law driven along random paths past failure: the packed update
+/// Eight points of a law driven along random paths (past failure for skin): the packed update
 /// against the point law, step by step, with the step factors the solver shares.
-void compare_with_point_law(const QlvOgdenDamage& law, unsigned seed) {
+void compare_with_point_law(const Material& m, unsigned seed) {
   constexpr std::size_t kLanes = tensor::kLanes;
-  const std::size_t size = law.state_layout().size();
+  const StateLayout& layout = state_layout(m);
+  const std::size_t size = layout.size();
   std::vector<double> old_lanes;
   for (std::size_t l = 0; l < kLanes; ++l) {
-    const std::vector<double> s = law.state_layout().initial_state();
+    const std::vector<double> s = layout.initial_state();
     old_lanes.insert(old_lanes.end(), s.begin(), s.end());
   }
   std::vector<double> new_lanes(old_lanes.size());
-  std::vector<std::vector<double>> old_point(kLanes, law.state_layout().initial_state());
+  std::vector<std::vector<double>> old_point(kLanes, layout.initial_state());
   std::vector<double> new_point(size);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -193,10 +194,10 @@ void compare_with_point_law(const QlvOgdenDamage& law, unsigned seed) {
     }
     rate[l](2, 2) = 0.6 + 0.2 * u(rng); // stretched along z, towards failure
   }
-  const Material m(law);
+  const auto* skin = std::get_if<QlvOgdenDamage>(&m);
   const double dt = 2.0e-3;
   const StepFactors factors = step_factors(m, dt);
-  test::Worst worst("packed skin law vs point law: |sigma| error / |sigma|");
+  test::Worst worst(std::string("packed law vs point law: |sigma| error / |sigma|, ") + name(m));
   bool any_failed = false;
   for (int step = 0; step < 400; ++step) {
     tensor::LaneMatrix lane_F;
@@ -207,8 +208,7 @@ void compare_with_point_law(const QlvOgdenDamage& law, unsigned seed) {
       }
     }
     LaneResponse r;
-    ASSERT_TRUE(
-        update_lanes(law, factors.prony, lane_F, old_lanes.data(), new_lanes.data(), size, r))
+    ASSERT_TRUE(update_lanes(m, factors.prony, lane_F, old_lanes.data(), new_lanes.data(), size, r))
         << "step " << step;
     for (std::size_t l = 0; l < kLanes; ++l) {
       const Response p = update(m, F[l], factors, old_point[l], new_point);
@@ -222,10 +222,13 @@ void compare_with_point_law(const QlvOgdenDamage& law, unsigned seed) {
       }
       EXPECT_NEAR(r.wave_speed_mm_per_ms[l], p.wave_speed_mm_per_ms,
                   1.0e-12 * p.wave_speed_mm_per_ms);
+      EXPECT_NEAR(r.hourglass_wave_speed_mm_per_ms[l], p.hourglass_wave_speed_mm_per_ms,
+                  1.0e-12 * p.wave_speed_mm_per_ms);
       EXPECT_NEAR(r.damage[l], p.damage, 1.0e-12);
       EXPECT_NEAR(r.max_stretch[l], p.max_stretch, 1.0e-13);
       // Failure is decided on stretches equal to rounding: a lane may cross a step apart.
-      if (std::abs(p.max_stretch - law.damage_law().parameters().failure_stretch) > 1.0e-12) {
+      if (skin == nullptr ||
+          std::abs(p.max_stretch - skin->damage_law().parameters().failure_stretch) > 1.0e-12) {
         EXPECT_EQ(r.failed[l], p.failed) << "step " << step << " lane " << l;
       }
       any_failed = any_failed || p.failed;
@@ -238,16 +241,30 @@ void compare_with_point_law(const QlvOgdenDamage& law, unsigned seed) {
     }
     std::swap(old_lanes, new_lanes);
   }
-  EXPECT_TRUE(any_failed) << "the paths should reach the failure stretch";
+  EXPECT_EQ(any_failed, skin != nullptr) << "the skin paths reach the failure stretch";
 }
 
 TEST(Lanes, PackedSkinLawFollowsThePointLaw) {
   for (const char* set : {"skin-average", "skin-upper", "skin-lower", "skin-average-c"}) {
     SCOPED_TRACE(set);
-    compare_with_point_law(std::get<QlvOgdenDamage>(builtin(set)), 21);
+    compare_with_point_law(builtin(set), 21);
   }
-  compare_with_point_law(test::skin("skin-average", test::kElastic), 22);
-  compare_with_point_law(test::skin("skin-average", test::kViscoelastic), 23);
+  compare_with_point_law(Material(test::skin("skin-average", test::kElastic)), 22);
+  compare_with_point_law(Material(test::skin("skin-average", test::kViscoelastic)), 23);
+}
+
+TEST(Lanes, PackedSubTissueLawFollowsThePointLaw) {
+  // Adipose and muscle (decoupled volumetric form, muscle at nu = 0.49999), and the Hill form.
+  for (const char* set : {"adipose", "muscle"}) {
+    SCOPED_TRACE(set);
+    compare_with_point_law(builtin(set), 24);
+  }
+  // The Hill form at nu = 0.45: at adipose's 0.4999 its J^(-m a) leaves the packed exp's range
+  // (m a = 12,500) for a 6 % volume change, and those points go to the point law.
+  OgdenPronyParameters hill = std::get<OgdenProny>(builtin("adipose")).parameters();
+  hill.volumetric = Volumetric::hill;
+  hill.ogden.poisson_ratio = 0.45;
+  compare_with_point_law(Material(OgdenProny(hill)), 25);
 }
 
 TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {
@@ -267,7 +284,7 @@ TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {
   F[8][5] = -0.1; // det F < 0 in lane 5
   const StepFactors factors = step_factors(skin, 1.0e-3);
   LaneResponse r;
-  EXPECT_FALSE(update_lanes(law, factors.prony, F, old_lanes.data(), new_lanes.data(), size, r));
+  EXPECT_FALSE(update_lanes(skin, factors.prony, F, old_lanes.data(), new_lanes.data(), size, r));
 }
 
 } // namespace

@@ -257,7 +257,8 @@ INSTANTIATE_TEST_SUITE_P(ExplicitSolver, ThreadCount,
 /// A 5 x 4 x 3 skin block (60 elements: seven packed batches and four single elements) with
 /// its nodes moved at random, pulled along z and sheared along x past the failure stretch.
 Model sheared_skin_block(bool packed, HourglassForm form,
-                         ElementFormulation formulation = ElementFormulation::one_point) {
+                         ElementFormulation formulation = ElementFormulation::one_point,
+                         const char* law = "skin-average") {
   Model m;
   m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(5, 4, 3), {5, 4, 3}, 0, "block"});
   std::mt19937 rng(31);
@@ -267,7 +268,7 @@ Model sheared_skin_block(bool packed, HourglassForm form,
       x += Vec3(u(rng), u(rng), u(rng));
     }
   }
-  m.materials.push_back(material::builtin("skin-average"));
+  m.materials.push_back(material::builtin(law));
   m.fixed = {{"z_min", {true, true, true}}};
   m.velocities = {{"z_max", 2, Curve({{0.0, 1.2}})}, {"z_max", 0, Curve({{0.0, 0.3}})}};
   m.controls.end_time_ms = 1.5;
@@ -278,25 +279,35 @@ Model sheared_skin_block(bool packed, HourglassForm form,
   return m;
 }
 
-TEST(ExplicitSolver, PackedSkinElementsFollowTheElementByElementPath) {
+TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
   // The packed batches (explicit_solver_lanes.cpp) against element_force on the same model:
   // histories and fields agree to rounding, erosion included.
   struct Variant {
     HourglassForm form;
     ElementFormulation formulation;
+    const char* law;
     const char* name;
   };
   for (const Variant& variant :
-       {Variant{HourglassForm::viscous, ElementFormulation::one_point, "one-point, viscous"},
-        Variant{HourglassForm::stiffness, ElementFormulation::one_point, "one-point, stiffness"},
-        Variant{HourglassForm::viscous, ElementFormulation::selective_reduced, "selective"}}) {
+       {Variant{HourglassForm::viscous, ElementFormulation::one_point, "skin-average",
+                "skin, one-point, viscous"},
+        Variant{HourglassForm::stiffness, ElementFormulation::one_point, "skin-average",
+                "skin, one-point, stiffness"},
+        Variant{HourglassForm::viscous, ElementFormulation::selective_reduced, "skin-average",
+                "skin, selective"},
+        Variant{HourglassForm::viscous, ElementFormulation::one_point, "muscle",
+                "muscle, one-point"},
+        Variant{HourglassForm::viscous, ElementFormulation::selective_reduced, "muscle",
+                "muscle, selective"}}) {
+    const bool skin = std::string(variant.law) == "skin-average";
     const HourglassForm form = variant.form;
     const bool selective = variant.formulation == ElementFormulation::selective_reduced;
     std::vector<std::vector<HistoryRow>> rows(2);
     std::vector<std::vector<Vec3>> u(2);
     std::vector<std::vector<std::uint8_t>> eroded(2);
     for (int packed = 0; packed < 2; ++packed) {
-      ExplicitSolver solver(sheared_skin_block(packed == 1, form, variant.formulation));
+      ExplicitSolver solver(
+          sheared_skin_block(packed == 1, form, variant.formulation, variant.law));
       const RunEnd end = solver.run([&](const HistoryRow& r) { rows[packed].push_back(r); });
       ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
       u[packed] = solver.displacement_mm();
@@ -326,8 +337,10 @@ TEST(ExplicitSolver, PackedSkinElementsFollowTheElementByElementPath) {
       EXPECT_LT((u[0][n] - u[1][n]).norm(), 1.0e-9) << "node " << n;
     }
     EXPECT_EQ(eroded[0], eroded[1]);
-    EXPECT_GT(std::count(eroded[1].begin(), eroded[1].end(), 1), 0) << "the pull should erode";
-    EXPECT_GT(rows[1].back().energy.eroded, 0.0);
+    if (skin) {
+      EXPECT_GT(std::count(eroded[1].begin(), eroded[1].end(), 1), 0) << "the pull should erode";
+      EXPECT_GT(rows[1].back().energy.eroded, 0.0);
+    }
   }
 }
 

@@ -36,6 +36,8 @@ public:
   /// elastic_stress_unrotated_MPa (6; decoupled: the deviatoric part), prony_h1..n_MPa (6
   /// each), max_stretch (1).
   [[nodiscard]] const StateLayout& state_layout() const { return layout_; }
+  /// Offset of the largest principal stretch so far in the state.
+  [[nodiscard]] std::size_t max_stretch_offset() const { return max_stretch_at_; }
 
   /// One step to F over dt (ms); same contract as QlvOgdenDamage::update.
   [[nodiscard]] Response update(const tensor::Mat3& F, double dt_ms,

@@ -1,5 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
+#include "material/law_lanes.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -195,12 +197,11 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     offset += material::state_layout(mat).size() * (elements_[e].quadrature >= 0 ? 8 : 1);
   }
   state_old_.resize(offset);
-  // Packed batches: kLanes one-point skin elements of one block in a row (their states then
-  // sit one after the other); the rest one by one.
+  // Packed batches: kLanes one-point elements of one block in a row whose law has a packed
+  // kernel (their states then sit one after the other); the rest one by one.
   const auto packable = [&](std::size_t e) {
     return controls.packed_elements && elements_[e].quadrature < 0 &&
-           std::holds_alternative<material::QlvOgdenDamage>(
-               model_.materials[static_cast<std::size_t>(elements_[e].material)]);
+           material::has_lanes(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
   };
   for (std::size_t e = 0; e < ne;) {
     bool batch = e + tensor::kLanes <= ne;

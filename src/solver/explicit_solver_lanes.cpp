@@ -1,9 +1,9 @@
-// The packed kernels of the solver: tensor::kLanes consecutive one-point skin elements of one
-// block at once (ExplicitSolver::packed_forces), and the eight points of a selective skin
-// element at once (packed_points). The same equations as element_force, one_point_stress and
-// selective_stress in lane loops; those stay the reference and the fallback.
+// The packed kernels of the solver: tensor::kLanes consecutive one-point elements of one block
+// at once (ExplicitSolver::packed_forces), and the eight points of a selective element at once
+// (packed_points), for the laws of material/law_lanes.hpp. The same equations as element_force,
+// one_point_stress and selective_stress in lane loops; those stay the reference and the fallback.
 
-#include "material/qlv_ogden_damage_lanes.hpp"
+#include "material/law_lanes.hpp"
 #include "solver/explicit_solver.hpp"
 
 #include <algorithm>
@@ -39,7 +39,7 @@ namespace {
 bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
   const Controls& c = model_.controls;
   const auto material = static_cast<std::size_t>(elements_[first].material);
-  const auto& law = std::get<material::QlvOgdenDamage>(model_.materials[material]);
+  const material::Material& law = model_.materials[material];
 
   for (std::size_t l = 0; l < kLanes; ++l) {
     if (eroded_[first + l] != 0) {
@@ -208,9 +208,12 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     const double q_speed = compressing ? linear * wave + quadratic * length * std::abs(div) : 0.0;
     bulk_q[l] = q;
     bulk_power[l] = q * -div * V;
-    coefficient[l] = viscous_form ? hourglass_coefficient * rho * wave * volume_two_thirds[l] / 4.0
-                                  : hourglass_coefficient * rho * wave * wave * bb[l] / (8.0 * V) *
-                                        material_dt_ms;
+    const double hg = r.hourglass_wave_speed_mm_per_ms[l];
+    const double hg_wave = hg > 0.0 ? hg : wave;
+    coefficient[l] =
+        viscous_form
+            ? hourglass_coefficient * rho * hg_wave * volume_two_thirds[l] / 4.0
+            : hourglass_coefficient * rho * hg_wave * hg_wave * bb[l] / (8.0 * V) * material_dt_ms;
     const double step_length = V / std::sqrt(2.0 * bb[l]);
     step[l] = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
   }
@@ -318,8 +321,8 @@ bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_b
                                    std::array<Mat3, 8>& cauchy, StressForces& out) {
   static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
   const auto material = static_cast<std::size_t>(elements_[e].material);
-  const auto* law = std::get_if<material::QlvOgdenDamage>(&model_.materials[material]);
-  if (law == nullptr) {
+  const material::Material& law = model_.materials[material];
+  if (!material::has_lanes(law)) {
     return false;
   }
   tensor::LaneMatrix F;
@@ -331,7 +334,7 @@ bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_b
   // The element's eight point states are adjacent (state_offset_ + p * size).
   const std::size_t size = material::state_layout(model_.materials[material]).size();
   material::LaneResponse r;
-  if (!material::update_lanes(*law, step_factors_[material].prony, F,
+  if (!material::update_lanes(law, step_factors_[material].prony, F,
                               state_old_.data() + state_offset_[e],
                               state_new_.data() + state_offset_[e], size, r)) {
     return false;

@@ -1,0 +1,424 @@
+#include "material/law_lanes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dermadyn::material {
+
+using tensor::kLanes;
+using tensor::LaneMatrix;
+using tensor::Lanes;
+
+namespace {
+
+/// principal_kinematics of every lane: J = det F, the squared principal stretches c_k and
+/// directions N_k of C = F^T F, ln lambda_k, ln J and R = F U^-1.
+struct Kinematics {
+  Lanes J;
+  Lanes log_J;
+  std::array<Lanes, 3> c;
+  std::array<Lanes, 3> log_stretch;
+  LaneMatrix N; ///< N[3 i + k]: component i of principal direction k
+  LaneMatrix R;
+};
+
+/// False if a lane is inverted, non-finite or its eigen-decomposition did not converge.
+bool kinematics(const LaneMatrix& F, Kinematics& k) {
+  // Kinematics: det F, C = F^T F, and its eigen-decomposition (principal_kinematics).
+  Lanes& J = k.J;
+  tensor::LaneSymmetric C;
+  int outside = 0;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const auto f = [&F, l](int i, int j) { return F[static_cast<std::size_t>(3 * i + j)][l]; };
+    J[l] = f(0, 0) * (f(1, 1) * f(2, 2) - f(1, 2) * f(2, 1)) -
+           f(0, 1) * (f(1, 0) * f(2, 2) - f(1, 2) * f(2, 0)) +
+           f(0, 2) * (f(1, 0) * f(2, 1) - f(1, 1) * f(2, 0));
+#pragma GCC unroll 24
+    for (int i = 0; i < 3; ++i) {
+#pragma GCC unroll 24
+      for (int j = i; j < 3; ++j) {
+        C[kVoigtIndex[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]][l] =
+            f(0, i) * f(0, j) + f(1, i) * f(1, j) + f(2, i) * f(2, j);
+      }
+    }
+    outside += J[l] > 0.0 && J[l] < 1.0e300 ? 0 : 1;
+  }
+  if (outside > 0) {
+    return false;
+  }
+  std::array<Lanes, 3>& c = k.c;
+  tensor::LaneMatrix& N = k.N;
+  if (!tensor::eigen_symmetric_lanes(C, c, N)) {
+    return false;
+  }
+  std::array<Lanes, 3>& log_stretch = k.log_stretch;
+  Lanes& log_J = k.log_J;
+  tensor::LaneMatrix& R = k.R; // R = F U^-1, U^-1 = sum_k N_k N_k^T / lambda_k
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    std::array<double, 3> inverse_stretch;
+#pragma GCC unroll 24
+    for (std::size_t a = 0; a < 3; ++a) {
+      outside += c[a][l] > 1.0e-300 ? 0 : 1;
+      log_stretch[a][l] = 0.5 * tensor::log_in_range(std::max(c[a][l], 1.0e-300));
+      inverse_stretch[a] = 1.0 / std::sqrt(c[a][l]);
+    }
+    log_J[l] = log_stretch[0][l] + log_stretch[1][l] + log_stretch[2][l];
+    std::array<double, 9> u;
+#pragma GCC unroll 24
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 24
+      for (std::size_t j = 0; j < 3; ++j) {
+        u[3 * i + j] = inverse_stretch[0] * N[3 * i][l] * N[3 * j][l] +
+                       inverse_stretch[1] * N[3 * i + 1][l] * N[3 * j + 1][l] +
+                       inverse_stretch[2] * N[3 * i + 2][l] * N[3 * j + 2][l];
+      }
+    }
+#pragma GCC unroll 24
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 24
+      for (std::size_t j = 0; j < 3; ++j) {
+        R[3 * i + j][l] =
+            F[3 * i][l] * u[j] + F[3 * i + 1][l] * u[3 + j] + F[3 * i + 2][l] * u[6 + j];
+      }
+    }
+  }
+
+  return outside == 0;
+}
+
+/// Compressible Ogden with the Hill volumetric term (OgdenHill::principal): Kirchhoff
+/// tau_k = sum mu (l_k^a - J^(-m a)) and the largest longitudinal modulus
+/// sum mu ((a - 1) l_k^a + (m a + 1) J^(-m a)), or where that is not positive (a term with
+/// mu a < 0 winning, far out) its bound sum |mu| (|a - 1| l_k^a + |m a + 1| J^(-m a))
+/// (OgdenHill::wave_modulus_bound). False for an exponent out of range.
+bool hill_principal(const OgdenHill& elastic, const Kinematics& k, std::array<Lanes, 3>& tau,
+                    Lanes& modulus) {
+  std::array<Lanes, 3> wave{};
+  std::array<Lanes, 3> bound{};
+  tau = {};
+  int outside = 0;
+  const double m = elastic.volumetric_exponent();
+  for (const OgdenTerm& t : elastic.parameters().terms) {
+    const double ma = m * t.alpha;
+    const double mu = t.mu_MPa;
+    const double alpha = t.alpha;
+    const double mu_magnitude = std::abs(mu);
+    const double p_magnitude = std::abs(alpha - 1.0);
+    const double q_magnitude = std::abs(ma + 1.0);
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double x = -ma * k.log_J[l];
+      outside += x > -700.0 && x < 700.0 ? 0 : 1;
+      const double q = tensor::exp_in_range(x);
+#pragma GCC unroll 3
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double y = alpha * k.log_stretch[a][l];
+        outside += y > -700.0 && y < 700.0 ? 0 : 1;
+        const double p = tensor::exp_in_range(y);
+        tau[a][l] += mu * (p - q);
+        wave[a][l] += mu * ((alpha - 1.0) * p + (ma + 1.0) * q);
+        bound[a][l] += mu_magnitude * (p_magnitude * p + q_magnitude * q);
+      }
+    }
+  }
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double largest = tensor::max3(wave[0][l], wave[1][l], wave[2][l]);
+    modulus[l] = largest > 0.0 ? largest : tensor::max3(bound[0][l], bound[1][l], bound[2][l]);
+  }
+  return outside == 0;
+}
+
+/// Ogden on the isochoric stretches plus K (J - 1 - ln J) (OgdenDecoupled::principal):
+/// deviatoric Kirchhoff stress, volumetric Kirchhoff pressure K (J - 1), the longitudinal
+/// modulus (or its bound where a term with mu a < 0 wins) and the shear modulus.
+bool decoupled_principal(const OgdenHillParameters& ogden, double K, const Kinematics& k,
+                         std::array<Lanes, 3>& dev, Lanes& volumetric, Lanes& modulus,
+                         Lanes& shear) {
+  std::array<Lanes, 3> iso;
+  std::array<Lanes, 3> tangent_sum;
+  std::array<Lanes, 3> bound;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double third = k.log_J[l] / 3.0;
+#pragma GCC unroll 3
+    for (std::size_t a = 0; a < 3; ++a) {
+      iso[a][l] = k.log_stretch[a][l] - third;
+      dev[a][l] = 0.0;
+      tangent_sum[a][l] = K;
+      bound[a][l] = K;
+    }
+  }
+  int outside = 0;
+  for (const OgdenTerm& t : ogden.terms) {
+    const double mu = t.mu_MPa;
+    const double alpha = t.alpha;
+    const double mu_alpha = mu * alpha;
+    const double magnitude = std::abs(mu_alpha);
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double y0 = alpha * iso[0][l];
+      const double y1 = alpha * iso[1][l];
+      const double y2 = alpha * iso[2][l];
+      outside += y0 > -700.0 && y0 < 700.0 && y1 > -700.0 && y1 < 700.0 && y2 > -700.0 && y2 < 700.0
+                     ? 0
+                     : 1;
+      const double p0 = tensor::exp_in_range(y0);
+      const double p1 = tensor::exp_in_range(y1);
+      const double p2 = tensor::exp_in_range(y2);
+      const double s = p0 + p1 + p2;
+      dev[0][l] += mu * (p0 - s / 3.0);
+      dev[1][l] += mu * (p1 - s / 3.0);
+      dev[2][l] += mu * (p2 - s / 3.0);
+      const double t0 = p0 / 3.0 + s / 9.0;
+      const double t1 = p1 / 3.0 + s / 9.0;
+      const double t2 = p2 / 3.0 + s / 9.0;
+      tangent_sum[0][l] += mu_alpha * t0;
+      tangent_sum[1][l] += mu_alpha * t1;
+      tangent_sum[2][l] += mu_alpha * t2;
+      bound[0][l] += magnitude * t0;
+      bound[1][l] += magnitude * t1;
+      bound[2][l] += magnitude * t2;
+    }
+  }
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double m0 = tangent_sum[0][l] - dev[0][l];
+    const double m1 = tangent_sum[1][l] - dev[1][l];
+    const double m2 = tangent_sum[2][l] - dev[2][l];
+    const double largest = tensor::max3(m0, m1, m2);
+    const double largest_bound = tensor::max3(bound[0][l], bound[1][l], bound[2][l]);
+    const double largest_dev =
+        tensor::max3(std::abs(dev[0][l]), std::abs(dev[1][l]), std::abs(dev[2][l]));
+    const double m = largest > 0.0 ? largest : largest_bound + largest_dev;
+    modulus[l] = m;
+    shear[l] = std::max(m - K, (largest_bound - K) / 3.0);
+    outside += k.log_J[l] > -700.0 && k.log_J[l] < 700.0 ? 0 : 1;
+    volumetric[l] = K * (tensor::exp_in_range(k.log_J[l]) - 1.0);
+  }
+  return outside == 0;
+}
+
+/// The Prony recurrence (PronySeries::advance) on the unrotated stress sum_k s_k N_k N_k^T
+/// with principal values `principal` (Cauchy): writes that stress and the hereditary terms
+/// into the new states and returns G_inf s + sum h_i (s itself with `viscoelastic` off). The
+/// states are point-major: read and written in plain loops, the arithmetic in packed ones.
+void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> factors,
+                      bool viscoelastic, const std::array<Lanes, 3>& principal, const LaneMatrix& N,
+                      const double* state_old, double* state_new, std::size_t stride,
+                      std::array<Lanes, 6>& total) {
+  std::array<Lanes, 6> old;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    for (std::size_t v = 0; v < 6; ++v) {
+      old[v][l] = state_old[l * stride + v];
+    }
+  }
+  std::array<Lanes, 6> s;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double p0 = principal[0][l];
+    const double p1 = principal[1][l];
+    const double p2 = principal[2][l];
+    const auto n = [&N, l](std::size_t k) { return N[k][l]; }; // n(3 i + k): N_k(i)
+    s[0][l] = p0 * n(0) * n(0) + p1 * n(1) * n(1) + p2 * n(2) * n(2);
+    s[1][l] = p0 * n(3) * n(3) + p1 * n(4) * n(4) + p2 * n(5) * n(5);
+    s[2][l] = p0 * n(6) * n(6) + p1 * n(7) * n(7) + p2 * n(8) * n(8);
+    s[3][l] = p0 * n(3) * n(6) + p1 * n(4) * n(7) + p2 * n(5) * n(8);
+    s[4][l] = p0 * n(0) * n(6) + p1 * n(1) * n(7) + p2 * n(2) * n(8);
+    s[5][l] = p0 * n(0) * n(3) + p1 * n(1) * n(4) + p2 * n(2) * n(5);
+  }
+  const double g_inf = prony.g_infinity();
+  std::array<Lanes, 6> increment;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+#pragma GCC unroll 6
+    for (std::size_t v = 0; v < 6; ++v) {
+      increment[v][l] = s[v][l] - old[v][l];
+      total[v][l] = viscoelastic ? g_inf * s[v][l] : s[v][l];
+    }
+  }
+  for (std::size_t i = 0; i < static_cast<std::size_t>(prony.size()); ++i) {
+    if (!viscoelastic || prony.parameters().terms[i].g == 0.0) {
+      continue; // h_i keeps its initial value in both state buffers: no memory traffic
+    }
+    const PronyFactors f = factors[i];
+    for (std::size_t v = 0; v < 6; ++v) {
+      const std::size_t at = 6 + 6 * i + v;
+      Lanes h;
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        h[l] = state_old[l * stride + at];
+      }
+#pragma GCC ivdep
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        h[l] = f.decay * h[l] + f.weight * increment[v][l];
+        total[v][l] += h[l];
+      }
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        state_new[l * stride + at] = h[l];
+      }
+    }
+  }
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    for (std::size_t v = 0; v < 6; ++v) {
+      state_new[l * stride + v] = s[v][l];
+    }
+  }
+}
+
+/// Cauchy stress R (kept s) R^T from the unrotated Voigt stress s (rotate_to_current).
+void rotate_to_current(const LaneMatrix& R, const Lanes& kept, const std::array<Lanes, 6>& s,
+                       tensor::LaneSymmetric& cauchy) {
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    std::array<double, 9> rs; // R (kept s)
+#pragma GCC unroll 3
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 3
+      for (std::size_t j = 0; j < 3; ++j) {
+        rs[3 * i + j] = R[3 * i][l] * (kept[l] * s[kVoigtIndex[0][j]][l]) +
+                        R[3 * i + 1][l] * (kept[l] * s[kVoigtIndex[1][j]][l]) +
+                        R[3 * i + 2][l] * (kept[l] * s[kVoigtIndex[2][j]][l]);
+      }
+    }
+#pragma GCC unroll 3
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 3
+      for (std::size_t j = i; j < 3; ++j) {
+        cauchy[kVoigtIndex[i][j]][l] = rs[3 * i] * R[3 * j][l] + rs[3 * i + 1] * R[3 * j + 1][l] +
+                                       rs[3 * i + 2] * R[3 * j + 2][l];
+      }
+    }
+  }
+}
+
+/// The largest principal stretch so far: max(state, lambda_max), written to the new state.
+void track_max_stretch(const Kinematics& k, const double* state_old, double* state_new,
+                       std::size_t stride, std::size_t at, Lanes& max_stretch) {
+  Lanes old;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    old[l] = state_old[l * stride + at];
+  }
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    max_stretch[l] = std::max(old[l], std::sqrt(tensor::max3(k.c[0][l], k.c[1][l], k.c[2][l])));
+  }
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    state_new[l * stride + at] = max_stretch[l];
+  }
+}
+
+/// QlvOgdenDamage::update: Ogden-Hill, Prony on the elastic stress, (1 - D(lambda_max)).
+bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
+                const LaneMatrix& F, const double* state_old, double* state_new, std::size_t stride,
+                LaneResponse& out) {
+  Kinematics k;
+  std::array<Lanes, 3> tau;
+  Lanes modulus;
+  if (!kinematics(F, k) || !hill_principal(law.core().elastic(), k, tau, modulus)) {
+    return false;
+  }
+  std::array<Lanes, 3> principal;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    principal[0][l] = tau[0][l] / k.J[l];
+    principal[1][l] = tau[1][l] / k.J[l];
+    principal[2][l] = tau[2][l] / k.J[l];
+  }
+  const QlvOgdenDamageParameters& p = law.parameters();
+  std::array<Lanes, 6> total;
+  prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
+                   state_new, stride, total);
+  track_max_stretch(k, state_old, state_new, stride, law.max_stretch_offset(), out.max_stretch);
+  const StretchDamageParameters& dp = law.damage_law().parameters();
+  const bool damage = p.switches.damage;
+  const double initiation = dp.initiation_stretch;
+  const double d1 = dp.d1;
+  const double d2 = dp.d2;
+  const double density = p.density_g_per_mm3;
+  Lanes kept;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double x = out.max_stretch[l] - initiation;
+    const double d = damage && x > 0.0 ? std::clamp(d1 * x + d2 * x * x, 0.0, 1.0) : 0.0;
+    out.damage[l] = d;
+    kept[l] = 1.0 - d;
+    out.wave_speed_mm_per_ms[l] = std::sqrt(modulus[l] / density);
+    out.hourglass_wave_speed_mm_per_ms[l] = 0.0;
+  }
+  rotate_to_current(k.R, kept, total, out.cauchy_MPa);
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    out.failed[l] = out.max_stretch[l] >= dp.failure_stretch;
+  }
+  return true;
+}
+
+/// OgdenProny::update: Ogden-Hill with Prony on the whole stress, or the decoupled form with
+/// Prony on the deviator and the volumetric pressure added; no damage.
+bool ogden_prony_lanes(const OgdenProny& law, std::span<const PronyFactors> factors,
+                       const LaneMatrix& F, const double* state_old, double* state_new,
+                       std::size_t stride, LaneResponse& out) {
+  Kinematics k;
+  if (!kinematics(F, k)) {
+    return false;
+  }
+  const OgdenPronyParameters& p = law.parameters();
+  const double density = p.density_g_per_mm3;
+  const bool decoupled = p.volumetric == Volumetric::decoupled;
+  std::array<Lanes, 3> principal_kirchhoff;
+  Lanes volumetric{};
+  Lanes modulus;
+  Lanes shear{};
+  if (decoupled ? !decoupled_principal(p.ogden, law.core().elastic().bulk_modulus_MPa(), k,
+                                       principal_kirchhoff, volumetric, modulus, shear)
+                : !hill_principal(law.core().elastic(), k, principal_kirchhoff, modulus)) {
+    return false;
+  }
+  std::array<Lanes, 3> principal;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    principal[0][l] = principal_kirchhoff[0][l] / k.J[l];
+    principal[1][l] = principal_kirchhoff[1][l] / k.J[l];
+    principal[2][l] = principal_kirchhoff[2][l] / k.J[l];
+  }
+  std::array<Lanes, 6> total;
+  prony_recurrence(law.core().prony(), factors, true, principal, k.N, state_old, state_new, stride,
+                   total);
+  track_max_stretch(k, state_old, state_new, stride, law.max_stretch_offset(), out.max_stretch);
+  Lanes kept;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const double pressure = volumetric[l] / k.J[l]; // 0 in the Hill form
+    total[0][l] += pressure;
+    total[1][l] += pressure;
+    total[2][l] += pressure;
+    kept[l] = 1.0;
+    out.wave_speed_mm_per_ms[l] = std::sqrt(modulus[l] / density);
+    out.hourglass_wave_speed_mm_per_ms[l] = decoupled ? std::sqrt(shear[l] / density) : 0.0;
+    out.damage[l] = 0.0;
+  }
+  rotate_to_current(k.R, kept, total, out.cauchy_MPa);
+  out.failed.fill(false);
+  return true;
+}
+
+} // namespace
+
+bool has_lanes(const Material& m) {
+  return std::holds_alternative<QlvOgdenDamage>(m) || std::holds_alternative<OgdenProny>(m);
+}
+
+bool update_lanes(const Material& m, std::span<const PronyFactors> factors, const LaneMatrix& F,
+                  const double* state_old, double* state_new, std::size_t stride,
+                  LaneResponse& out) {
+  if (const auto* skin = std::get_if<QlvOgdenDamage>(&m)) {
+    return skin_lanes(*skin, factors, F, state_old, state_new, stride, out);
+  }
+  if (const auto* tissue = std::get_if<OgdenProny>(&m)) {
+    return ogden_prony_lanes(*tissue, factors, F, state_old, state_new, stride, out);
+  }
+  return false;
+}
+
+} // namespace dermadyn::material
