@@ -17,8 +17,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # The code never reads errno: let sqrt and friends compile to single instructions.
 add_compile_options(-fno-math-errno)
 # The packed kernels (tensor/lanes.hpp) are plain loops over lanes: FP exceptions never trap,
-# so the vectoriser may evaluate both sides of a select. No fused multiply-add
-# contraction: a build for a machine with FMA gives the same bits as one without.
+# so the vectoriser may evaluate both sides of a select. The compiler contracts no multiply-add
+# into FMA in our code (Eigen's own kernels still use FMA where the instruction set has it, so
+# builds for different instruction sets may differ in the last bits; one build gives the same
+# bits on any thread count). DERMADYN_NATIVE=OFF: the portable x86-64 build, e.g. for a
+# cluster of mixed machines.
 add_compile_options(-fno-trapping-math -ffp-contract=off)
 option(DERMADYN_NATIVE "Compile for this machine's instruction set (AVX2 / AVX-512 for the packed kernels)" ON)
 if(DERMADYN_NATIVE)
