@@ -201,6 +201,18 @@ bool decoupled_principal(const OgdenHillParameters& ogden, double K, const Kinem
   return outside == 0;
 }
 
+/// Principal Cauchy stresses tau_k / J from the Kirchhoff ones.
+std::array<Lanes, 3> cauchy_principal(const std::array<Lanes, 3>& kirchhoff, const Lanes& J) {
+  std::array<Lanes, 3> cauchy;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    cauchy[0][l] = kirchhoff[0][l] / J[l];
+    cauchy[1][l] = kirchhoff[1][l] / J[l];
+    cauchy[2][l] = kirchhoff[2][l] / J[l];
+  }
+  return cauchy;
+}
+
 /// The Prony recurrence (PronySeries::advance) on the unrotated stress sum_k s_k N_k N_k^T
 /// with principal values `principal` (Cauchy): writes that stress and the hereditary terms
 /// into the new states and returns G_inf s + sum h_i (s itself with `viscoelastic` off). The
@@ -319,13 +331,7 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   if (!kinematics(F, k) || !hill_principal(law.core().elastic(), k, tau, modulus)) {
     return false;
   }
-  std::array<Lanes, 3> principal;
-#pragma GCC ivdep
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    principal[0][l] = tau[0][l] / k.J[l];
-    principal[1][l] = tau[1][l] / k.J[l];
-    principal[2][l] = tau[2][l] / k.J[l];
-  }
+  const std::array<Lanes, 3> principal = cauchy_principal(tau, k.J);
   const QlvOgdenDamageParameters& p = law.parameters();
   std::array<Lanes, 6> total;
   prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
@@ -375,13 +381,7 @@ bool ogden_prony_lanes(const OgdenProny& law, std::span<const PronyFactors> fact
                 : !hill_principal(law.core().elastic(), k, principal_kirchhoff, modulus)) {
     return false;
   }
-  std::array<Lanes, 3> principal;
-#pragma GCC ivdep
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    principal[0][l] = principal_kirchhoff[0][l] / k.J[l];
-    principal[1][l] = principal_kirchhoff[1][l] / k.J[l];
-    principal[2][l] = principal_kirchhoff[2][l] / k.J[l];
-  }
+  const std::array<Lanes, 3> principal = cauchy_principal(principal_kirchhoff, k.J);
   std::array<Lanes, 6> total;
   prony_recurrence(law.core().prony(), factors, true, principal, k.N, state_old, state_new, stride,
                    total);

@@ -81,6 +81,43 @@ inline constexpr std::array<double, 64> kExp2Table{0x1p+0,
                                                    0x1.f50765b6e454p+0,
                                                    0x1.fa7c1819e90d8p+0};
 
+/// Integer-valued double of |k| < 2^51 from the bits of k (two's complement), exactly as
+/// static_cast<double>(k): packed int64 conversions need AVX-512, the integer add does not.
+[[gnu::always_inline]] inline double integer_to_double(std::int64_t k) {
+  constexpr double kShifter = 0x1.8p52;
+  return std::bit_cast<double>(static_cast<std::uint64_t>(k) +
+                               std::bit_cast<std::uint64_t>(kShifter)) -
+         kShifter;
+}
+
+/// ln of the normal positive double with these bits, plus e ln 2: x = 2^k f with f in
+/// [sqrt(1/2), sqrt(2)), ln f = 2 atanh(s), s = (f - 1)/(f + 1), |s| < 0.1716, by its series to
+/// s^21. No branches: fast_log's core and the packed log_in_range.
+[[gnu::always_inline]] inline double log_of_normal(std::uint64_t bits, std::int64_t e) {
+  constexpr double kLn2Hi = 6.93147180369123816490e-01; // fdlibm's split of ln 2
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  // Offset the bits so that the exponent field counts from sqrt(1/2): f in [sqrt(1/2), sqrt(2)).
+  constexpr std::uint64_t kOne = 0x3FF0000000000000u;
+  constexpr std::uint64_t kSqrtHalf = 0x3FE6A09E667F3BCDu;
+  const std::uint64_t shifted = bits + (kOne - kSqrtHalf);
+  e += static_cast<std::int64_t>(shifted >> 52) - 0x3FF;
+  const double f = std::bit_cast<double>((shifted & 0x000FFFFFFFFFFFFFu) + kSqrtHalf);
+  const double s = (f - 1.0) / (f + 1.0);
+  const double s2 = s * s;
+  const double series =
+      1.0 / 3 +
+      s2 * (1.0 / 5 +
+            s2 * (1.0 / 7 +
+                  s2 * (1.0 / 9 +
+                        s2 * (1.0 / 11 +
+                              s2 * (1.0 / 13 +
+                                    s2 * (1.0 / 15 +
+                                          s2 * (1.0 / 17 + s2 * (1.0 / 19 + s2 / 21))))))));
+  const double ed = integer_to_double(e);
+  const double two_s = 2.0 * s;
+  return ed * kLn2Hi + (two_s + (two_s * s2 * series + ed * kLn2Lo));
+}
+
 } // namespace detail
 
 /// e^x for finite x; 0 below -745, +inf above 709.78. Reduction x = (64 m + j) ln2/64 + r,
@@ -123,8 +160,6 @@ inline double fast_log(double x) {
   if (!(x > 0.0) || x == HUGE_VAL) {
     return x == 0.0 ? -HUGE_VAL : (x == HUGE_VAL ? x : std::nan(""));
   }
-  constexpr double kLn2Hi = 6.93147180369123816490e-01; // fdlibm's split of ln 2
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;
   std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
   std::int64_t e = 0;
   if (bits < (std::uint64_t{1} << 52)) { // subnormal: normalise first
@@ -132,26 +167,7 @@ inline double fast_log(double x) {
     bits = std::bit_cast<std::uint64_t>(x);
     e = -54;
   }
-  // Offset the bits so that the exponent field counts from sqrt(1/2): f in [sqrt(1/2), sqrt(2)).
-  constexpr std::uint64_t kOne = 0x3FF0000000000000u;
-  constexpr std::uint64_t kSqrtHalf = 0x3FE6A09E667F3BCDu;
-  const std::uint64_t shifted = bits + (kOne - kSqrtHalf);
-  e += static_cast<std::int64_t>(shifted >> 52) - 0x3FF;
-  const double f = std::bit_cast<double>((shifted & 0x000FFFFFFFFFFFFFu) + kSqrtHalf);
-  const double s = (f - 1.0) / (f + 1.0);
-  const double s2 = s * s;
-  const double series =
-      1.0 / 3 +
-      s2 * (1.0 / 5 +
-            s2 * (1.0 / 7 +
-                  s2 * (1.0 / 9 +
-                        s2 * (1.0 / 11 +
-                              s2 * (1.0 / 13 +
-                                    s2 * (1.0 / 15 +
-                                          s2 * (1.0 / 17 + s2 * (1.0 / 19 + s2 / 21))))))));
-  const double ed = static_cast<double>(e);
-  const double two_s = 2.0 * s;
-  return ed * kLn2Hi + (two_s + (two_s * s2 * series + ed * kLn2Lo));
+  return detail::log_of_normal(bits, e);
 }
 
 } // namespace dermadyn::tensor

@@ -22,15 +22,6 @@ namespace dermadyn::tensor {
 inline constexpr std::size_t kLanes = 8;
 using Lanes = std::array<double, kLanes>;
 
-/// Integer-valued double of |k| < 2^51 from the bits of k (two's complement), exactly: the
-/// packed conversions need AVX-512, the integer add does not.
-[[gnu::always_inline]] inline double integer_to_double(std::int64_t k) {
-  constexpr double kShifter = 0x1.8p52;
-  return std::bit_cast<double>(static_cast<std::uint64_t>(k) +
-                               std::bit_cast<std::uint64_t>(kShifter)) -
-         kShifter;
-}
-
 /// e^x for -700 < x < 700 (the caller checks the range), without a table so that a packed
 /// loop needs no gather: x = k ln2 + r with |r| <= ln2/2 (fdlibm's split of ln 2, k ln2_hi
 /// exact), e^r by its Taylor polynomial of degree 13 (remainder below 5e-18), times 2^k built
@@ -69,27 +60,7 @@ using Lanes = std::array<double, kLanes>;
 /// fast_log without its special-value branches, the same bits for normal positive finite x
 /// (2.2e-308 <= x < inf; the caller checks).
 [[gnu::always_inline]] inline double log_in_range(double x) {
-  constexpr double kLn2Hi = 6.93147180369123816490e-01;
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;
-  constexpr std::uint64_t kOne = 0x3FF0000000000000u;
-  constexpr std::uint64_t kSqrtHalf = 0x3FE6A09E667F3BCDu;
-  const std::uint64_t shifted = std::bit_cast<std::uint64_t>(x) + (kOne - kSqrtHalf);
-  const auto e = static_cast<std::int64_t>(shifted >> 52) - 0x3FF;
-  const double f = std::bit_cast<double>((shifted & 0x000FFFFFFFFFFFFFu) + kSqrtHalf);
-  const double s = (f - 1.0) / (f + 1.0);
-  const double s2 = s * s;
-  const double series =
-      1.0 / 3 +
-      s2 * (1.0 / 5 +
-            s2 * (1.0 / 7 +
-                  s2 * (1.0 / 9 +
-                        s2 * (1.0 / 11 +
-                              s2 * (1.0 / 13 +
-                                    s2 * (1.0 / 15 +
-                                          s2 * (1.0 / 17 + s2 * (1.0 / 19 + s2 / 21))))))));
-  const double ed = integer_to_double(e);
-  const double two_s = 2.0 * s;
-  return ed * kLn2Hi + (two_s + (two_s * s2 * series + ed * kLn2Lo));
+  return detail::log_of_normal(std::bit_cast<std::uint64_t>(x), 0);
 }
 
 /// The largest of three (no initializer list, which a packed loop cannot hold).
