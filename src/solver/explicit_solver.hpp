@@ -15,6 +15,10 @@
 #include <string>
 #include <vector>
 
+namespace dermadyn::material {
+struct LaneResponse;
+}
+
 namespace dermadyn::solver {
 
 /// Energies in mJ since the start.
@@ -145,6 +149,9 @@ private:
   /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
   /// stress): the caller then runs element_force on each element of the batch.
   bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
+  /// The packed law (material::update_lanes) of element e's material on lanes whose states
+  /// follow one another from state_offset_[e]; false: a lane needs the point law.
+  bool packed_lanes(std::size_t e, const tensor::LaneMatrix& F, material::LaneResponse& r);
   void gather_forces();
   [[nodiscard]] HistoryRow history_row() const;
 

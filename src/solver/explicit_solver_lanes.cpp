@@ -34,12 +34,29 @@ namespace {
   return n0 * n0 + n1 * n1 + n2 * n2;
 }
 
+/// The symmetric tensor of lane l from its Voigt lanes (xx, yy, zz, yz, xz, xy).
+Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
+  const auto v = [&](std::size_t k) { return voigt[k][l]; };
+  Mat3 m;
+  m << v(0), v(5), v(4), v(5), v(1), v(3), v(4), v(3), v(2);
+  return m;
+}
+
 } // namespace
+
+bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
+                                  material::LaneResponse& r) {
+  // Lane l's state at state_offset_[e] + l * size: a batch's elements, or an element's points.
+  const auto material = static_cast<std::size_t>(elements_[e].material);
+  const material::Material& law = model_.materials[material];
+  return material::update_lanes(
+      law, step_factors_[material].prony, F, state_old_.data() + state_offset_[e],
+      state_new_.data() + state_offset_[e], material::state_layout(law).size(), r);
+}
 
 bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
   const Controls& c = model_.controls;
   const auto material = static_cast<std::size_t>(elements_[first].material);
-  const material::Material& law = model_.materials[material];
 
   for (std::size_t l = 0; l < kLanes; ++l) {
     if (eroded_[first + l] != 0) {
@@ -115,11 +132,8 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   if (inverted > 0) {
     return false;
   }
-  const std::size_t size = material::state_layout(model_.materials[material]).size();
   material::LaneResponse r;
-  if (!material::update_lanes(law, step_factors_[material].prony, F,
-                              state_old_.data() + state_offset_[first],
-                              state_new_.data() + state_offset_[first], size, r)) {
+  if (!packed_lanes(first, F, r)) {
     return false;
   }
 
@@ -301,10 +315,7 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     element_energy_[e] += material_dt_ms * stress_power[l];
     element_bulk_power_[e] = bulk_power[l];
     element_hourglass_power_[e] = hourglass_power[l];
-    Mat3& s = stress_[e];
-    s << r.cauchy_MPa[0][l], r.cauchy_MPa[5][l], r.cauchy_MPa[4][l], r.cauchy_MPa[5][l],
-        r.cauchy_MPa[1][l], r.cauchy_MPa[3][l], r.cauchy_MPa[4][l], r.cauchy_MPa[3][l],
-        r.cauchy_MPa[2][l];
+    stress_[e] = lane_tensor(r.cauchy_MPa, l);
     damage_[e] = r.damage[l];
     max_stretch_[e] = r.max_stretch[l];
     if (r.failed[l] && erodes) {
@@ -331,12 +342,8 @@ bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_b
       F[k][p] = F_bar[p](static_cast<int>(k / 3), static_cast<int>(k % 3));
     }
   }
-  // The element's eight point states are adjacent (state_offset_ + p * size).
-  const std::size_t size = material::state_layout(model_.materials[material]).size();
-  material::LaneResponse r;
-  if (!material::update_lanes(law, step_factors_[material].prony, F,
-                              state_old_.data() + state_offset_[e],
-                              state_new_.data() + state_offset_[e], size, r)) {
+  material::LaneResponse r; // the element's eight point states are adjacent
+  if (!packed_lanes(e, F, r)) {
     return false;
   }
   for (std::size_t k = 0; k < 6; ++k) {
@@ -347,8 +354,7 @@ bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_b
     }
   }
   for (std::size_t p = 0; p < 8; ++p) {
-    const auto s = [&](std::size_t voigt) { return r.cauchy_MPa[voigt][p]; };
-    cauchy[p] << s(0), s(5), s(4), s(5), s(1), s(3), s(4), s(3), s(2);
+    cauchy[p] = lane_tensor(r.cauchy_MPa, p);
     out.damage = std::max(out.damage, r.damage[p]);
     out.max_stretch = std::max(out.max_stretch, r.max_stretch[p]);
     out.failed = out.failed || r.failed[p];
