@@ -235,18 +235,21 @@ run_block(int threads, ElementFormulation formulation = ElementFormulation::one_
 
 class ThreadCount : public ::testing::TestWithParam<ElementFormulation> {};
 
-TEST_P(ThreadCount, BitwiseIdenticalOnOneAndTwoThreads) {
+TEST_P(ThreadCount, BitwiseIdenticalOnOneTwoAndThreeThreads) {
+  // Three threads split the element loop's 80 batches (or 640 elements) unevenly.
   const auto [rows1, u1] = run_block(1, GetParam());
-  const auto [rows2, u2] = run_block(2, GetParam());
-  ASSERT_EQ(rows1.size(), rows2.size());
-  for (std::size_t i = 0; i < rows1.size(); ++i) {
-    EXPECT_EQ(rows1[i].time_ms, rows2[i].time_ms);
-    EXPECT_EQ(rows1[i].energy.internal, rows2[i].energy.internal);
-    EXPECT_EQ(rows1[i].energy.kinetic, rows2[i].energy.kinetic);
-    EXPECT_EQ(rows1[i].reaction_N[0], rows2[i].reaction_N[0]);
-  }
-  for (std::size_t n = 0; n < u1.size(); ++n) {
-    EXPECT_EQ(u1[n], u2[n]);
+  for (const int threads : {2, 3}) {
+    const auto [rows, u] = run_block(threads, GetParam());
+    ASSERT_EQ(rows1.size(), rows.size()) << threads << " threads";
+    for (std::size_t i = 0; i < rows1.size(); ++i) {
+      EXPECT_EQ(rows1[i].time_ms, rows[i].time_ms);
+      EXPECT_EQ(rows1[i].energy.internal, rows[i].energy.internal);
+      EXPECT_EQ(rows1[i].energy.kinetic, rows[i].energy.kinetic);
+      EXPECT_EQ(rows1[i].reaction_N[0], rows[i].reaction_N[0]);
+    }
+    for (std::size_t n = 0; n < u1.size(); ++n) {
+      EXPECT_EQ(u1[n], u[n]) << threads << " threads, node " << n;
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fmt/format.h>
+#include <omp.h>
 #include <stdexcept>
 
 namespace dermadyn::solver {
@@ -211,6 +212,16 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     work_.push_back({e, batch});
     e += batch ? tensor::kLanes : 1;
   }
+  // Estimated cost of each item, in packed one-point element updates (bench_solver: an element
+  // by itself costs about two, a selective element about eight): the element loop gives each
+  // thread a contiguous run of items of about equal cost.
+  work_cost_start_.assign(1, 0);
+  for (const WorkItem& item : work_) {
+    const long cost = item.packed                             ? static_cast<long>(tensor::kLanes)
+                      : elements_[item.first].quadrature >= 0 ? 8
+                                                              : 2;
+    work_cost_start_.push_back(work_cost_start_.back() + cost);
+  }
   for (std::size_t e = 0; e < ne; ++e) {
     const auto& layout =
         material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
@@ -279,13 +290,15 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   }
   // Every element writes only its own entries; the lowest failing element is reported. The
   // work items are fixed at construction, so each element's arithmetic is the same on any
-  // number of threads.
-  const auto items = static_cast<std::ptrdiff_t>(work_.size());
+  // number of threads. Each thread takes one contiguous run of items of about equal cost: the
+  // nodes of its elements are then mostly those the static node loops give it, so positions,
+  // velocities and element forces stay in its own cache.
   long packed = 0;
-#pragma omp parallel for schedule(dynamic, 16) reduction(min : stable) reduction(+ : packed) \
-    if (count >= kParallelMinimum)
-  for (std::ptrdiff_t i = 0; i < items; ++i) {
-    const WorkItem& item = work_[static_cast<std::size_t>(i)];
+#pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
+  for (std::size_t i = work_begin(omp_get_thread_num(), omp_get_num_threads()),
+                   end = work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
+       i < end; ++i) {
+    const WorkItem& item = work_[i];
     double item_stable = kInf;
     if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
       stable = std::min(stable, item_stable);
@@ -319,6 +332,14 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     }
   }
   return stable;
+}
+
+std::size_t ExplicitSolver::work_begin(int thread, int threads) const {
+  // The first item whose cost starts at or past thread/threads of the total.
+  const long target = work_cost_start_.back() * thread / threads;
+  return static_cast<std::size_t>(
+      std::lower_bound(work_cost_start_.begin(), work_cost_start_.end() - 1, target) -
+      work_cost_start_.begin());
 }
 
 std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, const Mat3& F,

@@ -163,6 +163,10 @@ private:
     bool packed;
   };
   std::vector<WorkItem> work_;
+  /// Cumulative estimated cost of work_ (one more entry than items), for the threads' split.
+  std::vector<long> work_cost_start_;
+  /// The first work item of `thread` of `threads`; thread = threads gives work_.size().
+  [[nodiscard]] std::size_t work_begin(int thread, int threads) const;
   std::vector<Hex8Gradient> reference_;
   std::vector<Hex8Quadrature> quadrature_;
   std::vector<double> density_;
