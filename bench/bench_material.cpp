@@ -86,10 +86,10 @@ void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   constexpr std::size_t kLanes = dermadyn::tensor::kLanes;
   const std::size_t size = law.state_layout().size();
   const auto points = static_cast<std::size_t>(state.range(0));
-  std::vector<double> old_state;
-  for (std::size_t p = 0; p < points; ++p) {
-    const std::vector<double> s = law.state_layout().initial_state();
-    old_state.insert(old_state.end(), s.begin(), s.end());
+  std::vector<double> old_state(points * size);
+  for (std::size_t p = 0; p < points; ++p) { // groups of kLanes interleaved states
+    dermadyn::material::lane_state_set(old_state.data() + p / kLanes * kLanes * size, p % kLanes,
+                                       law.state_layout().initial_state());
   }
   std::vector<double> new_state(old_state.size());
   const std::vector<Mat3> f = deformations(points);
@@ -103,9 +103,9 @@ void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   dermadyn::material::LaneResponse r;
   for (auto _ : state) {
     for (std::size_t batch = 0; batch < F.size(); ++batch) {
-      const bool ok = dermadyn::material::update_lanes(
-          m, factors.prony, F[batch], old_state.data() + batch * kLanes * size,
-          new_state.data() + batch * kLanes * size, size, r);
+      const bool ok = dermadyn::material::update_lanes(m, factors.prony, F[batch],
+                                                       old_state.data() + batch * kLanes * size,
+                                                       new_state.data() + batch * kLanes * size, r);
       benchmark::DoNotOptimize(ok);
       benchmark::DoNotOptimize(r.cauchy_MPa[0][0]);
     }

@@ -175,10 +175,9 @@ void compare_with_point_law(const Material& m, unsigned seed) {
   constexpr std::size_t kLanes = tensor::kLanes;
   const StateLayout& layout = state_layout(m);
   const std::size_t size = layout.size();
-  std::vector<double> old_lanes;
+  std::vector<double> old_lanes(kLanes * size);
   for (std::size_t l = 0; l < kLanes; ++l) {
-    const std::vector<double> s = layout.initial_state();
-    old_lanes.insert(old_lanes.end(), s.begin(), s.end());
+    lane_state_set(old_lanes.data(), l, layout.initial_state());
   }
   std::vector<double> new_lanes(old_lanes.size());
   std::vector<std::vector<double>> old_point(kLanes, layout.initial_state());
@@ -208,7 +207,7 @@ void compare_with_point_law(const Material& m, unsigned seed) {
       }
     }
     LaneResponse r;
-    ASSERT_TRUE(update_lanes(m, factors.prony, lane_F, old_lanes.data(), new_lanes.data(), size, r))
+    ASSERT_TRUE(update_lanes(m, factors.prony, lane_F, old_lanes.data(), new_lanes.data(), r))
         << "step " << step;
     for (std::size_t l = 0; l < kLanes; ++l) {
       const Response p = update(m, F[l], factors, old_point[l], new_point);
@@ -233,7 +232,7 @@ void compare_with_point_law(const Material& m, unsigned seed) {
       }
       any_failed = any_failed || p.failed;
       for (std::size_t k = 0; k < size; ++k) {
-        ASSERT_NEAR(new_lanes[l * size + k], new_point[k],
+        ASSERT_NEAR(new_lanes[lane_state_index(k, l)], new_point[k],
                     1.0e-11 * std::max(1.0, std::abs(new_point[k])))
             << "state " << k << " lane " << l;
       }
@@ -271,10 +270,9 @@ TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {
   const Material skin = builtin("skin-average");
   const auto& law = std::get<QlvOgdenDamage>(skin);
   const std::size_t size = law.state_layout().size();
-  std::vector<double> old_lanes;
+  std::vector<double> old_lanes(tensor::kLanes * size);
   for (std::size_t l = 0; l < tensor::kLanes; ++l) {
-    const std::vector<double> s = law.state_layout().initial_state();
-    old_lanes.insert(old_lanes.end(), s.begin(), s.end());
+    lane_state_set(old_lanes.data(), l, law.state_layout().initial_state());
   }
   std::vector<double> new_lanes(old_lanes.size());
   tensor::LaneMatrix F{};
@@ -284,7 +282,7 @@ TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {
   F[8][5] = -0.1; // det F < 0 in lane 5
   const StepFactors factors = step_factors(skin, 1.0e-3);
   LaneResponse r;
-  EXPECT_FALSE(update_lanes(skin, factors.prony, F, old_lanes.data(), new_lanes.data(), size, r));
+  EXPECT_FALSE(update_lanes(skin, factors.prony, F, old_lanes.data(), new_lanes.data(), r));
 }
 
 } // namespace

@@ -308,6 +308,7 @@ TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
     std::vector<std::vector<HistoryRow>> rows(2);
     std::vector<std::vector<Vec3>> u(2);
     std::vector<std::vector<std::uint8_t>> eroded(2);
+    std::vector<std::vector<std::vector<double>>> states(2); // [run][element * 8 + point]
     for (int packed = 0; packed < 2; ++packed) {
       ExplicitSolver solver(
           sheared_skin_block(packed == 1, form, variant.formulation, variant.law));
@@ -315,6 +316,11 @@ TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
       ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
       u[packed] = solver.displacement_mm();
       eroded[packed] = solver.eroded();
+      for (std::size_t e = 0; e < eroded[packed].size(); ++e) {
+        for (int p = 0; p < (selective ? 8 : 1); ++p) {
+          states[packed].push_back(solver.point_state(e, p));
+        }
+      }
       // The packed run does run packed: the seven batches (one-point) or all 60 elements
       // (selective) until the first erosion at least.
       if (packed == 1) {
@@ -340,6 +346,15 @@ TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
       EXPECT_LT((u[0][n] - u[1][n]).norm(), 1.0e-9) << "node " << n;
     }
     EXPECT_EQ(eroded[0], eroded[1]);
+    // The packed run keeps its states interleaved; each point's state is the same history.
+    ASSERT_EQ(states[0].size(), states[1].size());
+    for (std::size_t k = 0; k < states[0].size(); ++k) {
+      for (std::size_t v = 0; v < states[0][k].size(); ++v) {
+        ASSERT_NEAR(states[0][k][v], states[1][k][v],
+                    1.0e-9 * std::max(1.0, std::abs(states[0][k][v])))
+            << "point " << k << " state " << v;
+      }
+    }
     if (skin) {
       EXPECT_GT(std::count(eroded[1].begin(), eroded[1].end(), 1), 0) << "the pull should erode";
       EXPECT_GT(rows[1].back().energy.eroded, 0.0);

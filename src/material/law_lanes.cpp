@@ -219,14 +219,10 @@ std::array<Lanes, 3> cauchy_principal(const std::array<Lanes, 3>& kirchhoff, con
 /// states are point-major: read and written in plain loops, the arithmetic in packed ones.
 void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> factors,
                       bool viscoelastic, const std::array<Lanes, 3>& principal, const LaneMatrix& N,
-                      const double* state_old, double* state_new, std::size_t stride,
-                      std::array<Lanes, 6>& total) {
-  std::array<Lanes, 6> old;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    for (std::size_t v = 0; v < 6; ++v) {
-      old[v][l] = state_old[l * stride + v];
-    }
-  }
+                      const double* state_old, double* state_new, std::array<Lanes, 6>& total) {
+  const auto old = [state_old](std::size_t v, std::size_t l) {
+    return state_old[lane_state_index(v, l)];
+  };
   std::array<Lanes, 6> s;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -247,7 +243,7 @@ void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> fa
   for (std::size_t l = 0; l < kLanes; ++l) {
 #pragma GCC unroll 6
     for (std::size_t v = 0; v < 6; ++v) {
-      increment[v][l] = s[v][l] - old[v][l];
+      increment[v][l] = s[v][l] - old(v, l);
       total[v][l] = viscoelastic ? g_inf * s[v][l] : s[v][l];
     }
   }
@@ -257,24 +253,21 @@ void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> fa
     }
     const PronyFactors f = factors[i];
     for (std::size_t v = 0; v < 6; ++v) {
-      const std::size_t at = 6 + 6 * i + v;
-      Lanes h;
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        h[l] = state_old[l * stride + at];
-      }
+      const double* h_old = state_old + lane_state_index(6 + 6 * i + v, 0);
+      double* h_new = state_new + lane_state_index(6 + 6 * i + v, 0);
 #pragma GCC ivdep
       for (std::size_t l = 0; l < kLanes; ++l) {
-        h[l] = f.decay * h[l] + f.weight * increment[v][l];
-        total[v][l] += h[l];
-      }
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        state_new[l * stride + at] = h[l];
+        const double h = f.decay * h_old[l] + f.weight * increment[v][l];
+        total[v][l] += h;
+        h_new[l] = h;
       }
     }
   }
+#pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
+#pragma GCC unroll 6
     for (std::size_t v = 0; v < 6; ++v) {
-      state_new[l * stride + v] = s[v][l];
+      state_new[lane_state_index(v, l)] = s[v][l];
     }
   }
 }
@@ -307,23 +300,19 @@ void rotate_to_current(const LaneMatrix& R, const Lanes& kept, const std::array<
 
 /// The largest principal stretch so far: max(state, lambda_max), written to the new state.
 void track_max_stretch(const Kinematics& k, const double* state_old, double* state_new,
-                       std::size_t stride, std::size_t at, Lanes& max_stretch) {
-  Lanes old;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    old[l] = state_old[l * stride + at];
-  }
+                       std::size_t at, Lanes& max_stretch) {
+  const double* old = state_old + lane_state_index(at, 0);
+  double* kept = state_new + lane_state_index(at, 0);
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
     max_stretch[l] = std::max(old[l], std::sqrt(tensor::max3(k.c[0][l], k.c[1][l], k.c[2][l])));
-  }
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    state_new[l * stride + at] = max_stretch[l];
+    kept[l] = max_stretch[l];
   }
 }
 
 /// QlvOgdenDamage::update: Ogden-Hill, Prony on the elastic stress, (1 - D(lambda_max)).
 bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
-                const LaneMatrix& F, const double* state_old, double* state_new, std::size_t stride,
+                const LaneMatrix& F, const double* state_old, double* state_new,
                 LaneResponse& out) {
   Kinematics k;
   std::array<Lanes, 3> tau;
@@ -335,8 +324,8 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   const QlvOgdenDamageParameters& p = law.parameters();
   std::array<Lanes, 6> total;
   prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
-                   state_new, stride, total);
-  track_max_stretch(k, state_old, state_new, stride, law.max_stretch_offset(), out.max_stretch);
+                   state_new, total);
+  track_max_stretch(k, state_old, state_new, law.max_stretch_offset(), out.max_stretch);
   const StretchDamageParameters& dp = law.damage_law().parameters();
   const bool damage = p.switches.damage;
   const double initiation = dp.initiation_stretch;
@@ -364,7 +353,7 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
 /// Prony on the deviator and the volumetric pressure added; no damage.
 bool ogden_prony_lanes(const OgdenProny& law, std::span<const PronyFactors> factors,
                        const LaneMatrix& F, const double* state_old, double* state_new,
-                       std::size_t stride, LaneResponse& out) {
+                       LaneResponse& out) {
   Kinematics k;
   if (!kinematics(F, k)) {
     return false;
@@ -383,9 +372,8 @@ bool ogden_prony_lanes(const OgdenProny& law, std::span<const PronyFactors> fact
   }
   const std::array<Lanes, 3> principal = cauchy_principal(principal_kirchhoff, k.J);
   std::array<Lanes, 6> total;
-  prony_recurrence(law.core().prony(), factors, true, principal, k.N, state_old, state_new, stride,
-                   total);
-  track_max_stretch(k, state_old, state_new, stride, law.max_stretch_offset(), out.max_stretch);
+  prony_recurrence(law.core().prony(), factors, true, principal, k.N, state_old, state_new, total);
+  track_max_stretch(k, state_old, state_new, law.max_stretch_offset(), out.max_stretch);
   Lanes kept;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -410,15 +398,26 @@ bool has_lanes(const Material& m) {
 }
 
 bool update_lanes(const Material& m, std::span<const PronyFactors> factors, const LaneMatrix& F,
-                  const double* state_old, double* state_new, std::size_t stride,
-                  LaneResponse& out) {
+                  const double* state_old, double* state_new, LaneResponse& out) {
   if (const auto* skin = std::get_if<QlvOgdenDamage>(&m)) {
-    return skin_lanes(*skin, factors, F, state_old, state_new, stride, out);
+    return skin_lanes(*skin, factors, F, state_old, state_new, out);
   }
   if (const auto* tissue = std::get_if<OgdenProny>(&m)) {
-    return ogden_prony_lanes(*tissue, factors, F, state_old, state_new, stride, out);
+    return ogden_prony_lanes(*tissue, factors, F, state_old, state_new, out);
   }
   return false;
+}
+
+void lane_state_get(const double* group, std::size_t lane, std::span<double> state) {
+  for (std::size_t v = 0; v < state.size(); ++v) {
+    state[v] = group[lane_state_index(v, lane)];
+  }
+}
+
+void lane_state_set(double* group, std::size_t lane, std::span<const double> state) {
+  for (std::size_t v = 0; v < state.size(); ++v) {
+    group[lane_state_index(v, lane)] = state[v];
+  }
 }
 
 } // namespace dermadyn::material

@@ -32,8 +32,18 @@ struct LaneResponse {
 /// Whether update_lanes covers this law.
 [[nodiscard]] bool has_lanes(const Material& m);
 
-/// Advances kLanes points of law `m` whose states are `stride` doubles apart (lane l at
-/// state_old + l stride): F[3 i + j][l] = F(i, j) of lane l, `factors` the Prony factors of
+/// A lane group's states, interleaved: component v of lane l at group[v * kLanes + l], so the
+/// packed kernels load and store whole lanes. A group of states of `size` doubles takes
+/// kLanes * size doubles.
+[[nodiscard]] constexpr std::size_t lane_state_index(std::size_t v, std::size_t lane) {
+  return v * tensor::kLanes + lane;
+}
+/// Lane `lane`'s state (state.size() doubles) out of an interleaved group, and back in.
+void lane_state_get(const double* group, std::size_t lane, std::span<double> state);
+void lane_state_set(double* group, std::size_t lane, std::span<const double> state);
+
+/// Advances kLanes points of law `m` whose states are one interleaved group (lane_state_index)
+/// at state_old / state_new: F[3 i + j][l] = F(i, j) of lane l, `factors` the Prony factors of
 /// this step (StepFactors::prony). Returns false, with state_new and `out` unspecified, if the
 /// law is not covered (has_lanes) or any lane is outside what the packed kernel covers: det F
 /// <= 0 or non-finite, an exponent out of the range of exp_in_range, an eigen-decomposition
@@ -42,6 +52,6 @@ struct LaneResponse {
 /// with g = 0 are neither read nor written: their history stays at its initial value.
 [[nodiscard]] bool update_lanes(const Material& m, std::span<const PronyFactors> factors,
                                 const tensor::LaneMatrix& F, const double* state_old,
-                                double* state_new, std::size_t stride, LaneResponse& out);
+                                double* state_new, LaneResponse& out);
 
 } // namespace dermadyn::material

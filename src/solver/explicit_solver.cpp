@@ -222,13 +222,28 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
                                                               : 2;
     work_cost_start_.push_back(work_cost_start_.back() + cost);
   }
+  // The states the packed law reads as one group are interleaved (material::lane_state_index):
+  // a batch's elements, and the points of a selective element whose law has a packed kernel.
+  state_lane_.assign(ne, kContiguousState);
+  for (const WorkItem& item : work_) {
+    for (std::size_t l = 0; item.packed && l < tensor::kLanes; ++l) {
+      state_lane_[item.first + l] = static_cast<std::int8_t>(l);
+      state_offset_[item.first + l] = state_offset_[item.first];
+    }
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (elements_[e].quadrature >= 0 && controls.packed_elements &&
+        material::has_lanes(model_.materials[static_cast<std::size_t>(elements_[e].material)])) {
+      state_lane_[e] = kPointLanes;
+    }
+  }
   for (std::size_t e = 0; e < ne; ++e) {
     const auto& layout =
         material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
-    const std::size_t points = elements_[e].quadrature >= 0 ? 8 : 1;
-    for (std::size_t p = 0; p < points; ++p) {
-      layout.initialise(std::span<double>(state_old_)
-                            .subspan(state_offset_[e] + p * layout.size(), layout.size()));
+    std::vector<double> initial(layout.size());
+    layout.initialise(initial);
+    for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
+      set_state(state_old_, e, p, initial);
     }
   }
   state_new_ = state_old_;
@@ -342,20 +357,68 @@ std::size_t ExplicitSolver::work_begin(int thread, int threads) const {
       work_cost_start_.begin());
 }
 
+void ExplicitSolver::get_state(const std::vector<double>& states, std::size_t e, int point,
+                               std::span<double> out) const {
+  const std::int8_t lane = state_lane_[e];
+  if (lane == kContiguousState) {
+    const auto at = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * out.size();
+    std::copy_n(states.begin() + static_cast<std::ptrdiff_t>(at), out.size(), out.begin());
+  } else {
+    material::lane_state_get(states.data() + state_offset_[e],
+                             static_cast<std::size_t>(lane == kPointLanes ? point : lane), out);
+  }
+}
+
+void ExplicitSolver::set_state(std::vector<double>& states, std::size_t e, int point,
+                               std::span<const double> in) {
+  const std::int8_t lane = state_lane_[e];
+  if (lane == kContiguousState) {
+    const auto at = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * in.size();
+    std::copy(in.begin(), in.end(), states.begin() + static_cast<std::ptrdiff_t>(at));
+  } else {
+    material::lane_state_set(states.data() + state_offset_[e],
+                             static_cast<std::size_t>(lane == kPointLanes ? point : lane), in);
+  }
+}
+
+std::vector<double> ExplicitSolver::point_state(std::size_t e, int point) const {
+  const material::Material& mat =
+      model_.materials[static_cast<std::size_t>(elements_.at(e).material)];
+  if (point < 0 || point >= (elements_[e].quadrature >= 0 ? 8 : 1)) {
+    throw std::out_of_range(fmt::format("element {} has no point {}", e, point));
+  }
+  std::vector<double> out(material::state_layout(mat).size());
+  get_state(state_old_, e, elements_[e].quadrature >= 0 ? point : -1, out);
+  return out;
+}
+
 std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, const Mat3& F,
                                                       material::Response& r) {
   const ElementRef& ref = elements_[e];
   const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
   const std::size_t size = material::state_layout(mat).size();
-  const std::size_t offset = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
   // Formatted only on an error: this runs for every element (point) every cycle.
   const auto where = [&] {
     return point < 0 ? fmt::format("element {}", e) : fmt::format("element {} point {}", e, point);
   };
   try {
-    r = material::update(mat, F, step_factors_[static_cast<std::size_t>(ref.material)],
-                         std::span<const double>(state_old_).subspan(offset, size),
-                         std::span<double>(state_new_).subspan(offset, size));
+    const material::StepFactors& factors = step_factors_[static_cast<std::size_t>(ref.material)];
+    if (state_lane_[e] == kContiguousState) {
+      const std::size_t offset =
+          state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
+      r = material::update(mat, F, factors,
+                           std::span<const double>(state_old_).subspan(offset, size),
+                           std::span<double>(state_new_).subspan(offset, size));
+    } else { // a lane of an interleaved group: through copies (the packed law's fallback)
+      thread_local std::vector<double> old_state;
+      thread_local std::vector<double> new_state;
+      old_state.resize(size);
+      new_state.resize(size);
+      get_state(state_old_, e, point, old_state);
+      get_state(state_new_, e, point, new_state);
+      r = material::update(mat, F, factors, old_state, new_state);
+      set_state(state_new_, e, point, new_state);
+    }
   } catch (const std::domain_error& err) {
     return fmt::format("{}: {} at t = {:.6g} ms", where(), err.what(), t_);
   }

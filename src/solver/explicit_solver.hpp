@@ -10,8 +10,10 @@
 #include "solver/hex8.hpp"
 #include "solver/model.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,10 @@ public:
   /// Element updates (elements times force evaluations) done by a packed kernel so far: the
   /// batches of one-point skin elements and the selective skin elements' eight points.
   [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
+  /// The material state of element e's point `point` (0-7 in a selective element, 0 in a
+  /// one-point one) at the current time, in the law's layout (material::state_layout),
+  /// wherever the solver keeps it.
+  [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const;
 
 private:
   /// Controls::end_at_body met after this cycle (nullopt: go on).
@@ -170,7 +176,17 @@ private:
   std::vector<Hex8Gradient> reference_;
   std::vector<Hex8Quadrature> quadrature_;
   std::vector<double> density_;
+  /// Where element e's state starts: its own (points one after the other), or the start of
+  /// the interleaved group it is a lane of (state_lane_).
   std::vector<std::size_t> state_offset_;
+  static constexpr std::int8_t kContiguousState = -1; ///< the element's own state(s)
+  static constexpr std::int8_t kPointLanes = -2;      ///< point p is lane p of the element's group
+  /// Per element: kContiguousState, kPointLanes, or its lane in its packed batch's group.
+  std::vector<std::int8_t> state_lane_;
+  /// Point `point` (-1: the one point) of element e's state in `states`, out and in.
+  void get_state(const std::vector<double>& states, std::size_t e, int point,
+                 std::span<double> out) const;
+  void set_state(std::vector<double>& states, std::size_t e, int point, std::span<const double> in);
   std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
   std::vector<double> state_old_;
   std::vector<double> state_new_;

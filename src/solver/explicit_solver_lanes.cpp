@@ -46,12 +46,11 @@ Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
 
 bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
                                   material::LaneResponse& r) {
-  // Lane l's state at state_offset_[e] + l * size: a batch's elements, or an element's points.
+  // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
   const auto material = static_cast<std::size_t>(elements_[e].material);
-  const material::Material& law = model_.materials[material];
-  return material::update_lanes(
-      law, step_factors_[material].prony, F, state_old_.data() + state_offset_[e],
-      state_new_.data() + state_offset_[e], material::state_layout(law).size(), r);
+  return material::update_lanes(model_.materials[material], step_factors_[material].prony, F,
+                                state_old_.data() + state_offset_[e],
+                                state_new_.data() + state_offset_[e], r);
 }
 
 bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
