@@ -362,27 +362,66 @@ TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
   }
 }
 
-TEST(ExplicitSolver, InvertedElementInAPackedBatchIsReportedByTheElementPath) {
-  // Crushing a skin block: the packed batch hands the inverted element to element_force,
-  // which names it as the element-by-element run does.
+TEST(ExplicitSolver, InvertedGaussPointOfAPackedSelectiveElementIsNamedByThePointPath) {
+  // One corner of a selective muscle cube (no erosion) driven through it: the Gauss point by that
+  // corner inverts while the element's volume is still positive. The packed element hands it to the
+  // point path, which names the element and point as the run without packing does.
   std::vector<std::string> messages;
   for (const bool packed : {false, true}) {
     Model m;
-    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 2), {2, 2, 2}, 0, "block"});
-    m.materials.push_back(material::builtin("skin-average"));
-    m.fixed = {{"z_min", {true, true, true}}};
-    m.velocities = {{"z_max", 2, Curve({{0.0, -300.0}})}};
+    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(1, 1, 1), {1, 1, 1}, 0, "block"});
+    mesh::NodeSet corner{"corner", {}};
+    mesh::NodeSet others{"others", {}}; // held: only the corner moves
+    for (std::size_t n = 0; n < m.mesh.coordinates_mm.size(); ++n) {
+      const bool moved = (m.mesh.coordinates_mm[n] - Vec3(1, 1, 1)).norm() < 1e-12;
+      (moved ? corner : others).nodes.push_back(static_cast<int>(n));
+    }
+    ASSERT_EQ(corner.nodes.size(), 1U);
+    m.mesh.node_sets.push_back(corner);
+    m.mesh.node_sets.push_back(others);
+    m.materials.push_back(material::builtin("muscle"));
+    m.fixed = {{"others", {true, true, true}}};
+    m.velocities = {{"corner", 0, Curve({{0.0, 0.0}})},
+                    {"corner", 1, Curve({{0.0, 0.0}})},
+                    {"corner", 2, Curve({{0.0, -600.0}})}};
     m.controls.end_time_ms = 0.05;
-    m.controls.time_step_safety = 1.0;
     m.controls.packed_elements = packed;
+    m.controls.element_formulation = ElementFormulation::selective_reduced;
     ExplicitSolver solver(m);
     const RunEnd end = solver.run([](const HistoryRow&) {});
-    ASSERT_EQ(end.reason, RunEnd::Reason::failed);
-    EXPECT_NE(end.message.find("inverted"), std::string::npos) << end.message;
-    EXPECT_NE(end.message.find("hint"), std::string::npos) << end.message;
-    messages.push_back(end.message.substr(0, end.message.find(" (block")));
+    ASSERT_EQ(end.reason, RunEnd::Reason::failed) << end.message;
+    EXPECT_NE(end.message.find("inverted at Gauss point"), std::string::npos) << end.message;
+    messages.push_back(end.message);
   }
   EXPECT_EQ(messages[0], messages[1]);
+}
+
+TEST(ExplicitSolver, InvertedElementInAPackedBatchIsReportedByTheElementPath) {
+  // Crushing a skin block: the packed batch hands the inverted element to element_force,
+  // which names it as the element-by-element run does.
+  // The selective element (its eight points packed) likewise names the element and point.
+  for (const ElementFormulation formulation :
+       {ElementFormulation::one_point, ElementFormulation::selective_reduced}) {
+    std::vector<std::string> messages;
+    for (const bool packed : {false, true}) {
+      Model m;
+      m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 2), {2, 2, 2}, 0, "block"});
+      m.materials.push_back(material::builtin("skin-average"));
+      m.fixed = {{"z_min", {true, true, true}}};
+      m.velocities = {{"z_max", 2, Curve({{0.0, -300.0}})}};
+      m.controls.end_time_ms = 0.05;
+      m.controls.time_step_safety = 1.0;
+      m.controls.packed_elements = packed;
+      m.controls.element_formulation = formulation;
+      ExplicitSolver solver(m);
+      const RunEnd end = solver.run([](const HistoryRow&) {});
+      ASSERT_EQ(end.reason, RunEnd::Reason::failed);
+      EXPECT_NE(end.message.find("inverted"), std::string::npos) << end.message;
+      EXPECT_NE(end.message.find("hint"), std::string::npos) << end.message;
+      messages.push_back(end.message);
+    }
+    EXPECT_EQ(messages[0], messages[1]);
+  }
 }
 
 /// Two identical elastic blocks meeting head-on at +-v are, by symmetry, one block hitting a

@@ -186,6 +186,15 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     if (selective_block[static_cast<std::size_t>(elements_[e].block)]) {
       elements_[e].quadrature = static_cast<int>(quadrature_.size());
       quadrature_.push_back(hex8_quadrature(x));
+      LaneQuadrature& lanes = quadrature_lanes_.emplace_back();
+      for (std::size_t p = 0; p < 8; ++p) {
+        for (std::size_t a = 0; a < 8; ++a) {
+          for (std::size_t j = 0; j < 3; ++j) {
+            lanes.dN_dX[a][j][p] = quadrature_.back().dN_dX[p][a](static_cast<int>(j));
+          }
+        }
+        lanes.volume_mm3[p] = quadrature_.back().volume_mm3[p];
+      }
       for (const double w : quadrature_.back().volume_mm3) {
         if (!(w > 0.0)) {
           throw std::invalid_argument(
@@ -453,6 +462,9 @@ std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const
 std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const Nodes8& x,
                                                             const Hex8Gradient& g,
                                                             StressForces& out) {
+  if (state_lane_[e] == kPointLanes && packed_selective(e, x, g, out)) {
+    return std::nullopt;
+  }
   const ElementRef& ref = elements_[e];
   const Hex8Quadrature& quadrature = quadrature_[static_cast<std::size_t>(ref.quadrature)];
   // F-bar (hex8.hpp, selective_forces): each point keeps its isochoric part and takes the
@@ -477,8 +489,8 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
     }
     F_bar[p] = std::cbrt(j_bar / J) * F[p];
   }
-  out.packed = model_.controls.packed_elements && packed_points(e, F_bar, cauchy, out);
-  for (std::size_t p = 0; p < 8 && !out.packed; ++p) {
+  out.packed = false;
+  for (std::size_t p = 0; p < 8; ++p) {
     material::Response r;
     if (std::optional<std::string> error = law_update(e, static_cast<int>(p), F_bar[p], r)) {
       return error;

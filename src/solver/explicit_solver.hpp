@@ -145,10 +145,12 @@ private:
   /// a non-finite stress.
   std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
                                            long& packed);
-  /// The skin law at the eight points of a selective element, packed; false (states aside,
-  /// nothing changed) where a point needs the point law.
-  bool packed_points(std::size_t e, const std::array<tensor::Mat3, 8>& F_bar,
-                     std::array<tensor::Mat3, 8>& cauchy, StressForces& out);
+  /// selective_stress with the eight points as lanes (F, F-bar, the packed law, the forces),
+  /// for an element whose states are kPointLanes; false, having changed nothing but the
+  /// element's new states, where a point needs the point law (an inverted point, a law out of
+  /// the packed kernel's range, a non-finite stress): selective_stress then runs point by
+  /// point and reports the error.
+  bool packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g, StressForces& out);
   /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
   /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
   /// Returns false, having changed nothing but the batch's new states, when a lane needs
@@ -175,6 +177,13 @@ private:
   [[nodiscard]] std::size_t work_begin(int thread, int threads) const;
   std::vector<Hex8Gradient> reference_;
   std::vector<Hex8Quadrature> quadrature_;
+  /// quadrature_ with the eight points as lanes: dN/dX as [node][direction][point] and the
+  /// points' reference volumes, in one block for packed_selective.
+  struct LaneQuadrature {
+    std::array<std::array<tensor::Lanes, 3>, 8> dN_dX;
+    tensor::Lanes volume_mm3;
+  };
+  std::vector<LaneQuadrature> quadrature_lanes_;
   std::vector<double> density_;
   /// Where element e's state starts: its own (points one after the other), or the start of
   /// the interleaved group it is a lane of (state_lane_).

@@ -34,6 +34,18 @@ namespace {
   return n0 * n0 + n1 * n1 + n2 * n2;
 }
 
+/// Asks for the cache lines of [begin, begin + bytes), to read or to write.
+void prefetch_lines(const void* begin, std::size_t bytes, bool write) {
+  const auto* p = static_cast<const char*>(begin);
+  for (std::size_t at = 0; at < bytes; at += 64) {
+    if (write) {
+      __builtin_prefetch(p + at, 1);
+    } else {
+      __builtin_prefetch(p + at);
+    }
+  }
+}
+
 /// The symmetric tensor of lane l from its Voigt lanes (xx, yy, zz, yz, xz, xy).
 Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
   const auto v = [&](std::size_t k) { return voigt[k][l]; };
@@ -66,23 +78,11 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   // the dozen the element loop walks: asked for a batch ahead.
   const std::size_t next = first + kLanes;
   if (next + kLanes <= elements_.size()) {
-    const auto prefetch = [](const void* begin, std::size_t bytes) {
-      const auto* p = static_cast<const char*>(begin);
-      for (std::size_t at = 0; at < bytes; at += 64) {
-        __builtin_prefetch(p + at);
-      }
-    };
-    const auto prefetch_write = [](void* begin, std::size_t bytes) {
-      auto* p = static_cast<char*>(begin);
-      for (std::size_t at = 0; at < bytes; at += 64) {
-        __builtin_prefetch(p + at, 1);
-      }
-    };
     const std::size_t size = material::state_layout(model_.materials[material]).size();
-    prefetch(state_old_.data() + state_offset_[next], kLanes * size * sizeof(double));
-    prefetch_write(state_new_.data() + state_offset_[next], kLanes * size * sizeof(double));
-    prefetch_write(&element_force_[next], kLanes * sizeof(element_force_[0]));
-    prefetch_write(&stress_[next], kLanes * sizeof(Mat3));
+    prefetch_lines(state_old_.data() + state_offset_[next], kLanes * size * sizeof(double), false);
+    prefetch_lines(state_new_.data() + state_offset_[next], kLanes * size * sizeof(double), true);
+    prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
+    prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
   }
   // Current and reference coordinates and velocities of the nodes, lane by lane. The
   // reference gradient is recomputed from the reference nodes (the same bits as reference_,
@@ -327,38 +327,151 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   return true;
 }
 
-bool ExplicitSolver::packed_points(std::size_t e, const std::array<Mat3, 8>& F_bar,
-                                   std::array<Mat3, 8>& cauchy, StressForces& out) {
+bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                      StressForces& out) {
   static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
-  const auto material = static_cast<std::size_t>(elements_[e].material);
-  const material::Material& law = model_.materials[material];
-  if (!material::has_lanes(law)) {
-    return false;
+  const auto q = static_cast<std::size_t>(elements_[e].quadrature);
+  const auto& dN = quadrature_lanes_[q].dN_dX; // dN[a][j][p]
+  const Lanes& volume0 = quadrature_lanes_[q].volume_mm3;
+  // The next selective element's quadrature and states (the loop's next work item), streams
+  // the hardware prefetcher loses among those the element loop walks.
+  if (q + 1 < quadrature_lanes_.size() && e + 1 < elements_.size()) {
+    prefetch_lines(&quadrature_lanes_[q + 1], sizeof(LaneQuadrature), false);
+    prefetch_lines(&reference_[e + 1], sizeof(Hex8Gradient), false);
   }
-  tensor::LaneMatrix F;
-  for (std::size_t p = 0; p < 8; ++p) {
-    for (std::size_t k = 0; k < 9; ++k) {
-      F[k][p] = F_bar[p](static_cast<int>(k / 3), static_cast<int>(k % 3));
+  // F at each point, summed over the nodes in order (point_deformation_gradients).
+  tensor::LaneMatrix F{};
+  for (std::size_t a = 0; a < 8; ++a) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double xi = x[a](static_cast<int>(i));
+      for (std::size_t j = 0; j < 3; ++j) {
+#pragma GCC ivdep
+        for (std::size_t p = 0; p < kLanes; ++p) {
+          F[3 * i + j][p] += xi * dN[a][j][p];
+        }
+      }
     }
   }
-  material::LaneResponse r; // the element's eight point states are adjacent
-  if (!packed_lanes(e, F, r)) {
+  // F-bar (selective_stress): (J_bar / det F_p)^(1/3) F_p, and F_p^-T = cofactor / det for the
+  // forces.
+  const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
+  tensor::LaneMatrix F_bar;
+  tensor::LaneMatrix inverse_transpose;
+  Lanes dilatation; // J_bar / det F_p, then its cube root
+  int inverted = 0;
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    const auto f = [&F, p](std::size_t k) { return F[k][p]; };
+    const double c00 = f(4) * f(8) - f(5) * f(7);
+    const double c01 = f(5) * f(6) - f(3) * f(8);
+    const double c02 = f(3) * f(7) - f(4) * f(6);
+    const double det = f(0) * c00 + f(1) * c01 + f(2) * c02;
+    inverted += det > 0.0 ? 0 : 1;
+    const double safe_det = det > 0.0 ? det : 1.0;
+    const double inv = 1.0 / safe_det;
+    inverse_transpose[0][p] = c00 * inv;
+    inverse_transpose[1][p] = c01 * inv;
+    inverse_transpose[2][p] = c02 * inv;
+    inverse_transpose[3][p] = (f(2) * f(7) - f(1) * f(8)) * inv;
+    inverse_transpose[4][p] = (f(0) * f(8) - f(2) * f(6)) * inv;
+    inverse_transpose[5][p] = (f(1) * f(6) - f(0) * f(7)) * inv;
+    inverse_transpose[6][p] = (f(1) * f(5) - f(2) * f(4)) * inv;
+    inverse_transpose[7][p] = (f(2) * f(3) - f(0) * f(5)) * inv;
+    inverse_transpose[8][p] = (f(0) * f(4) - f(1) * f(3)) * inv;
+    dilatation[p] = j_bar / safe_det;
+  }
+  if (inverted != 0) {
+    return false; // selective_stress names the point
+  }
+  // std::cbrt as selective_stress: an exp(log / 3) within 2 ulp moved a skin erosion by a
+  // cycle in the packed-vs-element test.
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    dilatation[p] = std::cbrt(dilatation[p]);
+  }
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+#pragma GCC unroll 9
+    for (std::size_t k = 0; k < 9; ++k) {
+      F_bar[k][p] = dilatation[p] * F[k][p];
+    }
+  }
+  material::LaneResponse r;
+  if (!packed_lanes(e, F_bar, r)) {
     return false;
   }
   for (std::size_t k = 0; k < 6; ++k) {
-    for (std::size_t p = 0; p < 8; ++p) {
+    for (std::size_t p = 0; p < kLanes; ++p) {
       if (!std::isfinite(r.cauchy_MPa[k][p])) {
         return false; // law_update reports the point
       }
     }
   }
-  for (std::size_t p = 0; p < 8; ++p) {
-    cauchy[p] = lane_tensor(r.cauchy_MPa, p);
+  // dev(sigma_p) F_p^-T J_bar dV0_p (selective_forces), and the pressures.
+  tensor::LaneMatrix W;
+  Lanes pressure_volume;
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    const auto sigma = [&r, p](std::size_t i, std::size_t k) {
+      return r.cauchy_MPa[material::kVoigtIndex[i][k]][p];
+    };
+    const double pressure = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) / 3.0;
+    const double volume = j_bar * volume0[p];
+#pragma GCC unroll 3
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 3
+      for (std::size_t j = 0; j < 3; ++j) {
+        double w = 0.0;
+#pragma GCC unroll 3
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double dev = sigma(i, k) - (i == k ? pressure : 0.0);
+          w += dev * inverse_transpose[3 * k + j][p];
+        }
+        W[3 * i + j][p] = volume * w;
+      }
+    }
+    pressure_volume[p] = pressure * volume;
+  }
+  double pressure_sum = 0.0;
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    pressure_sum += pressure_volume[p];
+  }
+  const double mean_pressure = pressure_sum / g.volume_mm3;
+  for (std::size_t a = 0; a < 8; ++a) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      Lanes t;
+#pragma GCC ivdep
+      for (std::size_t p = 0; p < kLanes; ++p) {
+        t[p] = W[3 * i][p] * dN[a][0][p] + W[3 * i + 1][p] * dN[a][1][p] +
+               W[3 * i + 2][p] * dN[a][2][p];
+      }
+      double f = 0.0;
+      for (std::size_t p = 0; p < kLanes; ++p) {
+        f += t[p];
+      }
+      out.force[a](static_cast<int>(i)) = f + mean_pressure * g.b[a](static_cast<int>(i));
+    }
+  }
+  // The volume-mean stress and the largest damage, stretch and wave speed of the points.
+  std::array<double, 6> mean{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t p = 0; p < kLanes; ++p) {
+      mean[k] += volume0[p] * r.cauchy_MPa[k][p];
+    }
+  }
+  out.cauchy_MPa << mean[0], mean[5], mean[4], mean[5], mean[1], mean[3], mean[4], mean[3], mean[2];
+  out.cauchy_MPa /= reference_[e].volume_mm3;
+  out.damage = 0.0;
+  out.max_stretch = 0.0;
+  out.failed = false;
+  out.wave_speed_mm_per_ms = 0.0;
+  out.hourglass_wave_speed_mm_per_ms = 0.0;
+  for (std::size_t p = 0; p < kLanes; ++p) {
     out.damage = std::max(out.damage, r.damage[p]);
     out.max_stretch = std::max(out.max_stretch, r.max_stretch[p]);
     out.failed = out.failed || r.failed[p];
     out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms[p]);
   }
+  out.packed = true;
   return true;
 }
 
