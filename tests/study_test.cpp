@@ -9,6 +9,7 @@
 #include "study/study_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -148,6 +149,71 @@ TEST(StudyScheduler, HandsOutBothBoundsAtOnceThenWaits) {
   const auto c = s.next();
   ASSERT_TRUE(c);
   EXPECT_DOUBLE_EQ(c->velocity_m_s, 77.5);
+}
+
+/// Runs the scheduler with up to `workers` cases at a time, each taking one step; returns the
+/// steps to the end.
+int drive_in_steps(Scheduler& s, int workers) {
+  int steps = 0;
+  while (!s.finished()) {
+    std::vector<CaseSpec> running;
+    while (int(running.size()) < workers) {
+      const std::optional<CaseSpec> c = s.next();
+      if (!c) {
+        break;
+      }
+      running.push_back(*c);
+    }
+    EXPECT_FALSE(running.empty()) << "not finished, yet nothing to run";
+    if (running.empty()) {
+      break;
+    }
+    for (const CaseSpec& c : running) {
+      s.record(c, synthetic(c));
+    }
+    ++steps;
+  }
+  return steps;
+}
+
+TEST(StudyScheduler, IdleWorkersRunTheNextMidpointsWithoutChangingTheSearch) {
+  StudyDefinition d = small_study(Mode::threshold);
+  d.masses_g = {40}; // one search: without speculation a second worker would only wait
+  Scheduler one(d, {});
+  const int serial = drive_in_steps(one, 1);
+  Scheduler two(d, {});
+  const int parallel = drive_in_steps(two, 2);
+  Scheduler three(d, {});
+  drive_in_steps(three, 3);
+  const auto lookup = [](const Scheduler& s, const StudyDefinition& study) {
+    return [&s, &study](const CaseSpec& c) -> const CaseResult* {
+      const auto it = s.results().find(case_id(study, c));
+      return it == s.results().end() ? nullptr : &it->second;
+    };
+  };
+  const Bisection b1 = bisect(d, 0, 40, lookup(one, d));
+  EXPECT_EQ(int(b1.path.size()), serial); // one worker runs the path only
+  // The bounds run together; then each step settles at least one midpoint and, when the
+  // speculative one was the right guess, two.
+  EXPECT_LT(parallel, serial - 2) << "serial " << serial << " steps";
+  EXPECT_GT(two.results().size(), one.results().size()) << "speculative cases were run";
+  for (const Scheduler* s : {&two, &three}) {
+    const Bisection b = bisect(d, 0, 40, lookup(*s, d));
+    EXPECT_EQ(b.lo_m_s, b1.lo_m_s);
+    EXPECT_EQ(b.hi_m_s, b1.hi_m_s);
+    EXPECT_EQ(b.path, b1.path);
+    // The analyses read the path only: the same rows whatever ran beside it.
+    const std::vector<CaseRow> rows = study_rows(d, s->results());
+    const std::vector<CaseRow> rows1 = study_rows(d, one.results());
+    ASSERT_EQ(rows.size(), rows1.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      EXPECT_EQ(rows[i].velocity_m_s, rows1[i].velocity_m_s);
+      EXPECT_EQ(rows[i].result.failed, rows1[i].result.failed);
+      EXPECT_EQ(rows[i].result.max_damage, rows1[i].result.max_damage);
+    }
+  }
+  std::printf("measured: speculative bisection, one search: %d steps on 1 worker, %d on 2\n",
+              serial, parallel);
 }
 
 TEST(StudyAnalysis, InjuryResponseRecoversAWeibull) {

@@ -1,8 +1,11 @@
 #include "study/analysis.hpp"
 
+#include "study/scheduler.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 
 namespace dermadyn::study {
 
@@ -24,15 +27,30 @@ double momentum_density_Ns_cm2(double mass_g, double velocity_m_s, double radius
 
 std::vector<CaseRow> study_rows(const StudyDefinition& study,
                                 const std::map<std::string, CaseResult>& results) {
-  // The store's ids of this study's grid and of any bisection velocity: match by prefix.
+  // The store's ids of this study's grid and of any bisection velocity: match by prefix. A
+  // threshold search keeps the cases of its path only: the speculative cases that workers
+  // ran while they would have waited depend on the number of workers.
+  const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
+    const auto it = results.find(case_id(study, c));
+    return it == results.end() ? nullptr : &it->second;
+  };
   std::vector<CaseRow> rows;
   for (int k = 0; k < int(study.configurations.size()); ++k) {
     for (const double m : study.masses_g) {
+      std::set<std::string> path;
+      if (study.mode == Mode::threshold) {
+        for (const double v : bisect(study, k, m, lookup).path) {
+          path.insert(case_id(study, {k, m, v}));
+        }
+      }
       const std::string prefix = case_id(study, {k, m, 0.0});
       const std::string stem = prefix.substr(0, prefix.rfind("/v") + 2);
       for (auto it = results.lower_bound(stem); it != results.end(); ++it) {
         if (it->first.compare(0, stem.size(), stem) != 0) {
           break;
+        }
+        if (study.mode == Mode::threshold && !path.contains(it->first)) {
+          continue;
         }
         const std::string v = it->first.substr(stem.size(), it->first.size() - stem.size() - 2);
         rows.push_back({k, m, std::stod(v), it->second});

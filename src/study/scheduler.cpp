@@ -1,12 +1,42 @@
 #include "study/scheduler.hpp"
 
 #include <cmath>
+#include <deque>
 
 namespace dermadyn::study {
+namespace {
+
+/// The midpoints a search with a pending midpoint `mid` in (lo, hi) may want next, whichever
+/// way the pending ones come out, breadth first; known results prune the branches they rule
+/// out. The same arithmetic as bisect, so the velocities are the ones it will ask for.
+std::vector<double> speculate(const StudyDefinition& study, double lo, double mid, double hi,
+                              const std::function<const CaseResult*(double)>& at) {
+  std::vector<double> out;
+  std::deque<std::pair<double, double>> open{{lo, mid}, {mid, hi}};
+  while (!open.empty() && out.size() < kSpeculativeCases) {
+    const auto [a, c] = open.front();
+    open.pop_front();
+    if (!(c - a > study.tolerance_m_s * (1.0 + 1e-12))) {
+      continue;
+    }
+    const double m = 0.5 * (a + c);
+    const CaseResult* r = at(m);
+    if (r == nullptr) {
+      out.push_back(m);
+      open.emplace_back(a, m);
+      open.emplace_back(m, c);
+    } else if (r->ok) {
+      open.push_back(r->failed ? std::pair{a, m} : std::pair{m, c});
+    }
+  }
+  return out;
+}
+
+} // namespace
 
 Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
                  const ResultLookup& lookup) {
-  Bisection b{{}, NAN, NAN};
+  Bisection b{{}, NAN, NAN, false, {}, {}};
   const auto at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
   const double v_min = study.velocity_min_m_s;
   const double v_max = study.velocity_max_m_s;
@@ -21,6 +51,7 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
   if (!b.wanted.empty()) {
     return b;
   }
+  b.path = {v_max, v_min};
   if (!top->ok || !bottom->ok) {
     b.error = true;
     return b;
@@ -44,8 +75,10 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
     const CaseResult* r = at(mid);
     if (!r) {
       b.wanted.push_back(mid);
+      b.speculative = speculate(study, b.lo_m_s, mid, b.hi_m_s, at);
       return b;
     }
+    b.path.push_back(mid);
     if (!r->ok) {
       b.error = true;
       return b;
@@ -68,6 +101,7 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
     return *wanted_;
   }
   std::vector<CaseSpec> out;
+  std::vector<std::vector<CaseSpec>> speculative; // per search
   const auto lookup = [this](const CaseSpec& c) { return find(c); };
   for (int k = 0; k < int(study_.configurations.size()); ++k) {
     for (const double m : study_.masses_g) {
@@ -78,9 +112,23 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
           }
         }
       } else {
-        for (const double v : bisect(study_, k, m, lookup).wanted) {
+        const Bisection b = bisect(study_, k, m, lookup);
+        for (const double v : b.wanted) {
           out.push_back({k, m, v});
         }
+        std::vector<CaseSpec>& more = speculative.emplace_back();
+        for (const double v : b.speculative) {
+          more.push_back({k, m, v});
+        }
+      }
+    }
+  }
+  needed_ = out.size();
+  // The searches' speculative cases in turn, nearest first.
+  for (std::size_t rank = 0; rank < kSpeculativeCases; ++rank) {
+    for (const std::vector<CaseSpec>& more : speculative) {
+      if (rank < more.size()) {
+        out.push_back(more[rank]);
       }
     }
   }
@@ -105,7 +153,8 @@ void Scheduler::record(const CaseSpec& c, const CaseResult& r) {
 }
 
 bool Scheduler::finished() const {
-  return in_flight_.empty() && wanted().empty();
+  (void)wanted(); // sets needed_
+  return in_flight_.empty() && needed_ == 0;
 }
 
 int Scheduler::planned() const {

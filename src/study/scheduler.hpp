@@ -2,7 +2,10 @@
 /// @file scheduler.hpp
 /// Which case runs next. Matrix mode hands out every case once; threshold mode runs, per
 /// (configuration, mass), the two matrix bounds and then bisects the velocity between the
-/// highest one that did not fail and the lowest one that did, down to the tolerance. The
+/// highest one that did not fail and the lowest one that did, down to the tolerance. A worker
+/// that no search needs runs a midpoint a search may need next (Bisection::speculative), so
+/// the last searches do not run one case at a time; the analyses read only each search's
+/// path, so the results do not depend on the number of workers. The
 /// decisions are a pure function of the results so far, so a resumed study replays the finished
 /// cases from the store and continues exactly where it stopped. Not thread-safe: the runner's
 /// coordinator guards it.
@@ -24,7 +27,17 @@ struct Bisection {
   double lo_m_s;              ///< highest velocity known not to fail (NaN: none)
   double hi_m_s;              ///< lowest velocity known to fail (NaN: none)
   bool error = false;         ///< a run of the search stopped on a numerical failure
+  /// The velocities whose results the search has used: the bounds, then each midpoint.
+  std::vector<double> path;
+  /// While a midpoint is wanted: the midpoints the search may want next, whichever way the
+  /// pending ones come out, nearest first (up to kSpeculativeCases). Running them on workers
+  /// that would otherwise wait does not change the search: it asks for the same velocities
+  /// and finds some already run.
+  std::vector<double> speculative;
 };
+
+/// The most speculative velocities one search offers at a time (two levels of midpoints).
+inline constexpr std::size_t kSpeculativeCases = 6;
 
 [[nodiscard]] Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
                                const ResultLookup& lookup);
@@ -46,9 +59,11 @@ public:
 
 private:
   [[nodiscard]] const CaseResult* find(const CaseSpec& c) const;
-  /// The cases the study still needs, from the results so far: recomputed (every bisection
-  /// replayed) only after record() changed them, not on every poll of next() or finished().
+  /// The cases the study still needs, from the results so far, then the speculative ones:
+  /// recomputed (every bisection replayed) only after record() changed them, not on every
+  /// poll of next() or finished().
   [[nodiscard]] const std::vector<CaseSpec>& wanted() const;
+  mutable std::size_t needed_ = 0; ///< wanted()'s first entries that are not speculative
 
   const StudyDefinition& study_; // not owned; outlives the scheduler
   std::map<std::string, CaseResult> results_;
