@@ -7,12 +7,14 @@ namespace dermadyn::study {
 namespace {
 
 /// The midpoints a search with a pending midpoint `mid` in (lo, hi) may want next, whichever
-/// way the pending ones come out, breadth first; known results prune the branches they rule
-/// out. The same arithmetic as bisect, so the velocities are the ones it will ask for.
+/// way the pending ones come out, breadth first, the faster branch first; known results prune
+/// the branches they rule out. The same arithmetic as bisect, so the velocities are the ones
+/// it will ask for. Upper branches first: a case that fails stops at the erosion, one that
+/// does not runs until the impactor stops, so a wrong guess above costs less.
 std::vector<double> speculate(const StudyDefinition& study, double lo, double mid, double hi,
                               const std::function<const CaseResult*(double)>& at) {
   std::vector<double> out;
-  std::deque<std::pair<double, double>> open{{lo, mid}, {mid, hi}};
+  std::deque<std::pair<double, double>> open{{mid, hi}, {lo, mid}};
   while (!open.empty() && out.size() < kSpeculativeCases) {
     const auto [a, c] = open.front();
     open.pop_front();
@@ -23,8 +25,8 @@ std::vector<double> speculate(const StudyDefinition& study, double lo, double mi
     const CaseResult* r = at(m);
     if (r == nullptr) {
       out.push_back(m);
-      open.emplace_back(a, m);
       open.emplace_back(m, c);
+      open.emplace_back(a, m);
     } else if (r->ok) {
       open.push_back(r->failed ? std::pair{a, m} : std::pair{m, c});
     }
