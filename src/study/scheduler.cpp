@@ -1,7 +1,9 @@
 #include "study/scheduler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 
 namespace dermadyn::study {
 namespace {
@@ -105,8 +107,13 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
   std::vector<CaseSpec> out;
   std::vector<std::vector<CaseSpec>> speculative; // per search
   const auto lookup = [this](const CaseSpec& c) { return find(c); };
+  // The heaviest masses first: their cases run longest (a no-failure case lasts until the
+  // impactor stops) and their searches are the longest chains, so starting them last left
+  // one worker running the 40 g search alone at the end. The order changes no result.
+  std::vector<double> masses = study_.masses_g;
+  std::stable_sort(masses.begin(), masses.end(), std::greater<>());
   for (int k = 0; k < int(study_.configurations.size()); ++k) {
-    for (const double m : study_.masses_g) {
+    for (const double m : masses) {
       if (study_.mode == Mode::matrix) {
         for (const double v : study_.velocities_m_s()) {
           if (!find({k, m, v})) {
