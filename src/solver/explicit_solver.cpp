@@ -366,12 +366,17 @@ std::size_t ExplicitSolver::work_begin(int thread, int threads) const {
       work_cost_start_.begin());
 }
 
+std::size_t ExplicitSolver::contiguous_state_offset(std::size_t e, int point,
+                                                    std::size_t size) const {
+  return state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
+}
+
 void ExplicitSolver::get_state(const std::vector<double>& states, std::size_t e, int point,
                                std::span<double> out) const {
   const std::int8_t lane = state_lane_[e];
   if (lane == kContiguousState) {
-    const auto at = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * out.size();
-    std::copy_n(states.begin() + static_cast<std::ptrdiff_t>(at), out.size(), out.begin());
+    const auto at = static_cast<std::ptrdiff_t>(contiguous_state_offset(e, point, out.size()));
+    std::copy_n(states.begin() + at, out.size(), out.begin());
   } else {
     material::lane_state_get(states.data() + state_offset_[e],
                              static_cast<std::size_t>(lane == kPointLanes ? point : lane), out);
@@ -382,8 +387,8 @@ void ExplicitSolver::set_state(std::vector<double>& states, std::size_t e, int p
                                std::span<const double> in) {
   const std::int8_t lane = state_lane_[e];
   if (lane == kContiguousState) {
-    const auto at = state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * in.size();
-    std::copy(in.begin(), in.end(), states.begin() + static_cast<std::ptrdiff_t>(at));
+    const auto at = static_cast<std::ptrdiff_t>(contiguous_state_offset(e, point, in.size()));
+    std::copy(in.begin(), in.end(), states.begin() + at);
   } else {
     material::lane_state_set(states.data() + state_offset_[e],
                              static_cast<std::size_t>(lane == kPointLanes ? point : lane), in);
@@ -413,8 +418,7 @@ std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, 
   try {
     const material::StepFactors& factors = step_factors_[static_cast<std::size_t>(ref.material)];
     if (state_lane_[e] == kContiguousState) {
-      const std::size_t offset =
-          state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
+      const std::size_t offset = contiguous_state_offset(e, point, size);
       r = material::update(mat, F, factors,
                            std::span<const double>(state_old_).subspan(offset, size),
                            std::span<double>(state_new_).subspan(offset, size));

@@ -192,6 +192,10 @@ private:
   static constexpr std::int8_t kPointLanes = -2;      ///< point p is lane p of the element's group
   /// Per element: kContiguousState, kPointLanes, or its lane in its packed batch's group.
   std::vector<std::int8_t> state_lane_;
+  /// Where point `point` (-1: the one point) of a kContiguousState element's states of
+  /// `size` doubles starts.
+  [[nodiscard]] std::size_t contiguous_state_offset(std::size_t e, int point,
+                                                    std::size_t size) const;
   /// Point `point` (-1: the one point) of element e's state in `states`, out and in.
   void get_state(const std::vector<double>& states, std::size_t e, int point,
                  std::span<double> out) const;

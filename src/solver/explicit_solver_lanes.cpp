@@ -1,7 +1,8 @@
 // The packed kernels of the solver: tensor::kLanes consecutive one-point elements of one block
 // at once (ExplicitSolver::packed_forces), and the eight points of a selective element at once
-// (packed_points), for the laws of material/law_lanes.hpp. The same equations as element_force,
-// one_point_stress and selective_stress in lane loops; those stay the reference and the fallback.
+// with its kinematics (packed_selective), for the laws of material/law_lanes.hpp. The same
+// equations as element_force, one_point_stress and selective_stress in lane loops; those stay the
+// reference and the fallback.
 
 #include "material/law_lanes.hpp"
 #include "solver/explicit_solver.hpp"

@@ -8,6 +8,12 @@
 namespace dermadyn::study {
 namespace {
 
+/// Whether a bracket (lo, hi) is still wider than the tolerance: bisect and speculate must
+/// agree on it, or the speculative velocities would not be the ones the search asks for.
+bool still_open(const StudyDefinition& study, double lo, double hi) {
+  return hi - lo > study.tolerance_m_s * (1.0 + 1e-12);
+}
+
 /// The midpoints a search with a pending midpoint `mid` in (lo, hi) may want next, whichever
 /// way the pending ones come out, breadth first, the faster branch first; known results prune
 /// the branches they rule out. The same arithmetic as bisect, so the velocities are the ones
@@ -20,7 +26,7 @@ std::vector<double> speculate(const StudyDefinition& study, double lo, double mi
   while (!open.empty() && out.size() < kSpeculativeCases) {
     const auto [a, c] = open.front();
     open.pop_front();
-    if (!(c - a > study.tolerance_m_s * (1.0 + 1e-12))) {
+    if (!still_open(study, a, c)) {
       continue;
     }
     const double m = 0.5 * (a + c);
@@ -74,7 +80,7 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
   if (std::isnan(b.lo_m_s) || std::isnan(b.hi_m_s)) {
     return b;
   }
-  while (b.hi_m_s - b.lo_m_s > study.tolerance_m_s * (1.0 + 1e-12)) {
+  while (still_open(study, b.lo_m_s, b.hi_m_s)) {
     const double mid = 0.5 * (b.lo_m_s + b.hi_m_s);
     const CaseResult* r = at(mid);
     if (!r) {
