@@ -107,7 +107,7 @@ TEST(StudyScheduler, BoundsOutsideTheThreshold) {
   d.velocity_max_m_s = 20; // 1 g never fails; 40 g fails at neither end
   d.velocity_min_m_s = 5;
   Scheduler s(d, {});
-  EXPECT_EQ(drive(s, d).size(), 4u); // both ends of each mass, no bisection
+  EXPECT_EQ(drive(s, d).size(), 2u); // the upper bound of each mass, no bisection
   const std::vector<Threshold> t = thresholds(d, study_rows(d, s.results()));
   EXPECT_EQ(t[0].status, ThresholdStatus::above_max);
   EXPECT_EQ(t[1].status, ThresholdStatus::above_max);
@@ -115,7 +115,33 @@ TEST(StudyScheduler, BoundsOutsideTheThreshold) {
   d.velocity_max_m_s = 40; // 40 g fails at the lowest already
   Scheduler s2(d, {});
   drive(s2, d);
+  EXPECT_TRUE(s2.results().contains(case_id(d, {0, 40, 30}))) << "the lower bound was run";
   EXPECT_EQ(thresholds(d, study_rows(d, s2.results()))[1].status, ThresholdStatus::below_min);
+}
+
+TEST(StudyScheduler, RunsTheLowerBoundOnlyWhenTheSearchEndsNextToIt) {
+  StudyDefinition d = small_study(Mode::threshold);
+  Scheduler s(d, {}); // thresholds 97.3 and 23.1: midpoints below both do not fail
+  drive(s, d);
+  for (const double mass : d.masses_g) {
+    EXPECT_FALSE(s.results().contains(case_id(d, {0, mass, d.velocity_min_m_s}))) << mass;
+  }
+  d.masses_g = {40};
+  d.velocity_min_m_s = 23.0; // 23.1 lies within the tolerance of it: midpoints 31, 27, 25, 24
+  d.velocity_max_m_s = 39.0; // all fail
+  Scheduler s2(d, {});
+  EXPECT_EQ(drive(s2, d).size(), 6u);
+  const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
+    const auto it = s2.results().find(case_id(d, c));
+    return it == s2.results().end() ? nullptr : &it->second;
+  };
+  const Bisection b = bisect(d, 0, 40, lookup);
+  EXPECT_EQ(b.path, (std::vector<double>{39, 31, 27, 25, 24, 23}));
+  EXPECT_EQ(b.lo_m_s, 23.0);
+  EXPECT_EQ(b.hi_m_s, 24.0);
+  const Threshold t = thresholds(d, study_rows(d, s2.results()))[0];
+  EXPECT_EQ(t.status, ThresholdStatus::found);
+  EXPECT_EQ(t.lo_m_s, 23.0);
 }
 
 TEST(StudyScheduler, ResumeContinuesWithoutRepeating) {
@@ -133,22 +159,25 @@ TEST(StudyScheduler, ResumeContinuesWithoutRepeating) {
   EXPECT_EQ(joined.size(), all.size()); // nothing run twice
 }
 
-TEST(StudyScheduler, HandsOutBothBoundsAtOnceThenWaits) {
+TEST(StudyScheduler, HandsOutTheUpperBoundThenItsMidpointsThenWaits) {
   StudyDefinition d = small_study(Mode::threshold);
   d.masses_g = {40};
   Scheduler s(d, {});
-  const auto a = s.next();
-  const auto b = s.next();
-  ASSERT_TRUE(a && b);
-  EXPECT_NE(a->velocity_m_s, b->velocity_m_s);
-  EXPECT_FALSE(s.next()); // the search waits on both
+  std::vector<CaseSpec> out;
+  while (const std::optional<CaseSpec> c = s.next()) {
+    out.push_back(*c);
+  }
+  // The upper bound, then the midpoints the search may want if it fails, nearest first.
+  ASSERT_EQ(out.size(), 1 + kSpeculativeCases);
+  EXPECT_DOUBLE_EQ(out[0].velocity_m_s, 150);
+  EXPECT_DOUBLE_EQ(out[1].velocity_m_s, 77.5);
+  EXPECT_DOUBLE_EQ(out[2].velocity_m_s, 113.75);
+  EXPECT_DOUBLE_EQ(out[3].velocity_m_s, 41.25);
   EXPECT_FALSE(s.finished());
-  s.record(*a, synthetic(*a));
-  EXPECT_FALSE(s.next());
-  s.record(*b, synthetic(*b));
-  const auto c = s.next();
-  ASSERT_TRUE(c);
-  EXPECT_DOUBLE_EQ(c->velocity_m_s, 77.5);
+  s.record(out[1], synthetic(out[1]));
+  EXPECT_FALSE(s.next()) << "the search waits on the upper bound";
+  s.record(out[0], synthetic(out[0]));
+  EXPECT_FALSE(s.finished());
 }
 
 /// Runs the scheduler with up to `workers` cases at a time, each taking one step; returns the
@@ -193,8 +222,8 @@ TEST(StudyScheduler, IdleWorkersRunTheNextMidpointsWithoutChangingTheSearch) {
   };
   const Bisection b1 = bisect(d, 0, 40, lookup(one, d));
   EXPECT_EQ(int(b1.path.size()), serial); // one worker runs the path only
-  // The bounds run together; then each step settles at least one midpoint and, when the
-  // speculative one was the right guess, two.
+  // The upper bound and the first midpoint run together; then each step settles at least
+  // one midpoint and, when the speculative one was the right guess, two.
   EXPECT_LT(parallel, serial - 2) << "serial " << serial << " steps";
   EXPECT_GT(two.results().size(), one.results().size()) << "speculative cases were run";
   for (const Scheduler* s : {&two, &three}) {

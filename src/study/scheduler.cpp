@@ -50,36 +50,37 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
   const auto at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
   const double v_min = study.velocity_min_m_s;
   const double v_max = study.velocity_max_m_s;
+  // The upper bound first: a case that fails is short (it ends at the erosion), and it decides
+  // whether there is a threshold in the range at all.
   const CaseResult* top = at(v_max);
-  const CaseResult* bottom = at(v_min);
   if (!top) {
     b.wanted.push_back(v_max);
-  }
-  if (!bottom) {
-    b.wanted.push_back(v_min);
-  }
-  if (!b.wanted.empty()) {
+    // Meanwhile the first midpoints, as if it fails.
+    const double mid = 0.5 * (v_min + v_max);
+    if (still_open(study, v_min, v_max) && !at(mid)) {
+      b.speculative.push_back(mid);
+      for (const double v : speculate(study, v_min, mid, v_max, at)) {
+        if (b.speculative.size() < kSpeculativeCases) {
+          b.speculative.push_back(v);
+        }
+      }
+    }
     return b;
   }
-  b.path = {v_max, v_min};
-  if (!top->ok || !bottom->ok) {
+  b.path.push_back(v_max);
+  if (!top->ok) {
     b.error = true;
     return b;
   }
-  if (top->failed) {
-    b.hi_m_s = v_max;
-  } else {
+  if (!top->failed) {
     b.lo_m_s = v_max; // no failure within the bounds
-  }
-  if (bottom->failed) {
-    b.hi_m_s = v_min; // fails at the lowest velocity already
-    b.lo_m_s = NAN;
-  } else if (top->failed) {
-    b.lo_m_s = v_min;
-  }
-  if (std::isnan(b.lo_m_s) || std::isnan(b.hi_m_s)) {
     return b;
   }
+  // The lower bound stands in as the highest velocity that does not fail and is run only if
+  // the search ends next to it: it is the slowest case of the search (no erosion, so it runs
+  // until the impactor stops), and any midpoint that does not fail makes it redundant.
+  b.hi_m_s = v_max;
+  b.lo_m_s = v_min;
   while (still_open(study, b.lo_m_s, b.hi_m_s)) {
     const double mid = 0.5 * (b.lo_m_s + b.hi_m_s);
     const CaseResult* r = at(mid);
@@ -94,6 +95,20 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
       return b;
     }
     (r->failed ? b.hi_m_s : b.lo_m_s) = mid;
+  }
+  if (b.lo_m_s == v_min) { // every midpoint failed: does the lowest velocity?
+    const CaseResult* bottom = at(v_min);
+    if (!bottom) {
+      b.wanted.push_back(v_min);
+      return b;
+    }
+    b.path.push_back(v_min);
+    if (!bottom->ok) {
+      b.error = true;
+    } else if (bottom->failed) {
+      b.hi_m_s = v_min; // fails at the lowest velocity already
+      b.lo_m_s = NAN;
+    }
   }
   return b;
 }

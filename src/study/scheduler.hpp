@@ -1,8 +1,9 @@
 #pragma once
 /// @file scheduler.hpp
 /// Which case runs next. Matrix mode hands out every case once; threshold mode runs, per
-/// (configuration, mass), the two matrix bounds and then bisects the velocity between the
-/// highest one that did not fail and the lowest one that did, down to the tolerance. A worker
+/// (configuration, mass), the upper matrix bound and then bisects the velocity between the
+/// highest one that did not fail and the lowest one that did, down to the tolerance; the lower
+/// bound stands in as "does not fail" and is run only if every midpoint failed. A worker
 /// that no search needs runs a midpoint a search may need next (Bisection::speculative), so
 /// the last searches do not run one case at a time; the analyses read only each search's
 /// path, so the results do not depend on the number of workers. The
@@ -24,12 +25,16 @@ using ResultLookup = std::function<const CaseResult*(const CaseSpec&)>;
 /// State of one bisection, from the results known so far.
 struct Bisection {
   std::vector<double> wanted; ///< velocities to run before the search can go on (empty: done)
-  double lo_m_s;              ///< highest velocity known not to fail (NaN: none)
-  double hi_m_s;              ///< lowest velocity known to fail (NaN: none)
-  bool error = false;         ///< a run of the search stopped on a numerical failure
-  /// The velocities whose results the search has used: the bounds, then each midpoint.
+  /// Highest velocity known not to fail (NaN: none). While the search runs, the lower bound
+  /// stands in until a midpoint does not fail or the search ends next to it and runs it.
+  double lo_m_s;
+  double hi_m_s;      ///< lowest velocity known to fail (NaN: none)
+  bool error = false; ///< a run of the search stopped on a numerical failure
+  /// The velocities whose results the search has used: the upper bound, each midpoint, then
+  /// the lower bound if it was needed.
   std::vector<double> path;
-  /// While a midpoint is wanted: the midpoints the search may want next, whichever way the
+  /// While the upper bound or a midpoint is wanted: the midpoints the search may want next
+  /// (with the upper bound pending, as if it fails), whichever way the
   /// pending ones come out, nearest first (up to kSpeculativeCases). Running them on workers
   /// that would otherwise wait does not change the search: it asks for the same velocities
   /// and finds some already run.

@@ -270,8 +270,8 @@ std::string study_yaml(const KeyValues& assignments) {
          "# Run: dermadyn study FILE.yaml --out DIR   (mpirun -np N dermadyn study ... on a "
          "cluster)\n"
          "# Report: dermadyn report DIR\n";
-  out << fmt::format("mode: {}  # matrix: every mass x velocity; threshold: per mass, the bounds "
-                     "then bisection on velocity\n",
+  out << fmt::format("mode: {}  # matrix: every mass x velocity; threshold: per mass, bisection on "
+                     "velocity between the bounds\n",
                      mode);
   out << fmt::format("masses_g: {}  # impactor masses [g]\n", masses);
   out << fmt::format("velocity_min_m_s: {}  # lowest velocity, and lower bound of the search "
