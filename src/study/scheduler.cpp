@@ -14,15 +14,15 @@ bool still_open(const StudyDefinition& study, double lo, double hi) {
   return hi - lo > study.tolerance_m_s * (1.0 + 1e-12);
 }
 
-/// The midpoints a search with a pending midpoint `mid` in (lo, hi) may want next, whichever
-/// way the pending ones come out, breadth first, the faster branch first; known results prune
-/// the branches they rule out. The same arithmetic as bisect, so the velocities are the ones
-/// it will ask for. Upper branches first: a case that fails stops at the erosion, one that
-/// does not runs until the impactor stops, so a wrong guess above costs less.
-std::vector<double> speculate(const StudyDefinition& study, double lo, double mid, double hi,
+/// The midpoints of the brackets `open` and of their halves that a search may want next,
+/// whichever way the pending cases come out, breadth first; known results prune the halves
+/// they rule out. The same arithmetic as bisect, so the velocities are the ones it will ask
+/// for. Upper halves first: a case that fails stops at the erosion, one that does not runs
+/// until the impactor stops, so a wrong guess above costs less.
+std::vector<double> speculate(const StudyDefinition& study,
+                              std::deque<std::pair<double, double>> open,
                               const std::function<const CaseResult*(double)>& at) {
   std::vector<double> out;
-  std::deque<std::pair<double, double>> open{{mid, hi}, {lo, mid}};
   while (!open.empty() && out.size() < kSpeculativeCases) {
     const auto [a, c] = open.front();
     open.pop_front();
@@ -55,15 +55,9 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
   const CaseResult* top = at(v_max);
   if (!top) {
     b.wanted.push_back(v_max);
-    // Meanwhile the first midpoints, as if it fails.
-    const double mid = 0.5 * (v_min + v_max);
-    if (still_open(study, v_min, v_max) && !at(mid)) {
-      b.speculative.push_back(mid);
-      for (const double v : speculate(study, v_min, mid, v_max, at)) {
-        if (b.speculative.size() < kSpeculativeCases) {
-          b.speculative.push_back(v);
-        }
-      }
+    // Meanwhile the first midpoints, as if it fails (none once the first is known).
+    if (!at(0.5 * (v_min + v_max))) {
+      b.speculative = speculate(study, {{v_min, v_max}}, at);
     }
     return b;
   }
@@ -86,7 +80,7 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
     const CaseResult* r = at(mid);
     if (!r) {
       b.wanted.push_back(mid);
-      b.speculative = speculate(study, b.lo_m_s, mid, b.hi_m_s, at);
+      b.speculative = speculate(study, {{mid, b.hi_m_s}, {b.lo_m_s, mid}}, at);
       return b;
     }
     b.path.push_back(mid);

@@ -34,10 +34,10 @@ struct Bisection {
   /// the lower bound if it was needed.
   std::vector<double> path;
   /// While the upper bound or a midpoint is wanted: the midpoints the search may want next
-  /// (with the upper bound pending, as if it fails), whichever way the
-  /// pending ones come out, nearest first (up to kSpeculativeCases). Running them on workers
-  /// that would otherwise wait does not change the search: it asks for the same velocities
-  /// and finds some already run.
+  /// (with the upper bound pending, as if it fails), whichever way the pending ones come out,
+  /// nearest first (up to kSpeculativeCases). Running them on workers that would otherwise
+  /// wait does not change the search: it asks for the same velocities and finds some already
+  /// run.
   std::vector<double> speculative;
 };
 
