@@ -3,6 +3,7 @@
 #include "mesh/layered_cylinder.hpp"
 #include "mesh/planform.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <numbers>
 
@@ -154,6 +155,67 @@ TEST(LayeredCylinder, PectoralAndAbdominalModelsHaveTheirSizeAndFineZone) {
     EXPECT_NEAR(pm.coordinates_mm[static_cast<std::size_t>(id)].head<2>().norm(), 60.0, 1e-9);
   }
   EXPECT_THROW((void)model(60.0, 0.0, 4.7, 14.9), std::invalid_argument); // no skin
+}
+
+/// Element thicknesses of `block`, from one element column (the axis), top first.
+std::vector<double> column_thicknesses(const Mesh& m, const std::string& block) {
+  std::vector<double> t;
+  for (const ElementBlock& b : m.blocks) {
+    if (b.name != block) {
+      continue;
+    }
+    for (const Hex8& e : b.elements) {
+      const tensor::Vec3& x0 = m.coordinates_mm[static_cast<std::size_t>(e[0])];
+      if (x0.head<2>().norm() < 1e-12) { // the element at the axis: node 0 on it
+        const tensor::Vec3& x4 = m.coordinates_mm[static_cast<std::size_t>(e[4])];
+        t.push_back(x4(2) - x0(2));
+      }
+    }
+  }
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+TEST(LayeredCylinder, ThicknessSizeSetsTheSkinAndAdiposeDivisionsApartFromThePlanform) {
+  // 2 mm in the plane; through the depth the thickness size (0: the in-plane size).
+  const auto model = [](double thickness_size, int skin_elements) {
+    LayeredCylinderSpec s{60.0,
+                          2.5 * 8.636,
+                          2.0,
+                          4.0,
+                          {{"skin", 0, 1.52}, {"adipose", 1, 4.72}, {"muscle", 2, 14.94}},
+                          skin_elements};
+    s.thickness_size_mm = thickness_size;
+    return layered_cylinder(s);
+  };
+  const Mesh coarse = model(0.0, 2);
+  const Mesh thin = model(1.0, 2);
+  const Mesh four = model(0.5, 2);
+  const Mesh six = model(1.0, 6);
+  for (const Mesh* m : {&coarse, &thin, &four, &six}) {
+    m->validate();
+  }
+  // Same planform: the skin's element count per layer does not change.
+  const std::size_t quads = coarse.blocks[2].elements.size() / 2;
+  EXPECT_EQ(thin.blocks[2].elements.size(), 2 * quads);
+  EXPECT_EQ(four.blocks[2].elements.size(), 4 * quads); // ceil(1.52 / 0.5)
+  EXPECT_EQ(six.blocks[2].elements.size(), 6 * quads);  // the least number wins
+  // Adipose: elements of about 2 mm (two) against about 1 mm growing downwards (four).
+  const std::vector<double> a2 = column_thicknesses(coarse, "adipose");
+  const std::vector<double> a1 = column_thicknesses(thin, "adipose");
+  ASSERT_EQ(a2.size(), 2u);
+  ASSERT_EQ(a1.size(), 4u);
+  EXPECT_NEAR(a1.front(), 1.0, 0.1); // the thinnest at the skin
+  EXPECT_GT(a1.back(), a1.front());
+  double total = 0.0;
+  for (const double t : a1) {
+    total += t;
+  }
+  EXPECT_NEAR(total, 4.72, 1e-9);
+  // The muscle still grows to about the coarse size at the base.
+  const std::vector<double> m1 = column_thicknesses(thin, "muscle");
+  EXPECT_GT(m1.back(), 3.0);
+  EXPECT_LT(m1.back(), 5.0);
 }
 
 } // namespace

@@ -32,22 +32,24 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
   }
   // Top layer uniform and fine; below it the element thickness grows geometrically with depth
   // from the fine size to the coarse one, each layer taking its share of that progression.
+  const double h0 = s.thickness_size_mm > 0.0 ? s.thickness_size_mm : s.fine_size_mm;
   std::vector<Layer> layers;
   double top = total;
   const double depth_below = total - s.layers.front().thickness_mm;
-  const double growth =
-      depth_below > 0.0 ? std::log(s.coarse_size_mm / s.fine_size_mm) / depth_below : 0.0;
+  const double growth = depth_below > 0.0 && s.coarse_size_mm > h0
+                            ? std::log(s.coarse_size_mm / h0) / depth_below
+                            : 0.0;
   for (std::size_t i = 0; i < s.layers.size(); ++i) {
     const TissueLayer& l = s.layers[i];
     const double bottom = top - l.thickness_mm;
     if (i == 0) {
-      const int n = std::max(s.min_top_elements,
-                             static_cast<int>(std::ceil(l.thickness_mm / s.fine_size_mm - 1e-9)));
+      const int n =
+          std::max(s.min_top_elements, static_cast<int>(std::ceil(l.thickness_mm / h0 - 1e-9)));
       layers.push_back({l.name, l.material, n, bottom, top, 1.0});
     } else {
       // Element size h(D) = fine exp(growth D) at depth D below the skin.
       const double depth = (total - s.layers.front().thickness_mm) - top;
-      const double h_top = s.fine_size_mm * std::exp(growth * depth);
+      const double h_top = h0 * std::exp(growth * depth);
       const double h_bottom = h_top * std::exp(growth * l.thickness_mm);
       const double mean =
           h_bottom > h_top * (1.0 + 1e-9) ? (h_bottom - h_top) / std::log(h_bottom / h_top) : h_top;

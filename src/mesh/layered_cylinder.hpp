@@ -22,6 +22,9 @@ struct LayeredCylinderSpec {
   double coarse_size_mm = 4.0;
   std::vector<TissueLayer> layers; ///< top (skin) first
   int min_top_elements = 2;        ///< elements through the top layer
+  /// Element thickness through the top layer and at the top of the layers below it, from
+  /// which they grow downwards (0: fine_size_mm).
+  double thickness_size_mm = 0.0;
   /// Moves every node by z_shift(x, y) (a domed body surface); empty: flat.
   std::function<double(double, double)> z_shift = {};
 };

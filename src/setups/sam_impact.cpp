@@ -64,6 +64,11 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const double L = v.number("mesh_size_mm");
   sam::check_mesh_sizes(v);
   sam::check_force_filter(v);
+  const double thickness_size = v.number("thickness_size_mm");
+  if (thickness_size != 0.0 && !(thickness_size >= 0.05)) {
+    throw material::InvalidParameter("thickness_size_mm", "0 (mesh_size_mm) or at least 0.05 mm",
+                                     fmt::format("{} mm", thickness_size));
+  }
   const double dome = v.number("dome_radius_mm");
   if (dome > 0.0 && !(dome > R)) {
     throw material::InvalidParameter("dome_radius_mm",
@@ -75,7 +80,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                  L,
                                  v.number("coarse_size_mm"),
                                  sam::tissue_layers(t_skin, t_adipose, t_muscle),
-                                 2,
+                                 static_cast<int>(v.integer("skin_elements")),
+                                 thickness_size,
                                  {}};
   if (dome > 0.0) {
     spec.z_shift = [dome](double x, double y) {
@@ -241,6 +247,12 @@ Setup sam_impact_setup() {
        "element size under and around the impactor (at least 2 through the skin)", 0.05, 20.0},
       {"coarse_size_mm", KeyKind::number, "4", "mm",
        "element size at the model edge and towards the base", 0.05, 100.0},
+      {"thickness_size_mm", KeyKind::number, "0", "mm",
+       "element thickness through the skin and at the top of the adipose, growing downwards "
+       "from there (0: mesh_size_mm)",
+       0.0, 20.0},
+      {"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
+       64},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",
        "radius of the fine region in impactor radii", 0.5, 100.0},
       {"end", KeyKind::choice, "impactor-stops", "-",
