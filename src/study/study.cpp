@@ -72,8 +72,11 @@ std::vector<double> source_masses_g() {
 std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // The fully integrated element in every tissue: with the one-point element the hourglass
   // energy is 0.6-0.9 of the internal energy in these impacts and the light impactors'
-  // thresholds come out 1.8 times higher (docs/notes/study-mesh-sensitivity.md).
-  return {{"mesh_size_mm", "2"},
+  // thresholds come out 1.8 times higher. 1.5 mm in the plane and 1 mm through the depth: the
+  // 1-20 g thresholds within 3.4 m/s of the 1 mm mesh's (40 g within 5), while 2 mm in
+  // the plane or through the depth moves some by 7-17 m/s (docs/notes/study-mesh-sensitivity.md).
+  return {{"mesh_size_mm", "1.5"},
+          {"thickness_size_mm", "1"},
           {"field_interval_ms", "0"},
           {"element_formulation", "selective-reduced"},
           {"formulation_blocks", "all"}};
