@@ -30,8 +30,9 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
     }
     total += l.thickness_mm;
   }
-  // Top layer uniform and fine; below it the element thickness grows geometrically with depth
-  // from the fine size to the coarse one, each layer taking its share of that progression.
+  // Top layer uniform at the thickness size h0; below it the element thickness grows
+  // geometrically with depth from h0 to the coarse size, each layer taking its share of that
+  // progression.
   const double h0 = s.thickness_size_mm > 0.0 ? s.thickness_size_mm : s.fine_size_mm;
   std::vector<Layer> layers;
   double top = total;
@@ -47,7 +48,7 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
           std::max(s.min_top_elements, static_cast<int>(std::ceil(l.thickness_mm / h0 - 1e-9)));
       layers.push_back({l.name, l.material, n, bottom, top, 1.0});
     } else {
-      // Element size h(D) = fine exp(growth D) at depth D below the skin.
+      // Element size h(D) = h0 exp(growth D) at depth D below the skin.
       const double depth = (total - s.layers.front().thickness_mm) - top;
       const double h_top = h0 * std::exp(growth * depth);
       const double h_bottom = h_top * std::exp(growth * l.thickness_mm);
