@@ -157,7 +157,7 @@ TEST(LayeredCylinder, PectoralAndAbdominalModelsHaveTheirSizeAndFineZone) {
   EXPECT_THROW((void)model(60.0, 0.0, 4.7, 14.9), std::invalid_argument); // no skin
 }
 
-/// Element thicknesses of `block`, from one element column (the axis), top first.
+/// Element thicknesses of `block` in the element column at the axis, thinnest first.
 std::vector<double> column_thicknesses(const Mesh& m, const std::string& block) {
   std::vector<double> t;
   for (const ElementBlock& b : m.blocks) {

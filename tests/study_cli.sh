@@ -13,8 +13,8 @@ py=/usr/bin/python3
 rm -rf "$out" && mkdir -p "$out"
 cd "$out"
 
-# The one-point element on a 3 mm mesh (3 mm through the depth too): these checks test the scheduling, store and workers, not the element,
-# and it keeps them short under ASan.
+# The one-point element on a 3 mm mesh (3 mm through the depth too): these checks test the
+# scheduling, store and workers, not the element, and it keeps them short under ASan.
 small() { # small MODE > file
   "$dermadyn" new study mode="$1" masses_g=1,40 velocity_min_m_s=20 velocity_max_m_s=110 \
     velocity_step_m_s=45 threshold_tolerance_m_s=8 mesh_size_mm=3 thickness_size_mm=0 coarse_size_mm=6 \
