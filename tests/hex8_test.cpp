@@ -64,6 +64,25 @@ TEST(Hex8, UnitCubeGradientAndLength) {
   EXPECT_NEAR(characteristic_length(x, g.volume_mm3), 1.0, 1e-15);
 }
 
+TEST(Hex8, BulkViscosityActsOnCompressionNotOnRoundOffAtRest) {
+  // A 1 mm cube (step length 1/sqrt(3) mm) with the skin's wave speed at rest, 135 mm/ms:
+  // its rate c / l is 234 /ms; the floor is 1e-12 of it.
+  const mesh::Mesh m = mesh::block_mesh({});
+  const Hex8Gradient g = hex8_gradient(nodes_of(m, m.blocks[0].elements[0], m.coordinates_mm));
+  double bb = 0.0;
+  for (const Vec3& b : g.b) {
+    bb += b.squaredNorm();
+  }
+  const double rate = 135.0 * std::sqrt(2.0 * bb) / g.volume_mm3;
+  EXPECT_NEAR(rate, 135.0 * std::sqrt(3.0), 1e-12);
+  EXPECT_FALSE(compressing_beyond_rest(-5e-15, 135.0, g.volume_mm3, bb)); // round-off
+  EXPECT_FALSE(compressing_beyond_rest(-0.5e-12 * rate, 135.0, g.volume_mm3, bb));
+  EXPECT_TRUE(compressing_beyond_rest(-2e-12 * rate, 135.0, g.volume_mm3, bb));
+  EXPECT_TRUE(compressing_beyond_rest(-1.0, 135.0, g.volume_mm3, bb)); // 1 /ms
+  EXPECT_FALSE(compressing_beyond_rest(1.0, 135.0, g.volume_mm3, bb)); // expanding
+  EXPECT_FALSE(compressing_beyond_rest(0.0, 135.0, g.volume_mm3, bb));
+}
+
 TEST(Hex8, MeanGradientIsExactForLinearFieldsOnADistortedHex) {
   // sum_a b_a = 0 and sum_a x_a (x) b_a = V I: F of a linear field is exact.
   const Nodes8 x = distorted_hex();

@@ -1,6 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include "material/law_lanes.hpp"
+#include "tensor/fast_math.hpp"
 
 #include <algorithm>
 #include <array>
@@ -491,7 +492,7 @@ std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const
                          "factor",
                          e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name, p, J, t_);
     }
-    F_bar[p] = std::cbrt(j_bar / J) * F[p];
+    F_bar[p] = tensor::fast_cbrt(j_bar / J) * F[p];
   }
   out.packed = false;
   for (std::size_t p = 0; p < 8; ++p) {
@@ -549,12 +550,17 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
     divergence += v[a].dot(g.b[a]);
   }
   divergence /= g.volume_mm3;
-  const double length = divergence < 0.0 ? characteristic_length(x, g.volume_mm3) : 0.0;
-  const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
+  double bb = 0.0;
+  for (const Vec3& b : g.b) {
+    bb += b.squaredNorm();
+  }
   const double wave = r.wave_speed_mm_per_ms;
+  const bool compressing = compressing_beyond_rest(divergence, wave, g.volume_mm3, bb);
+  const double length = compressing ? characteristic_length(x, g.volume_mm3) : 0.0;
+  const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
   double q = 0.0;
   double q_speed = 0.0;
-  if (divergence < 0.0) {
+  if (compressing) {
     q = rho * length *
         (c.bulk_viscosity_quadratic * length * divergence * divergence -
          c.bulk_viscosity_linear * wave * divergence);
@@ -569,10 +575,6 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
     force[a] = r.force[a] - q * g.b[a];
   }
   element_bulk_power_[e] = q * -divergence * g.volume_mm3;
-  double bb = 0.0;
-  for (const Vec3& b : g.b) {
-    bb += b.squaredNorm();
-  }
 
   // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha
   // (the fully integrated element has no hourglass modes).

@@ -6,6 +6,7 @@
 
 #include "material/law_lanes.hpp"
 #include "solver/explicit_solver.hpp"
+#include "tensor/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -213,10 +214,10 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     const double V = volume[l];
     const double largest = largest_area[l];
     const double div = divergence[l];
-    const bool compressing = div < 0.0;
+    const double wave = r.wave_speed_mm_per_ms[l];
+    const bool compressing = compressing_beyond_rest(div, wave, V, bb[l]);
     const double length = compressing ? V / (0.5 * std::sqrt(largest)) : 0.0;
     const double rho = density[l] * volume0[l] / V;
-    const double wave = r.wave_speed_mm_per_ms[l];
     const double q =
         compressing ? rho * length * (quadratic * length * div * div - linear * wave * div) : 0.0;
     const double q_speed = compressing ? linear * wave + quadratic * length * std::abs(div) : 0.0;
@@ -384,10 +385,16 @@ bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8
   if (inverted != 0) {
     return false; // selective_stress names the point
   }
-  // std::cbrt as selective_stress: an exp(log / 3) within 2 ulp moved a skin erosion by a
-  // cycle in the packed-vs-element test.
+  // The cube root as selective_stress's tensor::fast_cbrt: the near-one iteration in lanes,
+  // std::cbrt for a point outside [1/2, 2].
+  Lanes root;
+#pragma GCC ivdep
   for (std::size_t p = 0; p < kLanes; ++p) {
-    dilatation[p] = std::cbrt(dilatation[p]);
+    root[p] = tensor::cube_root_near_one(dilatation[p]);
+  }
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    dilatation[p] =
+        tensor::near_one_for_cube_root(dilatation[p]) ? root[p] : std::cbrt(dilatation[p]);
   }
 #pragma GCC ivdep
   for (std::size_t p = 0; p < kLanes; ++p) {

@@ -9,6 +9,7 @@
 #include "tensor/tensor.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace dermadyn::solver {
 
@@ -86,5 +87,15 @@ selective_forces(const std::array<tensor::Mat3, 8>& F,
 
 /// Volume over the largest face area (LS-DYNA's default length for solids), mm.
 [[nodiscard]] double characteristic_length(const Nodes8& x, double volume_mm3);
+
+/// Whether an element's volume shrinks fast enough for the bulk viscosity (and its share of
+/// the stable step) to act: div v below -1e-12 of its wave speed over its step length
+/// V / sqrt(2 sum |b_a|^2) (bb = sum |b_a|^2). Slower rates are round-off of an element at
+/// rest, whose sign would otherwise switch the linear term's 6 % of the step on and off.
+[[gnu::always_inline]] inline bool compressing_beyond_rest(double divergence, double wave,
+                                                           double volume_mm3, double bb) {
+  constexpr double kRestRate = 1.0e-12;
+  return divergence * volume_mm3 < -kRestRate * wave * std::sqrt(2.0 * bb);
+}
 
 } // namespace dermadyn::solver

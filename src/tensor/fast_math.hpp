@@ -1,7 +1,7 @@
 #pragma once
 /// @file fast_math.hpp
-/// Inline exp and log for the per-point law kernels, within 2 ulp of the correctly rounded
-/// result (tests/fast_math_test.cpp), branch-light and free of errno handling so that the
+/// Inline exp, log and cube root for the per-point law kernels, within 2 ulp of the correctly
+/// rounded result (tests/fast_math_test.cpp), branch-light and free of errno handling so that the
 /// compiler can inline and schedule them. glibc's exp/log cost about 65 instructions per call
 /// through the errno wrapper (callgrind); the skin law calls them 11 times per point update.
 /// Deterministic: the same input gives the same bits on every run and thread count.
@@ -168,6 +168,31 @@ inline double fast_log(double x) {
     e = -54;
   }
   return detail::log_of_normal(bits, e);
+}
+
+/// Cube root of x in [1/2, 2], branch-free so that a loop over lanes vectorises: one Halley
+/// step from 1, (1 + 2x)/(2 + x) (relative error under 0.8 %), two more Halley steps
+/// y (y^3 + 2x)/(2y^3 + x) (cubic convergence: below 1e-16), and a Newton correction
+/// y - (y^3 - x)/(3y^2) on the rounding of the last. Within 0.7 ulp of the exact root
+/// (tests/fast_math_test.cpp); glibc's cbrt differs from it by up to 3 ulp and costs a call
+/// with frexp and ldexp.
+[[gnu::always_inline]] inline double cube_root_near_one(double x) {
+  double y = (1.0 + 2.0 * x) / (2.0 + x);
+  for (int i = 0; i < 2; ++i) {
+    const double y3 = y * y * y;
+    y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return y - (y * y * y - x) / (3.0 * y * y);
+}
+
+/// Whether cube_root_near_one takes x.
+[[gnu::always_inline]] inline bool near_one_for_cube_root(double x) {
+  return x >= 0.5 && x <= 2.0;
+}
+
+/// x^(1/3): cube_root_near_one in [1/2, 2], std::cbrt elsewhere.
+inline double fast_cbrt(double x) {
+  return near_one_for_cube_root(x) ? cube_root_near_one(x) : std::cbrt(x);
 }
 
 } // namespace dermadyn::tensor
