@@ -9,7 +9,6 @@
 #include "tensor/tensor.hpp"
 
 #include <array>
-#include <cmath>
 
 namespace dermadyn::solver {
 
@@ -95,7 +94,8 @@ selective_forces(const std::array<tensor::Mat3, 8>& F,
 [[gnu::always_inline]] inline bool compressing_beyond_rest(double divergence, double wave,
                                                            double volume_mm3, double bb) {
   constexpr double kRestRate = 1.0e-12;
-  return divergence * volume_mm3 < -kRestRate * wave * std::sqrt(2.0 * bb);
+  const double shrink = divergence * volume_mm3; // compared squared: no root in the hot loop
+  return shrink < 0.0 && shrink * shrink > kRestRate * kRestRate * wave * wave * 2.0 * bb;
 }
 
 } // namespace dermadyn::solver
