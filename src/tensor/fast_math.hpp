@@ -173,7 +173,7 @@ inline double fast_log(double x) {
 /// Cube root of x in [1/2, 2], branch-free so that a loop over lanes vectorises: one Halley
 /// step from 1, (1 + 2x)/(2 + x) (relative error under 0.8 %), two more Halley steps
 /// y (y^3 + 2x)/(2y^3 + x) (cubic convergence: below 1e-16), and a Newton correction
-/// y - (y^3 - x)/(3y^2) on the rounding of the last. Within 0.7 ulp of the exact root
+/// y - (y^3 - x)/(3y^2) on the rounding of the last. Within 1 ulp of the exact root
 /// (tests/fast_math_test.cpp); glibc's cbrt differs from it by up to 3 ulp and costs a call
 /// with frexp and ldexp.
 [[gnu::always_inline]] inline double cube_root_near_one(double x) {
