@@ -218,5 +218,41 @@ TEST(LayeredCylinder, ThicknessSizeSetsTheSkinAndAdiposeDivisionsApartFromThePla
   EXPECT_LT(m1.back(), 5.0);
 }
 
+TEST(LayeredCylinder, LeastElementThicknessCoarsensOneLayerAlone) {
+  // The study mesh (1.5 mm in the plane, 1 mm through the skin) with the muscle's elements
+  // at least 3 mm thick: the skin and adipose columns stay as they were.
+  const auto model = [](double muscle_least) {
+    LayeredCylinderSpec s{
+        60.0,
+        2.5 * 8.636,
+        1.5,
+        4.0,
+        {{"skin", 0, 1.52}, {"adipose", 1, 4.72}, {"muscle", 2, 14.94, muscle_least}},
+        2};
+    s.thickness_size_mm = 1.0;
+    return layered_cylinder(s);
+  };
+  const Mesh graded = model(0.0);
+  const Mesh thick = model(3.0);
+  graded.validate();
+  thick.validate();
+  EXPECT_EQ(column_thicknesses(thick, "skin"), column_thicknesses(graded, "skin"));
+  EXPECT_EQ(column_thicknesses(thick, "adipose"), column_thicknesses(graded, "adipose"));
+  const std::vector<double> m0 = column_thicknesses(graded, "muscle");
+  const std::vector<double> m3 = column_thicknesses(thick, "muscle");
+  EXPECT_LT(m0.front(), 1.6); // graded on from the adipose's 1.39 mm
+  EXPECT_GT(m3.front(), 2.9); // the least thickness, within the rounding of the count
+  EXPECT_LT(m3.size(), m0.size());
+  double total = 0.0;
+  for (const double t : m3) {
+    total += t;
+  }
+  EXPECT_NEAR(total, 14.94, 1e-9);
+  EXPECT_LT(thick.element_count(), graded.element_count());
+  EXPECT_THROW((void)model(-1.0), std::invalid_argument);
+  LayeredCylinderSpec top{60.0, 20.0, 1.5, 4.0, {{"skin", 0, 1.52, 1.0}, {"muscle", 2, 14.94}}, 2};
+  EXPECT_THROW((void)layered_cylinder(top), std::invalid_argument); // the top layer's is not used
+}
+
 } // namespace
 } // namespace dermadyn::mesh

@@ -28,6 +28,13 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
           fmt::format("layered cylinder: layer {}: expected a positive thickness, found {} mm",
                       l.name, l.thickness_mm));
     }
+    if (!(l.min_element_thickness_mm >= 0.0) ||
+        (&l == &s.layers.front() && l.min_element_thickness_mm != 0.0)) {
+      throw std::invalid_argument(fmt::format(
+          "layered cylinder: layer {}: expected a least element thickness >= 0 (0 on the top "
+          "layer, whose elements are set by min_top_elements), found {} mm",
+          l.name, l.min_element_thickness_mm));
+    }
     total += l.thickness_mm;
   }
   // Top layer uniform at the thickness size h0; below it the element thickness grows
@@ -50,8 +57,9 @@ Mesh layered_cylinder(const LayeredCylinderSpec& s) {
     } else {
       // Element size h(D) = h0 exp(growth D) at depth D below the skin.
       const double depth = (total - s.layers.front().thickness_mm) - top;
-      const double h_top = h0 * std::exp(growth * depth);
-      const double h_bottom = h_top * std::exp(growth * l.thickness_mm);
+      const double graded_top = h0 * std::exp(growth * depth);
+      const double h_top = std::max(graded_top, l.min_element_thickness_mm);
+      const double h_bottom = std::max(graded_top * std::exp(growth * l.thickness_mm), h_top);
       const double mean =
           h_bottom > h_top * (1.0 + 1e-9) ? (h_bottom - h_top) / std::log(h_bottom / h_top) : h_top;
       const int n = std::max(1, static_cast<int>(std::lround(l.thickness_mm / mean)));

@@ -13,6 +13,11 @@ struct TissueLayer {
   std::string name; ///< block name; its nodes are the set `<name>_nodes`
   int material;
   double thickness_mm;
+  /// Least element thickness in this layer (0: the grading's). Below the top layer only: the
+  /// layer's elements start at this thickness where the grading would make them thinner and
+  /// grow from there as the grading does. A thicker first element raises the stable step of a
+  /// stiff layer (nearly incompressible muscle) without touching the layers above it.
+  double min_element_thickness_mm = 0.0;
 };
 
 struct LayeredCylinderSpec {
@@ -32,7 +37,8 @@ struct LayeredCylinderSpec {
 /// Node sets of extrude() (top = the skin surface, bottom = the base, outer = the edge, circle
 /// = the fine region's rim) and per layer `<name>_nodes`. A fine radius within one fine element
 /// of the radius (or beyond it) makes the whole disc fine. Throws std::invalid_argument for no
-/// layers, a non-positive thickness, a fine radius <= 0 or sizes not positive with
+/// layers, a non-positive thickness, a negative least element thickness (or one on the top
+/// layer), a fine radius <= 0 or sizes not positive with
 /// fine <= coarse.
 [[nodiscard]] Mesh layered_cylinder(const LayeredCylinderSpec& spec);
 

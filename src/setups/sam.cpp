@@ -51,8 +51,11 @@ std::vector<material::Material> tissue_materials(const CaseValues& v, material::
   return {std::move(skin), v.material("adipose_material"), std::move(muscle)};
 }
 
-std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, double muscle_mm) {
-  return {{"skin", 0, skin_mm}, {"adipose", 1, adipose_mm}, {"muscle", 2, muscle_mm}};
+std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, double muscle_mm,
+                                             double muscle_element_mm) {
+  return {{"skin", 0, skin_mm, 0.0},
+          {"adipose", 1, adipose_mm, 0.0},
+          {"muscle", 2, muscle_mm, muscle_element_mm}};
 }
 
 void check_mesh_sizes(const CaseValues& v) {

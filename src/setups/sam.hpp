@@ -34,9 +34,10 @@ struct BodyRegion {
 [[nodiscard]] std::vector<material::Material> tissue_materials(const CaseValues& v,
                                                                material::Material skin);
 
-/// Layers skin (material 0), adipose (1), muscle (2), top first.
-[[nodiscard]] std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm,
-                                                           double muscle_mm);
+/// Layers skin (material 0), adipose (1), muscle (2), top first; the muscle's elements at
+/// least `muscle_element_mm` thick (0: as graded from the skin down).
+[[nodiscard]] std::vector<mesh::TissueLayer>
+tissue_layers(double skin_mm, double adipose_mm, double muscle_mm, double muscle_element_mm = 0.0);
 
 /// Refuses a coarse_size_mm below mesh_size_mm (material::InvalidParameter).
 void check_mesh_sizes(const CaseValues& v);

@@ -75,14 +75,15 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                      fmt::format("0 (flat) or more than the model radius {} mm", R),
                                      fmt::format("{} mm", dome));
   }
-  mesh::LayeredCylinderSpec spec{R,
-                                 fine_radius,
-                                 L,
-                                 v.number("coarse_size_mm"),
-                                 sam::tissue_layers(t_skin, t_adipose, t_muscle),
-                                 static_cast<int>(v.integer("skin_elements")),
-                                 thickness_size,
-                                 {}};
+  mesh::LayeredCylinderSpec spec{
+      R,
+      fine_radius,
+      L,
+      v.number("coarse_size_mm"),
+      sam::tissue_layers(t_skin, t_adipose, t_muscle, v.number("muscle_element_thickness_mm")),
+      static_cast<int>(v.integer("skin_elements")),
+      thickness_size,
+      {}};
   if (dome > 0.0) {
     spec.z_shift = [dome](double x, double y) {
       return std::sqrt(dome * dome - (x * x + y * y)) - dome; // a spherical cap, top at z = 0
@@ -251,6 +252,10 @@ Setup sam_impact_setup() {
        "element thickness through the skin and at the top of the adipose, growing downwards "
        "from there (0: mesh_size_mm)",
        0.0, 20.0},
+      {"muscle_element_thickness_mm", KeyKind::number, "0", "mm",
+       "least element thickness in the muscle (0: as graded from the adipose): thicker muscle "
+       "elements raise the stable step, which the nearly incompressible muscle sets",
+       0.0, 100.0},
       {"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
        64},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",

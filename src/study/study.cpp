@@ -75,8 +75,12 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // thresholds come out 1.8 times higher. 1.5 mm in the plane and 1 mm through the depth: the
   // 1-20 g thresholds within 3.4 m/s of the 1 mm mesh's (40 g within 5), while 2 mm in
   // the plane or through the depth moves some by 7-17 m/s (docs/notes/study-mesh-sensitivity.md).
+  // Muscle elements at least 3 mm thick: the nearly incompressible muscle no longer sets the
+  // stable step, a heavy impactor's case takes half the cycles, and the thresholds move by at
+  // most 2.3 m/s against the graded muscle.
   return {{"mesh_size_mm", "1.5"},
           {"thickness_size_mm", "1"},
+          {"muscle_element_thickness_mm", "3"},
           {"field_interval_ms", "0"},
           {"element_formulation", "selective-reduced"},
           {"formulation_blocks", "all"}};

@@ -40,3 +40,4 @@ history_interval_ms: 0.01  # time between history rows [ms]; a number in [1e-06,
 field_interval_ms: 0.2  # time between VTU field frames (0: none) [ms]; a number in [0, 1e+06] ms
 thickness_size_mm: 0  # element thickness through the skin and at the top of the adipose (0: mesh_size_mm) [mm]
 skin_elements: 2  # least number of elements through the skin
+muscle_element_thickness_mm: 0  # least element thickness in the muscle (0: as graded) [mm]
