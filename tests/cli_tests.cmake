@@ -160,6 +160,9 @@ set_tests_properties(cli.sam_impact_coarse PROPERTIES LABELS fast)
 add_test(NAME cli.run_bad_thickness_size
          COMMAND bash -c "${DERMADYN} new sam-impact mesh_size_mm=3 thickness_size_mm=0.01 > ${OUT}/bad_thickness.yaml && ${EXPECT} nonzero 'bad_thickness.yaml:[0-9]+: key .thickness_size_mm.: expected 0 [(]mesh_size_mm[)] or at least 0.05 mm, found 0.01 mm' -- ${DERMADYN} run ${OUT}/bad_thickness.yaml --out ${OUT}/bad_thickness")
 set_tests_properties(cli.run_bad_thickness_size PROPERTIES LABELS fast)
+add_test(NAME cli.run_bad_far_field_blocks
+         COMMAND bash -c "${DERMADYN} new sam-impact mesh_size_mm=3 far_field_one_point=skin,fat > ${OUT}/bad_far.yaml && ${EXPECT} nonzero 'bad_far.yaml:[0-9]+: key .far_field_one_point.: expected none, or block names separated by commas [(]skin, adipose, muscle[)], found .fat.' -- ${DERMADYN} run ${OUT}/bad_far.yaml --out ${OUT}/bad_far")
+set_tests_properties(cli.run_bad_far_field_blocks PROPERTIES LABELS fast)
 add_test(NAME cli.sam_relaxation_coarse
          COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (80 < s['peak_force_N'] < 140 and s['relaxed_fraction'] < 1.0))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
 set_tests_properties(cli.sam_relaxation_coarse PROPERTIES LABELS fast)

@@ -147,5 +147,40 @@ TEST(LayeredCylinder, BodyRegionMeshAndAllFineDisc) {
   }
 }
 
+TEST(LayeredCylinder, FarFieldElementsAreTheListedBlocksOutsideTheFineRadius) {
+  // The study mesh: far_field_one_point's elements are those of the listed blocks whose
+  // centroid lies outside the fine region, in the solver's order; the skin keeps every one.
+  const double fine = 2.5 * 8.636;
+  const mesh::Mesh pm = mesh::layered_cylinder(
+      {60.0, fine, 1.5, 4.0, setups::sam::tissue_layers(1.52, 4.72, 14.94, 3.0), 2, 1.0, {}});
+  const std::vector<std::size_t> far =
+      setups::sam::elements_beyond_radius(pm, fine, {"adipose", "muscle"});
+  std::vector<std::string> block_of;
+  std::vector<double> radius_of;
+  for (const mesh::ElementBlock& b : pm.blocks) {
+    for (const mesh::Hex8& h : b.elements) {
+      tensor::Vec3 c = tensor::Vec3::Zero();
+      for (const int n : h) {
+        c += pm.coordinates_mm[static_cast<std::size_t>(n)] / 8.0;
+      }
+      block_of.push_back(b.name);
+      radius_of.push_back(c.head<2>().norm());
+    }
+  }
+  std::size_t expected = 0;
+  for (std::size_t e = 0; e < block_of.size(); ++e) {
+    expected += block_of[e] != "skin" && radius_of[e] > fine ? 1 : 0;
+  }
+  EXPECT_EQ(far.size(), expected);
+  EXPECT_GT(far.size(), block_of.size() / 3); // the graded ring is most of the model
+  EXPECT_TRUE(std::is_sorted(far.begin(), far.end()));
+  for (const std::size_t e : far) {
+    EXPECT_NE(block_of[e], "skin");
+    EXPECT_GT(radius_of[e], fine);
+  }
+  EXPECT_TRUE(setups::sam::elements_beyond_radius(pm, 60.0, {"adipose", "muscle"}).empty());
+  EXPECT_TRUE(setups::sam::elements_beyond_radius(pm, fine, {}).empty());
+}
+
 } // namespace
 } // namespace dermadyn

@@ -424,6 +424,45 @@ TEST(ExplicitSolver, InvertedElementInAPackedBatchIsReportedByTheElementPath) {
   }
 }
 
+TEST(ExplicitSolver, OnePointElementsOverrideTheBlockFormulation) {
+  // A squeezed skin block, selective-reduced: listing every element one-point gives the
+  // one-point run to the bit; listing one makes that one (and only it) a one-point element.
+  const auto model = [](ElementFormulation formulation, std::vector<std::size_t> one_point) {
+    Model m;
+    m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 2), {2, 2, 2}, 0, "block"});
+    m.materials.push_back(material::builtin("skin-average"));
+    m.fixed = {{"z_min", {true, true, true}}};
+    m.velocities = {{"z_max", 2, Curve({{0.0, -20.0}})}};
+    m.controls.end_time_ms = 0.01;
+    m.controls.element_formulation = formulation;
+    m.controls.one_point_elements = std::move(one_point);
+    return m;
+  };
+  const auto final_displacements = [](const Model& m) {
+    ExplicitSolver solver(m);
+    const RunEnd end = solver.run([](const HistoryRow&) {});
+    EXPECT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+    return solver.displacement_mm();
+  };
+  const auto one_point = final_displacements(model(ElementFormulation::one_point, {}));
+  const auto overridden =
+      final_displacements(model(ElementFormulation::selective_reduced, {0, 1, 2, 3, 4, 5, 6, 7}));
+  const auto selective = final_displacements(model(ElementFormulation::selective_reduced, {}));
+  ASSERT_EQ(one_point.size(), overridden.size());
+  double largest_change = 0.0;
+  for (std::size_t n = 0; n < one_point.size(); ++n) {
+    EXPECT_EQ(one_point[n], overridden[n]) << "node " << n;
+    largest_change = std::max(largest_change, (selective[n] - one_point[n]).norm());
+  }
+  EXPECT_GT(largest_change, 0.0); // the two formulations do differ on this block
+
+  const ExplicitSolver mixed(model(ElementFormulation::selective_reduced, {3}));
+  EXPECT_THROW((void)mixed.point_state(3, 1), std::out_of_range); // one point only
+  EXPECT_NO_THROW((void)mixed.point_state(2, 7));
+  EXPECT_THROW(ExplicitSolver(model(ElementFormulation::selective_reduced, {8})),
+               std::invalid_argument); // eight elements: 0-7
+}
+
 /// Two identical elastic blocks meeting head-on at +-v are, by symmetry, one block hitting a
 /// rigid frictionless plane: modelled so, without hourglass control or bulk viscosity, the
 /// total energy stays at its initial kinetic value through impact and rebound. Returns the

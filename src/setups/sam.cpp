@@ -77,6 +77,30 @@ solver::Shape flat_face(const CaseValues& v, const std::string& edge_key, double
                           std::max(2.0 * edge, radius_mm), edge};
 }
 
+std::vector<std::size_t> elements_beyond_radius(const mesh::Mesh& m, double radius_mm,
+                                                const std::vector<std::string>& blocks) {
+  std::vector<std::size_t> out;
+  std::size_t e = 0;
+  for (const mesh::ElementBlock& b : m.blocks) {
+    const bool listed = std::find(blocks.begin(), blocks.end(), b.name) != blocks.end();
+    for (const mesh::Hex8& h : b.elements) {
+      if (!listed) {
+        ++e;
+        continue;
+      }
+      tensor::Vec3 centroid = tensor::Vec3::Zero();
+      for (const int n : h) {
+        centroid += m.coordinates_mm[static_cast<std::size_t>(n)];
+      }
+      if ((centroid / 8.0).head<2>().norm() > radius_mm) {
+        out.push_back(e);
+      }
+      ++e;
+    }
+  }
+  return out;
+}
+
 std::vector<std::size_t> elements_touching(const mesh::Mesh& m, const std::string& set,
                                            const std::string& block) {
   const std::vector<int>& nodes = m.node_set(set).nodes; // sorted

@@ -47,6 +47,12 @@ void check_mesh_sizes(const CaseValues& v);
 [[nodiscard]] solver::Shape flat_face(const CaseValues& v, const std::string& edge_key,
                                       double radius_mm, double face_z_mm);
 
+/// Indices of the elements of `blocks` whose centroid lies farther than `radius_mm` from the z
+/// axis (the impact axis), in the solver's element order.
+[[nodiscard]] std::vector<std::size_t>
+elements_beyond_radius(const mesh::Mesh& m, double radius_mm,
+                       const std::vector<std::string>& blocks);
+
 /// Indices of the elements with a node in `set` (element order of the solver: blocks in order).
 [[nodiscard]] std::vector<std::size_t>
 elements_touching(const mesh::Mesh& m, const std::string& set, const std::string& block = {});

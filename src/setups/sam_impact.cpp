@@ -53,6 +53,24 @@ solver::RigidBody impactor(const CaseValues& v, double skin_top_z) {
   return b;
 }
 
+/// far_field_one_point's blocks (none: no block), each one of the model's.
+std::vector<std::string> far_field_blocks(const CaseValues& v) {
+  const std::string& list = v.text("far_field_one_point");
+  if (list == "none") {
+    return {};
+  }
+  std::vector<std::string> names = split_names(list);
+  for (const std::string& name : names) {
+    if (name != "skin" && name != "adipose" && name != "muscle") {
+      throw material::InvalidParameter("far_field_one_point",
+                                       "none, or block names separated by commas (skin, "
+                                       "adipose, muscle)",
+                                       fmt::format("'{}'", name));
+    }
+  }
+  return names;
+}
+
 SetupRun build(const CaseValues& v, material::Material skin) {
   const sam::BodyRegion& region = sam::body_region(v.text("region"));
   const double t_skin = region_or(v, "skin_thickness_mm", region.skin_mm);
@@ -109,6 +127,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   run.model.contacts.push_back(c);
   run.model.controls = controls_from(v);
   run.model.controls.end_time_ms = v.number("end_time_ms");
+  run.model.controls.one_point_elements =
+      sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(v));
   const std::string end = v.text("end");
   if (end != "end-time") {
     run.model.controls.end_at_body = {0, end == "impactor-stops"
@@ -256,6 +276,9 @@ Setup sam_impact_setup() {
        "least element thickness in the muscle (0: as graded from the adipose): thicker muscle "
        "elements raise the stable step, which the nearly incompressible muscle sets",
        0.0, 100.0},
+      {"far_field_one_point", KeyKind::text, "none", "-",
+       "blocks whose elements outside the fine region (the graded ring) are one-point whatever "
+       "element_formulation says, comma-separated (none; the studies: adipose,muscle)"},
       {"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
        64},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",

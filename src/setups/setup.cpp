@@ -72,6 +72,21 @@ std::vector<CaseKey> all_keys(const Setup& setup) {
   return keys;
 }
 
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    std::string name = list.substr(start, comma - start);
+    const auto first = name.find_first_not_of(' ');
+    const auto last = name.find_last_not_of(' ');
+    names.push_back(first == std::string::npos ? std::string()
+                                               : name.substr(first, last - first + 1));
+    start = comma + 1;
+  }
+  return names;
+}
+
 solver::Controls controls_from(const CaseValues& v) {
   solver::Controls c;
   c.time_step_safety = v.number("time_step_safety");
@@ -81,16 +96,7 @@ solver::Controls controls_from(const CaseValues& v) {
                               ? solver::ElementFormulation::selective_reduced
                               : solver::ElementFormulation::one_point;
   if (const std::string& blocks = v.text("formulation_blocks"); blocks != "all") {
-    std::size_t start = 0;
-    while (start <= blocks.size()) {
-      const std::size_t comma = std::min(blocks.find(',', start), blocks.size());
-      std::string name = blocks.substr(start, comma - start);
-      const auto first = name.find_first_not_of(' ');
-      const auto last = name.find_last_not_of(' ');
-      c.formulation_blocks.push_back(
-          first == std::string::npos ? std::string() : name.substr(first, last - first + 1));
-      start = comma + 1;
-    }
+    c.formulation_blocks = split_names(blocks);
   }
   c.hourglass_coefficient = v.number("hourglass_coefficient");
   c.bulk_viscosity_linear = v.number("bulk_viscosity_linear");

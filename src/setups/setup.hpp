@@ -71,6 +71,10 @@ struct Setup {
 [[nodiscard]] std::vector<CaseKey> all_keys(const Setup& setup);
 /// Solver controls from the common keys.
 [[nodiscard]] solver::Controls controls_from(const CaseValues& values);
+
+/// The names of a comma-separated list, each trimmed of spaces ("a, b" -> a, b; "" -> one
+/// empty name, which the caller refuses as it refuses any unknown one).
+[[nodiscard]] std::vector<std::string> split_names(const std::string& list);
 /// Checks the controls against the built model: every `formulation_blocks` name is a block
 /// (material::InvalidParameter on that key).
 void check_controls(const solver::Model& model);

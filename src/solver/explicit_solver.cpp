@@ -97,6 +97,14 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     }
   }
   const std::size_t ne = elements_.size();
+  std::vector<bool> one_point(ne, false);
+  for (const std::size_t e : controls.one_point_elements) {
+    if (e >= ne) {
+      throw std::invalid_argument(
+          fmt::format("one-point elements: expected element indices below {}, found {}", ne, e));
+    }
+    one_point[e] = true;
+  }
   x_ = m.coordinates_mm;
   u_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
   v_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
@@ -184,7 +192,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
     }
-    if (selective_block[static_cast<std::size_t>(elements_[e].block)]) {
+    if (selective_block[static_cast<std::size_t>(elements_[e].block)] && !one_point[e]) {
       elements_[e].quadrature = static_cast<int>(quadrature_.size());
       quadrature_.push_back(hex8_quadrature(x));
       LaneQuadrature& lanes = quadrature_lanes_.emplace_back();

@@ -54,6 +54,10 @@ struct Controls {
   /// other blocks are one-point.
   ElementFormulation element_formulation = ElementFormulation::one_point;
   std::vector<std::string> formulation_blocks;
+  /// Elements (indices in block order, the solver's numbering) that are one-point whatever
+  /// their block's formulation: a far field where the full integration buys nothing (the
+  /// graded ring of an impact model, sam-impact's `formulation_region: fine`).
+  std::vector<std::size_t> one_point_elements;
   /// One-point skin elements go through the packed kernel in batches of tensor::kLanes (same
   /// equations, stresses equal to rounding); false: element by element, the reference path.
   bool packed_elements = true;

@@ -81,6 +81,8 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   return {{"mesh_size_mm", "1.5"},
           {"thickness_size_mm", "1"},
           {"muscle_element_thickness_mm", "3"},
+          {"far_field_one_point", "adipose,muscle"},
+          {"hourglass_form", "stiffness"},
           {"field_interval_ms", "0"},
           {"element_formulation", "selective-reduced"},
           {"formulation_blocks", "all"}};

@@ -41,3 +41,4 @@ field_interval_ms: 0.2  # time between VTU field frames (0: none) [ms]; a number
 thickness_size_mm: 0  # element thickness through the skin and at the top of the adipose (0: mesh_size_mm) [mm]
 skin_elements: 2  # least number of elements through the skin
 muscle_element_thickness_mm: 0  # least element thickness in the muscle (0: as graded) [mm]
+far_field_one_point: none  # blocks one-point outside the fine region
