@@ -84,15 +84,11 @@ std::vector<std::size_t> elements_beyond_radius(const mesh::Mesh& m, double radi
   for (const mesh::ElementBlock& b : m.blocks) {
     const bool listed = std::find(blocks.begin(), blocks.end(), b.name) != blocks.end();
     for (const mesh::Hex8& h : b.elements) {
-      if (!listed) {
-        ++e;
-        continue;
-      }
       tensor::Vec3 centroid = tensor::Vec3::Zero();
       for (const int n : h) {
-        centroid += m.coordinates_mm[static_cast<std::size_t>(n)];
+        centroid += m.coordinates_mm[static_cast<std::size_t>(n)] / 8.0;
       }
-      if ((centroid / 8.0).head<2>().norm() > radius_mm) {
+      if (listed && centroid.head<2>().norm() > radius_mm) {
         out.push_back(e);
       }
       ++e;
