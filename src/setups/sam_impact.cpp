@@ -54,20 +54,13 @@ solver::RigidBody impactor(const CaseValues& v, double skin_top_z) {
 }
 
 /// far_field_one_point's blocks (none: no block), each one of the model's.
-std::vector<std::string> far_field_blocks(const CaseValues& v) {
+std::vector<std::string> far_field_blocks(const CaseValues& v, const mesh::Mesh& mesh) {
   const std::string& list = v.text("far_field_one_point");
   if (list == "none") {
     return {};
   }
   std::vector<std::string> names = split_names(list);
-  for (const std::string& name : names) {
-    if (name != "skin" && name != "adipose" && name != "muscle") {
-      throw material::InvalidParameter("far_field_one_point",
-                                       "none, or block names separated by commas (skin, "
-                                       "adipose, muscle)",
-                                       fmt::format("'{}'", name));
-    }
-  }
+  check_block_names(mesh, "far_field_one_point", names, "none");
   return names;
 }
 
@@ -128,7 +121,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   run.model.controls = controls_from(v);
   run.model.controls.end_time_ms = v.number("end_time_ms");
   run.model.controls.one_point_elements =
-      sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(v));
+      sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(v, run.model.mesh));
   const std::string end = v.text("end");
   if (end != "end-time") {
     run.model.controls.end_at_body = {0, end == "impactor-stops"

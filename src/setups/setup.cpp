@@ -106,20 +106,25 @@ solver::Controls controls_from(const CaseValues& v) {
   return c;
 }
 
-void check_controls(const solver::Model& model) {
+void check_block_names(const mesh::Mesh& mesh, const std::string& key,
+                       const std::vector<std::string>& listed, const std::string& keyword) {
   std::vector<std::string> names;
-  for (const mesh::ElementBlock& b : model.mesh.blocks) {
+  for (const mesh::ElementBlock& b : mesh.blocks) {
     names.push_back(b.name);
   }
-  for (const std::string& name : model.controls.formulation_blocks) {
+  for (const std::string& name : listed) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
       throw material::InvalidParameter(
-          "formulation_blocks",
-          fmt::format("all, or block names of this set-up separated by commas ({})",
+          key,
+          fmt::format("{}, or block names of this set-up separated by commas ({})", keyword,
                       fmt::join(names, ", ")),
           fmt::format("'{}'", name));
     }
   }
+}
+
+void check_controls(const solver::Model& model) {
+  check_block_names(model.mesh, "formulation_blocks", model.controls.formulation_blocks, "all");
 }
 
 } // namespace dermadyn::setups

@@ -75,6 +75,10 @@ struct Setup {
 /// The names of a comma-separated list, each trimmed of spaces ("a, b" -> a, b; "" -> one
 /// empty name, which the caller refuses as it refuses any unknown one).
 [[nodiscard]] std::vector<std::string> split_names(const std::string& list);
+/// Refuses (material::InvalidParameter on `key`) a name in `listed` that is not a block of
+/// `mesh`; the message offers `keyword` (the key's other value, e.g. all) and the block names.
+void check_block_names(const mesh::Mesh& mesh, const std::string& key,
+                       const std::vector<std::string>& listed, const std::string& keyword);
 /// Checks the controls against the built model: every `formulation_blocks` name is a block
 /// (material::InvalidParameter on that key).
 void check_controls(const solver::Model& model);

@@ -77,7 +77,10 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // the plane or through the depth moves some by 7-17 m/s (docs/notes/study-mesh-sensitivity.md).
   // Muscle elements at least 3 mm thick: the nearly incompressible muscle no longer sets the
   // stable step, a heavy impactor's case takes half the cycles, and the thresholds move by at
-  // most 2.3 m/s against the graded muscle.
+  // most 2.3 m/s against the graded muscle. Outside the fine region the adipose and muscle are
+  // one-point with the stiffness hourglass form (a fifth of the cost, the same brackets,
+  // hourglass energy at most 1.6 % of internal); the skin, which carries the edge-stretch
+  // check, stays selective.
   return {{"mesh_size_mm", "1.5"},
           {"thickness_size_mm", "1"},
           {"muscle_element_thickness_mm", "3"},
