@@ -76,6 +76,17 @@ add_test(NAME cli.plot_bad_csv
          COMMAND ${EXPECT} nonzero "bad_plot.csv:3: column stretch: expected a number, found 'x'" -- /usr/bin/python3 ${SCRIPTS}/plot_point.py --out ${OUT}/plots --tension ${OUT}/bad_plot.csv)
 set_tests_properties(cli.plot_point cli.plot_cases cli.plot_bad_csv PROPERTIES LABELS fast)
 
+# The mesh check's comparison (examples/study/mesh-check.sh): thresholds within the step pass,
+# one over the step or one not found fails --check, a bad thresholds.csv names file and line.
+set(COMPARE /usr/bin/python3 ${SCRIPTS}/compare_thresholds.py --step 5 --check --reference ref=${DATA}/thresholds_ref)
+add_test(NAME cli.compare_thresholds_within
+         COMMAND bash -c "/usr/bin/python3 ${SCRIPTS}/compare_thresholds.py --step 5 --check --reference ref=${DATA}/thresholds_ref near=${DATA}/thresholds_near > ${OUT}/compare.md && grep -Eq '^\\| baseline \\| 3 \\| 45\\.78 \\(no failure 45\\.21\\) \\| 48\\.61 \\(no failure 48\\.05\\) \\| \\+2\\.83 \\|$' ${OUT}/compare.md && grep -q '^near: largest difference from ref 3.96 m/s, within the 5 m/s step$' ${OUT}/compare.md")
+add_test(NAME cli.compare_thresholds_over
+         COMMAND ${EXPECT} nonzero "far: largest difference from ref 5\\.66 m/s, NOT within the 5 m/s step; 1 threshold\\(s\\) not comparable" -- ${COMPARE} far=${DATA}/thresholds_far)
+add_test(NAME cli.compare_thresholds_bad_csv
+         COMMAND ${EXPECT} nonzero "thresholds_bad/thresholds.csv:3: column failure_m_s: expected a number, found 'x'" -- ${COMPARE} bad=${DATA}/thresholds_bad)
+set_tests_properties(cli.compare_thresholds_within cli.compare_thresholds_over cli.compare_thresholds_bad_csv PROPERTIES LABELS fast)
+
 # Dynamic indentation: the default run to the first erosion (a regression band around the
 # 2 mm baseline: 258.9 N/mm at 23.19 mm), the outputs a user looks for, and thread determinism
 # with contact and friction (the histories of 1 and 2 threads are the same bytes).
