@@ -72,9 +72,10 @@ std::vector<double> source_masses_g() {
 std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // The fully integrated element in every tissue: with the one-point element the hourglass
   // energy is 0.6-0.9 of the internal energy in these impacts and the light impactors'
-  // thresholds come out 1.8 times higher. 1.5 mm in the plane and 1 mm through the depth: the
-  // 1-20 g thresholds within 3.4 m/s of the 1 mm mesh's (40 g within 5), while 2 mm in
-  // the plane or through the depth moves some by 7-17 m/s (docs/notes/study-mesh-sensitivity.md).
+  // thresholds come out 1.8 times higher. 1.5 mm in the plane and 0.75 mm through the depth:
+  // every threshold within 4.6 m/s of a 0.75 mm mesh's and within 3.4 m/s of the 1 mm mesh's
+  // (1 mm through the depth: 5.1 m/s from the 0.75 mm mesh's at 1 g), while 2 mm in the plane
+  // or through the depth moves some by 7-17 m/s (docs/notes/study-mesh-sensitivity.md).
   // Muscle elements at least 3 mm thick: the nearly incompressible muscle no longer sets the
   // stable step, a heavy impactor's case takes half the cycles, and the thresholds move by at
   // most 2.3 m/s against the graded muscle. Outside the fine region the adipose and muscle are
@@ -82,7 +83,7 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // hourglass energy at most 1.6 % of internal); the skin, which carries the edge-stretch
   // check, stays selective.
   return {{"mesh_size_mm", "1.5"},
-          {"thickness_size_mm", "1"},
+          {"thickness_size_mm", "0.75"},
           {"muscle_element_thickness_mm", "3"},
           {"far_field_one_point", "adipose,muscle"},
           {"hourglass_form", "stiffness"},

@@ -74,7 +74,7 @@ struct CaseResult {
 /// The source's masses: 1, 3, 5, 10, 20, 40 g.
 [[nodiscard]] std::vector<double> source_masses_g();
 /// sam-impact keys every built-in study sets for all configurations: the study mesh (1.5 mm in
-/// the plane, 1 mm through the depth), no VTU fields, the selectively reduced element in every
+/// the plane, 0.75 mm through the depth), no VTU fields, the selectively reduced element in every
 /// block.
 [[nodiscard]] std::vector<std::pair<std::string, std::string>> study_case_defaults();
 
