@@ -13,10 +13,11 @@ the velocity step. --check exits 1 when one does not, or when one of the referen
 thresholds is missing or not found (status no_failure: none up to the search's upper bound;
 fails_at_lowest: failure at its lower bound; incomplete)."""
 import argparse
-import csv
 import math
 import os
 import sys
+
+from csv_columns import read_table
 
 REQUIRED = ("configuration", "mass_g", "status", "no_failure_m_s", "failure_m_s")
 
@@ -34,19 +35,10 @@ def read_thresholds(directory):
     path = os.path.join(directory, "thresholds.csv")
     if not os.path.isfile(path):
         sys.exit(f"{path}: no such file (run `dermadyn report {directory}` first)")
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        sys.exit(f"{path}: empty file, expected the thresholds.csv of dermadyn report")
-    header = rows[0]
-    missing = [c for c in REQUIRED if c not in header]
-    if missing:
-        sys.exit(f"{path}:1: missing columns {missing}, found {header}")
+    header, rows = read_table(path, REQUIRED, "the thresholds.csv of dermadyn report")
     at = {name: header.index(name) for name in REQUIRED}
     out = {}
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(header):
-            sys.exit(f"{path}:{line}: expected {len(header)} values, found {len(row)}")
+    for line, row in enumerate(rows, start=2):
 
         def number(name, allow_empty):
             text = row[at[name]]
