@@ -161,7 +161,12 @@ def plot_failure_displacement(directory, cases):
 def plot_injury_response(directory, responses, points, literature):
     fig, ax = plt.subplots(figsize=(7.5, 5))
     pts = by_configuration(points)
-    top = max([number(p["energy_density_J_cm2"]) for p in points] + [60.0])
+    # Log energy axis: the study's energies span four decades (0.005-190 J/cm^2) and the
+    # curves rise within one of them, which a linear axis squeezes against zero.
+    energies = [number(p["energy_density_J_cm2"]) for p in points]
+    positive = [e for e in energies if e > 0]
+    top = max(energies + [60.0])
+    bottom = min(positive + [0.1]) / 1.5
     for r in responses:
         name = r["configuration"]
         line = None
@@ -170,7 +175,7 @@ def plot_injury_response(directory, responses, points, literature):
                               [number(p["normalised_damage"]) for p in pts[name]], s=8)
         lam, k = number(r["scale_J_cm2"]), number(r["shape"])
         if not math.isnan(lam):
-            xs = [top * i / 300 for i in range(301)]
+            xs = [bottom * (top / bottom) ** (i / 300) for i in range(301)]
             ax.plot(xs, [1 - math.exp(-((x / lam) ** k)) for x in xs],
                     color=line.get_facecolor()[0] if line else None,
                     label=f"{name}: $\\lambda$ = {lam:.3g} J/cm$^2$, k = {k:.3g}")
@@ -178,6 +183,8 @@ def plot_injury_response(directory, responses, points, literature):
         lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
         if math.isnan(number(lit["sectional_density_g_cm2"])) and not math.isnan(lo):
             ax.axvspan(lo, hi, alpha=0.1, label=f"{lit['source']}: {lit['what']}")
+    ax.set_xscale("log")
+    ax.set_xlim(bottom, top * 1.5)
     ax.set_xlabel("impactor energy density (J/cm$^2$)")
     ax.set_ylabel("normalised damage / injury probability")
     ax.set_ylim(-0.02, 1.05)
