@@ -53,6 +53,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/data)
 add_subdirectory(src/fit)
 add_subdirectory(src/study)
+add_subdirectory(src/validate)
 add_subdirectory(apps)
 
 include(CTest)

@@ -237,8 +237,18 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
     summary["energy_by_block_mJ"][b.block] = {{"stress_work", b.stress_work_mJ},
                                               {"hourglass", b.hourglass_mJ}};
   }
+  // A run stopped on a numerical failure has no valid set-up figures (a peak force there may
+  // be the spike of an inverted element): they are written as null, and what they read before
+  // the failure goes under before_failure for diagnosis.
+  const bool valid = end.reason != solver::RunEnd::Reason::failed;
+  summary["results_valid"] = valid;
   for (const auto& [key, value] : run.summary(times, probes)) {
-    summary[key] = finite_or_nan(value);
+    if (valid) {
+      summary[key] = finite_or_nan(value);
+    } else {
+      summary[key] = nullptr;
+      summary["before_failure"][key] = finite_or_nan(value);
+    }
   }
   std::ofstream(out_dir / "summary.json") << summary.dump(2) << '\n';
   return {end, solver.cycles(), wall, std::move(summary)};

@@ -149,8 +149,10 @@ Setup sam_relaxation_setup() {
       {"indenter_radius_mm", KeyKind::number, "7.625", "mm", "indenter radius", 0.1, 500.0},
       {"indenter_edge_radius_mm", KeyKind::number, "0.5", "mm",
        "flat indenter: rounding of the face's edge", 0.0, 500.0},
-      {"compression", KeyKind::number, "0.5", "-",
-       "indenter travel as a fraction of the block's thickness (source 0.5 +- 0.1)", 0.01, 0.9},
+      {"compression", KeyKind::number, "0.66", "-",
+       "indenter travel as a fraction of the block's thickness (the source's modelled sample: "
+       "0.66; its test series 0.5 +- 0.1)",
+       0.01, 0.9},
       {"strain_rate_per_s", KeyKind::number, "200", "1/s",
        "indenter speed over the block's thickness (source about 200 /s)", 1e-3, 1e5},
       {"hold_ms", KeyKind::number, "5", "ms", "hold after the ramp", 0.0, 1e6},

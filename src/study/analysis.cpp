@@ -174,6 +174,25 @@ std::vector<InjuryResponse> injury_responses(const StudyDefinition& study,
   return out;
 }
 
+double threshold_velocity_at(const std::vector<Threshold>& ts, int configuration,
+                             double sectional_density_g_cm2) {
+  const double sd = sectional_density_g_cm2;
+  std::vector<std::pair<double, double>> pts;
+  for (const Threshold& t : ts) {
+    if (t.configuration == configuration && t.status == ThresholdStatus::found) {
+      pts.emplace_back(t.sectional_density_g_cm2, t.hi_m_s);
+    }
+  }
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    if (sd >= pts[i].first && sd <= pts[i + 1].first) {
+      const double s = std::log(sd / pts[i].first) / std::log(pts[i + 1].first / pts[i].first);
+      return pts[i].second + s * (pts[i + 1].second - pts[i].second);
+    }
+  }
+  return NAN;
+}
+
 std::vector<Munition> less_lethal_munitions() {
   // Table 13 of the source; a published range gives one row for each end.
   return {

@@ -64,6 +64,11 @@ struct Threshold {
 [[nodiscard]] std::vector<Threshold> thresholds(const StudyDefinition& study,
                                                 const std::vector<CaseRow>& rows);
 
+/// A configuration's threshold velocity (m/s) at a sectional density (g/cm^2): linear in
+/// log(sectional density) between the masses that bracket it; NaN outside the study's masses.
+[[nodiscard]] double threshold_velocity_at(const std::vector<Threshold>& ts, int configuration,
+                                           double sectional_density_g_cm2);
+
 /// Normalised damage of one case: 1 when the skin failed, else its max damage over the largest
 /// max damage of the configuration's cases.
 struct ResponsePoint {

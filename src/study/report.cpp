@@ -22,25 +22,6 @@ std::ofstream open(const std::filesystem::path& p) {
   return out;
 }
 
-/// The configuration's threshold velocity at a sectional density, linear in log(sectional
-/// density) between the masses that bracket it; NaN outside the study's masses.
-double threshold_at(const std::vector<Threshold>& ts, int configuration, double sd) {
-  std::vector<std::pair<double, double>> pts;
-  for (const Threshold& t : ts) {
-    if (t.configuration == configuration && t.status == ThresholdStatus::found) {
-      pts.emplace_back(t.sectional_density_g_cm2, t.hi_m_s);
-    }
-  }
-  std::sort(pts.begin(), pts.end());
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    if (sd >= pts[i].first && sd <= pts[i + 1].first) {
-      const double s = std::log(sd / pts[i].first) / std::log(pts[i + 1].first / pts[i].first);
-      return pts[i].second + s * (pts[i + 1].second - pts[i].second);
-    }
-  }
-  return NAN;
-}
-
 } // namespace report_detail
 
 namespace {
@@ -142,7 +123,7 @@ void write_references(const std::filesystem::path& dir, const StudyAnalysis& a) 
                       num(sd), num(energy_density_J_cm2(m.mass_g, m.velocity_m_s, m.radius_mm)),
                       num(momentum_density_Ns_cm2(m.mass_g, m.velocity_m_s, m.radius_mm)));
     for (int k = 0; k < int(s.configurations.size()); ++k) {
-      mu << ',' << num(threshold_at(ts, k, sd), "{:.4g}");
+      mu << ',' << num(threshold_velocity_at(ts, k, sd), "{:.4g}");
     }
     mu << '\n';
   }

@@ -119,7 +119,7 @@ void munition_section(std::ostream& md, const StudyAnalysis& a) {
                       m.velocity_m_s, sd,
                       energy_density_J_cm2(m.mass_g, m.velocity_m_s, m.radius_mm));
     for (int k = 0; k < int(s.configurations.size()); ++k) {
-      const double v = threshold_at(ts, k, sd);
+      const double v = threshold_velocity_at(ts, k, sd);
       md << fmt::format(" {}{} |", num(v, "{:.4g}"), v < m.velocity_m_s ? " *" : "");
     }
     md << '\n';

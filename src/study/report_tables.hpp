@@ -32,9 +32,6 @@ constexpr double edge_limit = 1.05;
 [[nodiscard]] std::string num(double v, const char* format = "{:.6g}");
 /// Opens a file for writing; throws std::runtime_error naming it.
 [[nodiscard]] std::ofstream open(const std::filesystem::path& p);
-/// A configuration's threshold velocity at a sectional density: linear in log(sectional
-/// density) between the masses that bracket it; NaN outside the study's masses.
-[[nodiscard]] double threshold_at(const std::vector<Threshold>& ts, int configuration, double sd);
 
 /// report.md: the tables and the plots of scripts/plot_study.py.
 void write_markdown(const std::filesystem::path& dir, const StudyAnalysis& a);
