@@ -23,6 +23,7 @@
 #include "io/table_csv.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -273,9 +274,11 @@ int run_muscle(MuscleArgs a) {
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   material::OgdenPronyParameters p = r.parameters;
   const fit::MuscleFitRun& best = r.runs[r.best];
+  const bool stiffening = a.spec.form == fit::MuscleForm::stiffening;
   p.source = fmt::format(
-      "inverse FE (dermadyn fit muscle): {:.4g} MPa true stress at {:g} % compression, {:g} /s "
+      "inverse FE (dermadyn fit muscle{}): {:.4g} MPa true stress at {:g} % compression, {:g} /s "
       "(material point) and a {:.4g} N peak force in {} (run: {:.4g} N); start set {}",
+      stiffening ? fmt::format(", stiffening term alpha2 {:g}", a.spec.stiffening_alpha) : "",
       a.spec.target_stress_MPa, 100.0 * a.spec.compression, a.spec.rate_per_s,
       a.spec.target_peak_force_N, a.spec.case_file, best.peak_force_N, a.start);
   std::string text = io::material_yaml(material::OgdenProny(p));
@@ -283,32 +286,43 @@ int run_muscle(MuscleArgs a) {
                       "  date: \"{}\"\n  case: \"{}\"\n  bracketed: {}\n  converged: {}\n"
                       "  wall_s: {:.4g}\n  runs:\n",
                       utc_now(), escaped(a.spec.case_file), r.bracketed, r.converged, wall);
-  std::vector<std::vector<double>> columns(5);
+  std::vector<std::vector<double>> columns(7);
   for (const fit::MuscleFitRun& run : r.runs) {
-    text += fmt::format("    - {{alpha: {:.6g}, mu_MPa: {:.6g}, point_stress_MPa: {:.6g}, "
-                        "peak_force_N: {:.6g}, wall_s: {:.3g}}}\n",
-                        run.alpha, run.mu_MPa, run.point_stress_MPa, run.peak_force_N, run.wall_s);
-    for (const auto& [i, v] :
-         {std::pair{0, run.alpha}, std::pair{1, run.mu_MPa}, std::pair{2, run.point_stress_MPa},
-          std::pair{3, run.peak_force_N}, std::pair{4, run.wall_s}}) {
-      columns[static_cast<std::size_t>(i)].push_back(v);
+    text += fmt::format("    - {{alpha: {:.6g}, mu_MPa: {:.6g}, share: {:.6g}, mu2_MPa: {:.6g}, "
+                        "point_stress_MPa: {:.6g}, peak_force_N: {:.6g}, wall_s: {:.3g}}}\n",
+                        run.alpha, run.mu_MPa, run.share, run.mu2_MPa, run.point_stress_MPa,
+                        run.peak_force_N, run.wall_s);
+    const std::array<double, 7> values{run.alpha,   run.mu_MPa,           run.share,
+                                       run.mu2_MPa, run.point_stress_MPa, run.peak_force_N,
+                                       run.wall_s};
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      columns[i].push_back(values[i]);
     }
   }
   std::ofstream file(a.out);
   if (!(file << text) || !file.flush()) {
     throw std::runtime_error(fmt::format("{}: cannot write the material file", a.out));
   }
-  io::write_table(a.spec.work_dir / "runs.csv",
-                  {"alpha", "mu_MPa", "point_stress_MPa", "peak_force_N", "wall_s"}, columns);
-  fmt::print("muscle: alpha {:.4g}, mu {:.4g} MPa; peak force {:.4g} N (target {:.4g} N) after "
-             "{} runs in {:.1f} s; wrote {} and {}/runs.csv\n",
-             p.ogden.terms.front().alpha, p.ogden.terms.front().mu_MPa, best.peak_force_N,
-             a.spec.target_peak_force_N, r.runs.size(), wall, a.out, a.spec.work_dir.string());
+  io::write_table(
+      a.spec.work_dir / "runs.csv",
+      {"alpha", "mu_MPa", "share", "mu2_MPa", "point_stress_MPa", "peak_force_N", "wall_s"},
+      columns);
+  fmt::print("muscle: alpha {:.4g}, mu {:.4g} MPa{}; peak force {:.4g} N (target {:.4g} N) "
+             "after {} runs in {:.1f} s; wrote {} and {}/runs.csv\n",
+             p.ogden.terms.front().alpha, p.ogden.terms.front().mu_MPa,
+             stiffening ? fmt::format(" + alpha2 {:g}, mu2 {:.4g} MPa (share {:.4g})",
+                                      p.ogden.terms[1].alpha, p.ogden.terms[1].mu_MPa, best.share)
+                        : "",
+             best.peak_force_N, a.spec.target_peak_force_N, r.runs.size(), wall, a.out,
+             a.spec.work_dir.string());
   if (!r.bracketed) {
     fmt::print(stderr,
-               "dermadyn: warning: the target {:.4g} N is not between the peak forces at alpha "
-               "{} and {}: the nearest end is kept; widen --alpha-min/--alpha-max\n",
-               a.spec.target_peak_force_N, a.spec.alpha_lo, a.spec.alpha_hi);
+               "dermadyn: warning: the target {:.4g} N is not between the peak forces at {} {} "
+               "and {}: the nearest end is kept; widen {}\n",
+               a.spec.target_peak_force_N, stiffening ? "share" : "alpha",
+               stiffening ? a.spec.share_lo : a.spec.alpha_lo,
+               stiffening ? a.spec.share_hi : a.spec.alpha_hi,
+               stiffening ? "--share-min/--share-max" : "--alpha-min/--alpha-max");
     return 1;
   }
   if (!r.converged) {
@@ -349,6 +363,19 @@ void add_fit_muscle(CLI::App* fit, Action& action) {
   c->add_option("--alpha-max", m->spec.alpha_hi, "upper bound of the Ogden exponent")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  c->add_option("--stiffening-alpha", m->spec.stiffening_alpha,
+                "fit a second Ogden term of this negative exponent (the source's stiffening past "
+                "the point target's compression) instead of the first term's alpha")
+      ->check(CLI::Range(-100.0, -1.0))
+      ->each([m](const std::string&) { m->spec.form = fit::MuscleForm::stiffening; });
+  c->add_option("--share-min", m->spec.share_lo,
+                "with --stiffening-alpha: least share of the point stress in the second term")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-8, 0.99));
+  c->add_option("--share-max", m->spec.share_hi,
+                "with --stiffening-alpha: largest share of the point stress in the second term")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-8, 0.99));
   c->add_option("--tolerance", m->spec.tolerance, "relative tolerance on the peak force")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 0.5));

@@ -77,6 +77,9 @@ void add_validate_command(CLI::App& app, Action& action) {
   c->add_option("--material", a->options.materials,
                 "skin set or material file, repeatable (default: skin-average, skin-upper, "
                 "skin-lower; --quick: the first only)");
+  c->add_option("--muscle", a->options.muscle,
+                "the sub-system's muscle (ogden-prony set or file), to judge a muscle change")
+      ->capture_default_str();
   c->add_flag("--quick", a->options.quick, "coarse meshes and one material (a smoke test)");
   c->add_option("--study", a->study, "a finished study folder: its thresholds vs the literature")
       ->check(CLI::ExistingDirectory);

@@ -21,7 +21,7 @@ cli_test(point_equibiaxial_file 0 "test-tissue equibiaxial"
          point --material ${DATA}/ogden_prony.yaml --path equibiaxial --stretch 1.3 --out ${OUT}/biax.csv)
 cli_test(point_poisson 0 "engineering UTS" point --poisson 0.495 --steps 200 --out ${OUT}/nu.csv)
 cli_test(material_list 0 "skin-upper-c +qlv-ogden-damage +G = 1.786 MPa" material list)
-cli_test(material_list_tissues 0 "muscle +ogden-prony +G = 0.02399 MPa, nu = 0.49999, K = 1199 MPa [(]decoupled[)]" material list)
+cli_test(material_list_tissues 0 "muscle +ogden-prony +G = 0.02385 MPa, nu = 0.49999, K = 1192 MPa [(]decoupled[)]" material list)
 cli_test(material_write 0 "wrote .*written.yaml" material write skin-upper-c --out ${OUT}/written.yaml)
 cli_test(material_show_file 0 "law: linear-viscoelastic" material show ${DATA}/lve.yaml)
 cli_test(version 0 "dermadyn 0\\.1\\.0" --version)
@@ -175,12 +175,30 @@ add_test(NAME cli.run_bad_far_field_blocks
          COMMAND bash -c "${DERMADYN} new sam-impact mesh_size_mm=3 far_field_one_point=skin,fat > ${OUT}/bad_far.yaml && ${EXPECT} nonzero 'bad_far.yaml:[0-9]+: key .far_field_one_point.: expected none, or block names of this set-up separated by commas [(]muscle, adipose, skin[)], found .fat.' -- ${DERMADYN} run ${OUT}/bad_far.yaml --out ${OUT}/bad_far")
 set_tests_properties(cli.run_bad_far_field_blocks PROPERTIES LABELS fast)
 add_test(NAME cli.sam_relaxation_coarse
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (80 < s['peak_force_N'] < 140 and s['relaxed_fraction'] < 1.0))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (600 < s['peak_force_N'] < 1100 and s['relaxed_fraction'] < 1.0 and s['results_valid']))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
 set_tests_properties(cli.sam_relaxation_coarse PROPERTIES LABELS fast)
 # The inverse-FE loop converges on a reachable peak force and keeps the point target.
 add_test(NAME cli.fit_muscle_coarse
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 10[0-9.]+ N [(]target 108 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --target-peak-force-N 108 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 compression=0.5 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 10[0-9.]+ N [(]target 108 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --start ${DATA}/muscle_one_term.yaml --target-peak-force-N 108 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
 set_tests_properties(cli.fit_muscle_coarse PROPERTIES LABELS fast)
+# The two-target fit with the stiffening term (coarse mesh, 66 % travel): converges on a
+# reachable peak force with the point stress kept, and the muscle file runs.
+add_test(NAME cli.fit_muscle_stiffening
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 > ${OUT}/sams.yaml && ${EXPECT} 0 'muscle: alpha 7, mu [0-9.e-]+ MPa [+] alpha2 -20, mu2 -[0-9.e-]+ MPa [(]share [0-9.e-]+[)]; peak force (6[89][0-9]|7[01][0-9])[0-9.]* N [(]target 700 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/sams.yaml --start ${DATA}/muscle_one_term.yaml --stiffening-alpha -20 --share-min 0.001 --share-max 0.05 --target-peak-force-N 700 --tolerance 0.03 --out ${OUT}/sams_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/sams_muscle.yaml && grep -q 'converged: true' ${OUT}/sams_muscle.yaml && ${DERMADYN} point --material ${OUT}/sams_muscle.yaml --path uniaxial --stretch 0.4 --out ${OUT}/sams_point.csv")
+set_tests_properties(cli.fit_muscle_stiffening PROPERTIES LABELS fast)
+add_test(NAME cli.fit_muscle_stiffening_bad
+         COMMAND ${EXPECT} nonzero "--stiffening-alpha: Value 5 not in range" -- $<TARGET_FILE:dermadyn> fit muscle --case ${DATA}/../expect.sh --stiffening-alpha 5 --out ${OUT}/never.yaml)
+set_tests_properties(cli.fit_muscle_stiffening_bad PROPERTIES LABELS fast)
+# The scoreboard smoke test: every experiment on coarse meshes, one material, with the plots.
+add_test(NAME cli.validate_quick
+         COMMAND bash -c "${EXPECT} 0 'validate: [0-9]+ rows [(][0-9]+ inside their band, 0 failed[)]' -- ${DERMADYN} validate --quick --out ${OUT}/val && grep -q 'sub-system tube test, 66 % travel' ${OUT}/val/scoreboard.md && grep -q 'dynamic indentation, curved-sandwiched' ${OUT}/val/scoreboard.md && /usr/bin/python3 -c \"import json,sys; b=json.load(open('${OUT}/val/scoreboard.json')); q=[r['quantity'] for r in b['rows']]; print(len(q)); sys.exit(not (b['quick'] and len(q) >= 45 and 'peak force change at 120 mm' in q))\" && test -s ${OUT}/val/skin-average.png")
+set_tests_properties(cli.validate_quick PROPERTIES LABELS fast)
+cli_test(validate_bad_material nonzero "--material: expected a built-in set .*found 'skin-nonesuch'"
+         validate --material skin-nonesuch --quick --out ${OUT}/val_bad)
+cli_test(validate_muscle_refused nonzero "--material muscle: expected a skin law"
+         validate --material muscle --quick --out ${OUT}/val_bad)
+cli_test(validate_no_study_folder nonzero "--study: Directory does not exist"
+         validate --quick --study ${OUT}/no_such_study --out ${OUT}/val_bad)
 add_test(NAME cli.bad_sam_dome
          COMMAND bash -c "${DERMADYN} new sam-impact dome_radius_mm=30 > ${OUT}/samd.yaml && ${EXPECT} nonzero \"samd.yaml:[0-9]+: key 'dome_radius_mm': expected 0 \\\\(flat\\\\) or more than the model radius 60 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/samd.yaml --out ${OUT}/samd")
 set_tests_properties(cli.bad_sam_dome PROPERTIES LABELS fast)

@@ -15,12 +15,21 @@
 namespace dermadyn::fit {
 namespace {
 
+/// The muscle of the form's variable x (one_term: alpha; stiffening: the second term's share).
+material::OgdenPronyParameters muscle_at(const MuscleFitSpec& spec, double x) {
+  return spec.form == MuscleForm::one_term
+             ? scaled_to_point(spec.start, x, spec)
+             : stiffened_to_point(spec.start, spec.stiffening_alpha, x, spec);
+}
+
 /// One FE evaluation: the case with the muscle replaced, ramp only, no fields.
-MuscleFitRun evaluate(const MuscleFitSpec& spec, double alpha, int index, std::ostream& progress) {
+MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostream& progress) {
   MuscleFitRun out{};
-  const material::OgdenPronyParameters p = scaled_to_point(spec.start, alpha, spec);
-  out.alpha = alpha;
+  const material::OgdenPronyParameters p = muscle_at(spec, x);
+  out.alpha = p.ogden.terms.front().alpha;
   out.mu_MPa = p.ogden.terms.front().mu_MPa;
+  out.share = spec.form == MuscleForm::stiffening ? x : 0.0;
+  out.mu2_MPa = p.ogden.terms.size() > 1 ? p.ogden.terms[1].mu_MPa : 0.0;
   out.point_stress_MPa = point_compression_stress(p, spec.compression, spec.rate_per_s);
   const std::filesystem::path dir = spec.work_dir / fmt::format("run_{}", index);
   std::filesystem::create_directories(dir);
@@ -46,15 +55,20 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double alpha, int index, std::o
   const io::CaseOutcome o = io::run_case(loaded, dir, spec.threads, log);
   if (o.end.reason == solver::RunEnd::Reason::failed) {
     throw std::runtime_error(
-        fmt::format("muscle fit: run {} (alpha {}) failed: {}", index, alpha, o.end.message));
+        fmt::format("muscle fit: run {} (variable {}) failed: {}", index, x, o.end.message));
   }
   std::ifstream summary(dir / "summary.json");
   out.peak_force_N = nlohmann::json::parse(summary).at("peak_force_N").get<double>();
   out.wall_s = o.wall_s;
-  progress << fmt::format("run {}: alpha {:.4g}, mu {:.4g} MPa, point stress {:.4g} MPa, peak "
-                          "force {:.4g} N ({:.1f} s)\n",
-                          index, alpha, out.mu_MPa, out.point_stress_MPa, out.peak_force_N,
-                          out.wall_s);
+  progress << fmt::format("run {}: alpha {:.4g}, mu {:.4g} MPa{}, point stress {:.4g} MPa, "
+                          "peak force {:.4g} N ({:.1f} s)\n",
+                          index, out.alpha, out.mu_MPa,
+                          spec.form == MuscleForm::stiffening
+                              ? fmt::format(" + share {:.4g} (mu2 {:.4g} MPa, alpha2 {:g})",
+                                            out.share, out.mu2_MPa, spec.stiffening_alpha)
+                              : "",
+                          out.point_stress_MPa, out.peak_force_N, out.wall_s)
+           << std::flush;
   return out;
 }
 
@@ -88,16 +102,60 @@ material::OgdenPronyParameters scaled_to_point(material::OgdenPronyParameters p,
   return p;
 }
 
-MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
-  if (spec.start.ogden.terms.size() != 1) {
-    throw std::invalid_argument(
-        fmt::format("muscle fit: expected a start set with one Ogden term, found {}",
-                    spec.start.ogden.terms.size()));
+material::OgdenPronyParameters stiffened_to_point(material::OgdenPronyParameters p, double alpha2,
+                                                  double share, const MuscleFitSpec& spec) {
+  // The first term alone scaled to the point target; then the second term's modulus that
+  // raises the pair's point stress to target / (1 - share), by secant steps (the stress is
+  // affine in mu_2 but for the pair's small volume change); finally both moduli scaled by
+  // (1 - share), which meets the target exactly (the stress is homogeneous of degree one in
+  // the mu's) and leaves the first term alone (1 - share) of it. A term's stress is not taken
+  // alone: a steep term by itself has a bulk modulus of its own that its stress rivals.
+  p = scaled_to_point(p, p.ogden.terms.front().alpha, spec);
+  const double target = spec.target_stress_MPa / (1.0 - share);
+  const auto residual = [&](double mu2) {
+    material::OgdenPronyParameters q = p;
+    q.ogden.terms = {p.ogden.terms.front(), {mu2, alpha2}};
+    return std::abs(point_compression_stress(q, spec.compression, spec.rate_per_s)) - target;
+  };
+  // A first guess from the incompressible uniaxial closed form, at the instantaneous modulus.
+  const double lam = 1.0 - spec.compression;
+  double m0 = -share * spec.target_stress_MPa /
+              std::abs(std::pow(lam, alpha2) - std::pow(lam, -0.5 * alpha2));
+  double m1 = 2.0 * m0;
+  double r0 = residual(m0);
+  double r1 = residual(m1);
+  for (int k = 0; k < 30 && std::abs(r1) > 1e-13 * target && r1 != r0; ++k) {
+    const double m2 = m1 - r1 * (m1 - m0) / (r1 - r0);
+    m0 = m1;
+    r0 = r1;
+    m1 = m2;
+    r1 = residual(m1);
   }
-  if (!(spec.alpha_lo > 0.0 && spec.alpha_hi > spec.alpha_lo)) {
+  p.ogden.terms = {p.ogden.terms.front(), {m1, alpha2}};
+  for (material::OgdenTerm& t : p.ogden.terms) {
+    t.mu_MPa *= 1.0 - share;
+  }
+  return p;
+}
+
+MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
+  const bool stiffening = spec.form == MuscleForm::stiffening;
+  if (stiffening ? spec.start.ogden.terms.empty() : spec.start.ogden.terms.size() != 1) {
+    throw std::invalid_argument(
+        fmt::format("muscle fit: expected a start set with {} Ogden term, found {}",
+                    stiffening ? "at least one" : "one", spec.start.ogden.terms.size()));
+  }
+  if (!stiffening && !(spec.alpha_lo > 0.0 && spec.alpha_hi > spec.alpha_lo)) {
     throw std::invalid_argument(
         fmt::format("muscle fit: expected 0 < alpha_lo < alpha_hi, found {} and {}", spec.alpha_lo,
                     spec.alpha_hi));
+  }
+  if (stiffening && !(spec.stiffening_alpha < 0.0 && spec.share_lo > 0.0 &&
+                      spec.share_hi > spec.share_lo && spec.share_hi < 1.0)) {
+    throw std::invalid_argument(fmt::format(
+        "muscle fit: expected stiffening alpha < 0 and 0 < share_lo < share_hi < 1, found {}, "
+        "{} and {}",
+        spec.stiffening_alpha, spec.share_lo, spec.share_hi));
   }
   if (YAML::LoadFile(spec.case_file)["setup"].as<std::string>("") != "sam-relaxation") {
     throw std::invalid_argument(
@@ -106,12 +164,14 @@ MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
   }
   MuscleFitResult result;
   int index = 0;
-  const auto run = [&](double alpha) {
-    result.runs.push_back(evaluate(spec, alpha, index++, progress));
+  // The search variable: alpha, or the log of the share (spanning decades).
+  const auto to_x = [&](double y) { return stiffening ? std::exp(y) : y; };
+  const auto run = [&](double y) {
+    result.runs.push_back(evaluate(spec, to_x(y), index++, progress));
     return result.runs.back().peak_force_N - spec.target_peak_force_N;
   };
-  double a = spec.alpha_lo;
-  double b = spec.alpha_hi;
+  double a = stiffening ? std::log(spec.share_lo) : spec.alpha_lo;
+  double b = stiffening ? std::log(spec.share_hi) : spec.alpha_hi;
   double fa = run(a);
   double fb = run(b);
   result.bracketed = fa * fb <= 0.0;
@@ -137,7 +197,7 @@ MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
   const MuscleFitRun& best = result.runs[result.best];
   result.converged = std::abs(best.peak_force_N - spec.target_peak_force_N) <=
                      spec.tolerance * spec.target_peak_force_N;
-  result.parameters = scaled_to_point(spec.start, best.alpha, spec);
+  result.parameters = muscle_at(spec, stiffening ? best.share : best.alpha);
   return result;
 }
 

@@ -67,13 +67,15 @@ QlvOgdenDamageParameters skin_parameters(const SkinRow& row, bool compression) {
   return p;
 }
 
-/// A one-term Ogden sub-tissue at the decade Prony rates 1000..0.1 /s (g in that order).
+/// A sub-tissue of one or two Ogden terms (second: mu = 0 for none) at the decade Prony rates
+/// 1000..0.1 /s (g in that order).
 struct TissueRow {
   std::string_view name;
   std::string_view source;
   double density_g_per_mm3;
   double poisson_ratio;
   OgdenTerm ogden;
+  OgdenTerm stiffening;    ///< a second term (mu_MPa 0: none)
   std::array<double, 5> g; ///< at 1000, 100, 10, 1, 0.1 /s
 };
 
@@ -86,16 +88,20 @@ constexpr std::array<TissueRow, 2> kTissues{{
      0.92e-3,
      0.4999,
      {0.004, 5.0},
+     {0.0, 0.0},
      {0.4, 0.2, 0.15, 0.1, 0.05}},
     {"muscle",
-     "skeletal muscle: alpha 7 (judgement, docs/notes/tissue-parameters.md), mu by dermadyn fit "
-     "muscle to 0.06 MPa true stress at 50 % compression, 183 /s (Balaraman et al. 2006, "
-     "reference data); the sam-relaxation peak force (109 N at 2 mm) does not reach the "
-     "source's ~500 N for any alpha in [3, 12] (examples/sam/calibrate-muscle.sh); nu = 0.49999 "
-     "(source ch. 7); density ICRP 1.04 g/cm^3",
+     "skeletal muscle, two targets at once as the source (ch. 7): 0.06 MPa true stress at 50 % "
+     "compression, 183 /s (Balaraman et al. 2006, reference data; met exactly) and the tube "
+     "test's ~500 N peak at the modelled sample's 66 % travel (495.6 N, ramp only, default "
+     "sam-relaxation mesh), by dermadyn fit muscle --stiffening-alpha -20 (2026-12-16, 4 FE "
+     "runs): alpha 7 (judgement, docs/notes/tissue-parameters.md) plus a term of exponent -20 "
+     "carrying 0.583 % of the point stress at 50 % (the source's sharp stiffening past 50 %); "
+     "nu = 0.49999 (source ch. 7); density ICRP 1.04 g/cm^3",
      1.04e-3,
      0.49999,
-     {0.006853776636, 7.0},
+     {0.0068138155231281606, 7.0},
+     {-3.5469534710306806e-10, -20.0},
      {0.45, 0.2, 0.15, 0.1, 0.05}},
 }};
 
@@ -106,6 +112,9 @@ OgdenPronyParameters tissue_parameters(const TissueRow& row) {
   p.density_g_per_mm3 = row.density_g_per_mm3;
   p.ogden.poisson_ratio = row.poisson_ratio;
   p.ogden.terms.push_back(row.ogden);
+  if (row.stiffening.mu_MPa != 0.0) {
+    p.ogden.terms.push_back(row.stiffening);
+  }
   p.volumetric = Volumetric::decoupled;
   for (std::size_t i = 0; i < row.g.size(); ++i) {
     p.prony.terms.push_back({row.g[i], kBeta_per_s[row.g.size() - 1 - i] * kPerSecondToPerMs});

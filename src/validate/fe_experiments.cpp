@@ -78,7 +78,8 @@ Overrides tube_mesh(bool quick) {
 std::vector<Row> tube(const FeOptions& o) {
   const TubeReference ref;
   const std::string experiment = "sub-system tube test, 66 % travel at 200 /s";
-  Overrides keys{{"material", o.material}, {"field_interval_ms", "0"}};
+  Overrides keys{
+      {"material", o.material}, {"muscle_material", o.muscle}, {"field_interval_ms", "0"}};
   for (const auto& k : tube_mesh(o.quick)) {
     keys.push_back(k);
   }

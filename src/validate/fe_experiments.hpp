@@ -37,6 +37,7 @@ using Task = std::function<std::vector<Row>()>;
 struct FeOptions {
   std::string material; ///< a set name or an absolute material-file path
   std::string label;    ///< the material as the scoreboard names it
+  std::string muscle;   ///< the sub-system's muscle: a set name or an absolute file path
   std::filesystem::path dir;
   bool quick = false; ///< coarse meshes
   int threads = 1;    ///< per run

@@ -43,9 +43,9 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 std::string markdown(const Scoreboard& b) {
   std::string md = "# dermadyn validation scoreboard\n\n";
-  md += fmt::format("{} · {} · {} · materials: {} · {:.1f} s\n\n", b.date_utc, b.version,
-                    b.quick ? "quick (coarse meshes)" : "full", fmt::join(b.materials, ", "),
-                    b.wall_s);
+  md += fmt::format("{} · {} · {} · materials: {} · muscle: {} · {:.1f} s\n\n", b.date_utc,
+                    b.version, b.quick ? "quick (coarse meshes)" : "full",
+                    fmt::join(b.materials, ", "), b.muscle, b.wall_s);
   md += "Experiments of the source dissertation (reference data); the dynamic indentation and the "
         "literature thresholds are validation only: no parameter is fitted to them.\n\n";
   int inside = 0;
@@ -74,6 +74,7 @@ nlohmann::json json(const Scoreboard& b) {
   j["version"] = b.version;
   j["quick"] = b.quick;
   j["materials"] = b.materials;
+  j["muscle"] = b.muscle;
   j["wall_s"] = b.wall_s;
   j["rows"] = nlohmann::json::array();
   for (const Row& r : b.rows) {

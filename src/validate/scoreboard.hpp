@@ -40,6 +40,7 @@ struct Scoreboard {
   std::string version;
   bool quick = false;
   std::vector<std::string> materials;
+  std::string muscle; ///< the sub-system's muscle
   std::vector<Row> rows;
   double wall_s = 0.0;
 };

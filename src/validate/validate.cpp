@@ -103,6 +103,15 @@ Scoreboard run_validation(const ValidateOptions& o, std::ostream& progress) {
   board.version = "dermadyn 0.1.0";
   board.quick = o.quick;
   board.materials = resolve_materials(o);
+  std::string muscle = o.muscle;
+  if (!std::holds_alternative<material::OgdenProny>(io::resolve_material(muscle))) {
+    throw std::invalid_argument(
+        fmt::format("--muscle {}: expected an ogden-prony material", muscle));
+  }
+  if (std::filesystem::path(muscle).has_extension()) {
+    muscle = std::filesystem::absolute(muscle).lexically_normal().string();
+  }
+  board.muscle = muscle;
   std::filesystem::create_directories(o.out);
   std::vector<Task> tasks;
   for (const std::string& name : board.materials) {
@@ -117,7 +126,7 @@ Scoreboard run_validation(const ValidateOptions& o, std::ostream& progress) {
       }
       return rows;
     });
-    for (Task& t : fe_tasks({name, label, dir, o.quick, o.threads})) {
+    for (Task& t : fe_tasks({name, label, muscle, dir, o.quick, o.threads})) {
       tasks.push_back(std::move(t));
     }
   }

@@ -19,6 +19,7 @@ namespace dermadyn::validate {
 
 struct ValidateOptions {
   std::vector<std::string> materials; ///< set names or files; empty: the three built-in sets
+  std::string muscle = "muscle";      ///< the sub-system's muscle (set or file)
   bool quick = false;                 ///< coarse meshes; one material (the first)
   std::filesystem::path study_dir;    ///< empty: no literature rows
   std::filesystem::path out;
