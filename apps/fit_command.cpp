@@ -376,6 +376,10 @@ void add_fit_muscle(CLI::App* fit, Action& action) {
                 "with --stiffening-alpha: largest share of the point stress in the second term")
       ->capture_default_str()
       ->check(CLI::Range(1e-8, 0.99));
+  c->add_option("--hold-ms", m->spec.hold_ms,
+                "hold after the ramp in each run (the filtered peak needs a record past it)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   c->add_option("--tolerance", m->spec.tolerance, "relative tolerance on the peak force")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 0.5));

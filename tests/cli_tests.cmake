@@ -21,7 +21,7 @@ cli_test(point_equibiaxial_file 0 "test-tissue equibiaxial"
          point --material ${DATA}/ogden_prony.yaml --path equibiaxial --stretch 1.3 --out ${OUT}/biax.csv)
 cli_test(point_poisson 0 "engineering UTS" point --poisson 0.495 --steps 200 --out ${OUT}/nu.csv)
 cli_test(material_list 0 "skin-upper-c +qlv-ogden-damage +G = 1.786 MPa" material list)
-cli_test(material_list_tissues 0 "muscle +ogden-prony +G = 0.02385 MPa, nu = 0.49999, K = 1192 MPa [(]decoupled[)]" material list)
+cli_test(material_list_tissues 0 "muscle +ogden-prony +G = 0.02356 MPa, nu = 0.49999, K = 1178 MPa [(]decoupled[)]" material list)
 cli_test(material_write 0 "wrote .*written.yaml" material write skin-upper-c --out ${OUT}/written.yaml)
 cli_test(material_show_file 0 "law: linear-viscoelastic" material show ${DATA}/lve.yaml)
 cli_test(version 0 "dermadyn 0\\.1\\.0" --version)
@@ -175,7 +175,7 @@ add_test(NAME cli.run_bad_far_field_blocks
          COMMAND bash -c "${DERMADYN} new sam-impact mesh_size_mm=3 far_field_one_point=skin,fat > ${OUT}/bad_far.yaml && ${EXPECT} nonzero 'bad_far.yaml:[0-9]+: key .far_field_one_point.: expected none, or block names of this set-up separated by commas [(]muscle, adipose, skin[)], found .fat.' -- ${DERMADYN} run ${OUT}/bad_far.yaml --out ${OUT}/bad_far")
 set_tests_properties(cli.run_bad_far_field_blocks PROPERTIES LABELS fast)
 add_test(NAME cli.sam_relaxation_coarse
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (600 < s['peak_force_N'] < 1100 and s['relaxed_fraction'] < 1.0 and s['results_valid']))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 hold_ms=1 field_interval_ms=0 > ${OUT}/samr.yaml && ${EXPECT} 0 'sam-relaxation: end time' -- ${DERMADYN} run ${OUT}/samr.yaml --out ${OUT}/samr && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samr/summary.json')); print(s['peak_force_N'], s['relaxed_fraction']); sys.exit(not (350 < s['peak_force_N'] < 550 and 0 < s['relaxed_fraction'] < 1.0 and s['results_valid'] and s['skin_failed'] == 0))\" && head -1 ${OUT}/samr/indenter_force.csv | grep -q 'time_ms,contact_N,filtered_N'")
 set_tests_properties(cli.sam_relaxation_coarse PROPERTIES LABELS fast)
 # The inverse-FE loop converges on a reachable peak force and keeps the point target.
 add_test(NAME cli.fit_muscle_coarse
@@ -184,7 +184,7 @@ set_tests_properties(cli.fit_muscle_coarse PROPERTIES LABELS fast)
 # The two-target fit with the stiffening term (coarse mesh, 66 % travel): converges on a
 # reachable peak force with the point stress kept, and the muscle file runs.
 add_test(NAME cli.fit_muscle_stiffening
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=3 coarse_size_mm=4 > ${OUT}/sams.yaml && ${EXPECT} 0 'muscle: alpha 7, mu [0-9.e-]+ MPa [+] alpha2 -20, mu2 -[0-9.e-]+ MPa [(]share [0-9.e-]+[)]; peak force (6[89][0-9]|7[01][0-9])[0-9.]* N [(]target 700 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/sams.yaml --start ${DATA}/muscle_one_term.yaml --stiffening-alpha -20 --share-min 0.001 --share-max 0.05 --target-peak-force-N 700 --tolerance 0.03 --out ${OUT}/sams_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/sams_muscle.yaml && grep -q 'converged: true' ${OUT}/sams_muscle.yaml && ${DERMADYN} point --material ${OUT}/sams_muscle.yaml --path uniaxial --stretch 0.4 --out ${OUT}/sams_point.csv")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 > ${OUT}/sams.yaml && ${EXPECT} 0 'muscle: alpha 7, mu [0-9.e-]+ MPa [+] alpha2 -20, mu2 -[0-9.e-]+ MPa [(]share [0-9.e-]+[)]; peak force 4[3-6][0-9][0-9.]* N [(]target 450 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/sams.yaml --start ${DATA}/muscle_one_term.yaml --stiffening-alpha -20 --share-min 0.001 --share-max 0.05 --target-peak-force-N 450 --tolerance 0.03 --out ${OUT}/sams_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/sams_muscle.yaml && grep -q 'converged: true' ${OUT}/sams_muscle.yaml && ${DERMADYN} point --material ${OUT}/sams_muscle.yaml --path uniaxial --stretch 0.4 --out ${OUT}/sams_point.csv")
 set_tests_properties(cli.fit_muscle_stiffening PROPERTIES LABELS fast)
 add_test(NAME cli.fit_muscle_stiffening_bad
          COMMAND ${EXPECT} nonzero "--stiffening-alpha: Value 5 not in range" -- $<TARGET_FILE:dermadyn> fit muscle --case ${DATA}/../expect.sh --stiffening-alpha 5 --out ${OUT}/never.yaml)

@@ -46,7 +46,7 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostre
     }
   }
   c["muscle_material"] = muscle.string();
-  c["hold_ms"] = "0";
+  c["hold_ms"] = fmt::format("{}", spec.hold_ms);
   c["field_interval_ms"] = "0";
   const std::filesystem::path case_path = dir / "case.yaml";
   std::ofstream(case_path) << c << '\n';
@@ -58,7 +58,9 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostre
         fmt::format("muscle fit: run {} (variable {}) failed: {}", index, x, o.end.message));
   }
   std::ifstream summary(dir / "summary.json");
-  out.peak_force_N = nlohmann::json::parse(summary).at("peak_force_N").get<double>();
+  const nlohmann::json s = nlohmann::json::parse(summary);
+  out.peak_force_N = s.at("peak_force_N").get<double>();
+  out.skin_failed = s.value("skin_failed", 0.0) == 1.0;
   out.wall_s = o.wall_s;
   progress << fmt::format("run {}: alpha {:.4g}, mu {:.4g} MPa{}, point stress {:.4g} MPa, "
                           "peak force {:.4g} N ({:.1f} s)\n",
@@ -68,6 +70,7 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostre
                                             out.share, out.mu2_MPa, spec.stiffening_alpha)
                               : "",
                           out.point_stress_MPa, out.peak_force_N, out.wall_s)
+           << (out.skin_failed ? "  (a skin element eroded: the peak is the intact block's)\n" : "")
            << std::flush;
   return out;
 }

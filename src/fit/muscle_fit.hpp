@@ -9,8 +9,8 @@
 /// The material-point stress is homogeneous of degree one in mu (Ogden, Prony and the
 /// decoupled bulk modulus all scale with it), so the point target is met exactly by scaling
 /// the mu's, and the FE peak force becomes a function of one shape variable, solved by
-/// bracketing and the Illinois variant of regula falsi, one relaxation run (ramp only) per
-/// evaluation. Two forms:
+/// bracketing and the Illinois variant of regula falsi, one relaxation run (the ramp and a short
+/// hold) per evaluation. Two forms:
 /// - `one_term`: sigma = mu (lam^a - lam^(-a/2)); the variable is alpha (the earlier form: its
 ///   peak force hardly moves with alpha).
 /// - `stiffening` (the source's "sudden stress increment beyond 50 %"): the start set's first
@@ -48,6 +48,9 @@ struct MuscleFitSpec {
   double share_lo = 1e-3;          ///< stiffening: bounds of the second term's share
   double share_hi = 0.1;
   double tolerance = 0.02; ///< relative, on the peak force
+  /// Hold after the ramp in every evaluation, ms: the filtered peak must not rest on the
+  /// record's last sample (a zero-phase filter keeps the end value, the unfiltered force).
+  double hold_ms = 1.0;
   int max_runs = 12;
   std::filesystem::path work_dir; ///< run_<k>/ per FE evaluation
   int threads = 0;
@@ -59,7 +62,8 @@ struct MuscleFitRun {
   double share;   ///< stiffening: the second term's share of the point stress (0 for one_term)
   double mu2_MPa; ///< stiffening: the second term's modulus (0 for one_term)
   double point_stress_MPa; ///< true stress at the target compression (negative)
-  double peak_force_N;
+  double peak_force_N;     ///< of the intact block (before any skin erosion)
+  bool skin_failed;        ///< a skin element eroded during the evaluation
   double wall_s;
 };
 

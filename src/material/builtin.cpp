@@ -93,15 +93,17 @@ constexpr std::array<TissueRow, 2> kTissues{{
     {"muscle",
      "skeletal muscle, two targets at once as the source (ch. 7): 0.06 MPa true stress at 50 % "
      "compression, 183 /s (Balaraman et al. 2006, reference data; met exactly) and the tube "
-     "test's ~500 N peak at the modelled sample's 66 % travel (495.6 N, ramp only, default "
-     "sam-relaxation mesh), by dermadyn fit muscle --stiffening-alpha -20 (2026-12-16, 4 FE "
-     "runs): alpha 7 (judgement, docs/notes/tissue-parameters.md) plus a term of exponent -20 "
-     "carrying 0.583 % of the point stress at 50 % (the source's sharp stiffening past 50 %); "
-     "nu = 0.49999 (source ch. 7); density ICRP 1.04 g/cm^3",
+     "test's ~500 N peak at the modelled sample's 66 % travel (501.1 N, filtered, ramp + 1 ms "
+     "hold, default sam-relaxation case: 1 mm mesh, flat indenter with a 2 mm edge rounding, "
+     "stiffness hourglass form), by dermadyn fit muscle --stiffening-alpha -20 (2026-12-16, 5 "
+     "FE runs, "
+     "examples/sam/calibrate-muscle.sh): alpha 7 (judgement, docs/notes/tissue-parameters.md) "
+     "plus a term of exponent -20 carrying 1.78 % of the point stress at 50 % (the source's "
+     "sharp stiffening past 50 %); nu = 0.49999 (source ch. 7); density ICRP 1.04 g/cm^3",
      1.04e-3,
      0.49999,
-     {0.0068138155231281606, 7.0},
-     {-3.5469534710306806e-10, -20.0},
+     {0.006731791304214762, 7.0},
+     {-1.0827446464912613e-09, -20.0},
      {0.45, 0.2, 0.15, 0.1, 0.05}},
 }};
 

@@ -7,8 +7,11 @@
 /// model, symmetry on x = 0 and y = 0, skin surface at z = 0.
 /// History: indenter force (x4), indenter displacement, compression, tube wall force (x4).
 /// `indenter_force.csv`: the contact force and the same low-passed (zero-phase Butterworth,
-/// force_filter_order poles, -3 dB at force_cutoff_hz). Summary (filtered force): peak_force_N,
-/// peak_time_ms, compression_at_peak, end_force_N, relaxed_fraction (end / peak force),
+/// force_filter_order poles, -3 dB at force_cutoff_hz). Summary (filtered force of the intact
+/// block, i.e. the record before any skin erosion, filtered alone, less its last 1 / cutoff
+/// where the filter's end holds the eroding element's spike): peak_force_N,
+/// peak_time_ms, compression_at_peak, skin_failed and skin_failure_time_ms, end_force_N and
+/// relaxed_fraction (1 - end / peak force; NaN unless the hold ran to its end intact),
 /// ramp_time_ms; peak_contact_force_N unfiltered.
 ///
 ///   dermadyn new sam-relaxation > relax.yaml && dermadyn run relax.yaml --out relax
@@ -20,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 
 namespace dermadyn::setups {
 namespace {
@@ -86,11 +90,12 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   run.model.controls.end_time_ms = end;
 
   run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",
-                       "wall_force_N"};
+                       "wall_force_N", "skin_eroded_elements"};
   run.probe.values = [total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
     const double travel = -row.bodies[0].displacement_mm(2);
     return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
-                               4.0 * row.contact_force_N[1].head<2>().norm()};
+                               4.0 * row.contact_force_N[1].head<2>().norm(),
+                               double(row.eroded_elements)}; // only the skin law erodes
   };
   // The penalty contact's force rings at the element frequencies: the load cell's record is
   // low-passed like the impact force (zero-phase Butterworth).
@@ -108,12 +113,31 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     return std::vector<SeriesTable>{
         sam::force_table("indenter_force", "contact_N", force(times, rows))};
   };
+  // The tissue's peak is that of the intact block: the record up to the last row before the
+  // first skin erosion, filtered alone (an erosion's force spike would otherwise be smeared
+  // into the filtered peak, or be the peak).
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
-    const sam::FilteredForce f = force(times, rows);
+    std::size_t intact = rows.size();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i][4] > 0.0) {
+        intact = i;
+        break;
+      }
+    }
+    const bool skin_failed = intact < rows.size();
+    const std::vector<double> before(times.begin(), times.begin() + std::ptrdiff_t(intact));
+    const std::vector<std::vector<double>> rows_before(rows.begin(),
+                                                       rows.begin() + std::ptrdiff_t(intact));
+    const sam::FilteredForce f =
+        before.size() >= 2 ? force(before, rows_before) : sam::FilteredForce{};
+    // A zero-phase filter keeps a record's last values: a record cut at an erosion ends on the
+    // eroding element's spike, so its last filter period (1 / cutoff) is not searched.
+    const double searched_to =
+        skin_failed ? times[intact - 1] - 1.0e3 / cutoff : std::numeric_limits<double>::infinity();
     double peak = 0.0;
     double peak_time = NAN;
-    for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
+    for (std::size_t i = 0; i < f.filtered_N.size() && f.times_ms[i] <= searched_to; ++i) {
       if (f.filtered_N[i] > peak) {
         peak = f.filtered_N[i];
         peak_time = f.times_ms[i];
@@ -122,15 +146,20 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     const double peak_compression =
         std::isnan(peak_time) ? NAN : std::min(peak_time / ramp, 1.0) * v.number("compression");
     double peak_raw = 0.0;
-    for (const auto& r : rows) {
-      peak_raw = std::max(peak_raw, r[0]);
+    for (std::size_t i = 0; i < rows_before.size() && times[i] <= searched_to; ++i) {
+      peak_raw = std::max(peak_raw, rows_before[i][0]);
     }
-    const double end_force = f.filtered_N.empty() ? NAN : f.filtered_N.back();
-    return SummaryEntries{
-        {"peak_force_N", peak},      {"peak_contact_force_N", peak_raw},
-        {"peak_time_ms", peak_time}, {"compression_at_peak", peak_compression},
-        {"end_force_N", end_force},  {"relaxed_fraction", peak > 0.0 ? end_force / peak : NAN},
-        {"ramp_time_ms", ramp}};
+    const bool held_to_end = !skin_failed && !times.empty() && times.back() >= end - 1e-9;
+    const double end_force = held_to_end ? f.filtered_N.back() : NAN;
+    return SummaryEntries{{"peak_force_N", peak},
+                          {"peak_contact_force_N", peak_raw},
+                          {"peak_time_ms", peak_time},
+                          {"compression_at_peak", peak_compression},
+                          {"skin_failed", skin_failed ? 1.0 : 0.0},
+                          {"skin_failure_time_ms", skin_failed ? times[intact] : NAN},
+                          {"end_force_N", end_force},
+                          {"relaxed_fraction", peak > 0.0 ? 1.0 - end_force / peak : NAN},
+                          {"ramp_time_ms", ramp}};
   };
   return run;
 }
@@ -147,8 +176,10 @@ Setup sam_relaxation_setup() {
       {"indenter", KeyKind::choice, "flat", "-",
        "flat-faced cylinder with a rounded edge, or hemispherical", 0, 0, "flat|hemispherical"},
       {"indenter_radius_mm", KeyKind::number, "7.625", "mm", "indenter radius", 0.1, 500.0},
-      {"indenter_edge_radius_mm", KeyKind::number, "0.5", "mm",
-       "flat indenter: rounding of the face's edge", 0.0, 500.0},
+      {"indenter_edge_radius_mm", KeyKind::number, "2", "mm",
+       "flat indenter: rounding of the face's edge (not published; at 0.5 mm the model's skin "
+       "tears at the edge before the peak, which the test did not report)",
+       0.0, 500.0},
       {"compression", KeyKind::number, "0.66", "-",
        "indenter travel as a fraction of the block's thickness (the source's modelled sample: "
        "0.66; its test series 0.5 +- 0.1)",
@@ -173,8 +204,12 @@ Setup sam_relaxation_setup() {
   }
   return {"sam-relaxation",
           "ramp-hold indentation of a skin-adipose-muscle block in a rigid tube (ch. 7)",
-          "source ch. 7 relaxation test (peak force of the order of 500 N)", std::move(keys),
-          build};
+          "source ch. 7 relaxation test (peak force of the order of 500 N)",
+          std::move(keys),
+          build,
+          // The viscous form let an adipose element invert in the hold at 66 % travel; the
+          // stiffness form runs the hold with hourglass energy 4.7 % of the internal.
+          {{"hourglass_form", "stiffness"}}};
 }
 
 } // namespace dermadyn::setups

@@ -68,7 +68,14 @@ std::vector<CaseKey> all_keys(const Setup& setup) {
       {"material", KeyKind::text, "skin-average", "-",
        "built-in set (dermadyn material list) or a material file, relative to the case file"}};
   keys.insert(keys.end(), setup.keys.begin(), setup.keys.end());
-  keys.insert(keys.end(), common_keys().begin(), common_keys().end());
+  for (CaseKey k : common_keys()) {
+    for (const auto& [name, value] : setup.common_defaults) {
+      if (k.key == name) {
+        k.default_value = value; // static storage: a literal of the set-up
+      }
+    }
+    keys.push_back(std::move(k));
+  }
   return keys;
 }
 

@@ -61,6 +61,8 @@ struct Setup {
   std::string_view reference; ///< the figure or standard it reproduces
   std::vector<CaseKey> keys;  ///< the set-up's own keys
   std::function<SetupRun(const CaseValues&, material::Material)> build;
+  /// Defaults of the common keys that differ for this set-up (key, value).
+  std::vector<std::pair<std::string_view, std::string_view>> common_defaults = {};
 };
 
 /// Every set-up, in the order `dermadyn new` lists them.

@@ -96,18 +96,25 @@ std::vector<Row> tube(const FeOptions& o) {
   hourglass.experiment_sd = 0.1;
   hourglass.experiment_text = "numerical quality: below 0.1";
   if (!run.ok) {
-    return {failed(peak, run), failed(relaxed, run), failed(hourglass, run)};
+    return {failed(peak, run), failed(relaxed, run), failed(hourglass, run),
+            failed(base_row(o, experiment, "skin_failed"), run)};
   }
   peak.value = number(run.summary, "peak_force_N");
-  const double end_force = number(run.summary, "end_force_N");
-  relaxed.value =
-      (std::isfinite(peak.value) && peak.value > 0.0) ? 1.0 - end_force / peak.value : NAN;
+  relaxed.value = number(run.summary, "relaxed_fraction");
   hourglass.value = number(run.summary, "hourglass_to_internal");
-  const std::string end = run.summary.value("end", "");
-  if (end != "end_time") {
-    relaxed.note = "the run ended before the hold's end: " + end;
+  Row skin = base_row(o, experiment, "skin_failed");
+  skin.experiment_text = "no tear reported";
+  skin.value = number(run.summary, "skin_failed");
+  peak = banded(peak);
+  if (skin.value == 1.0) {
+    const std::string at = fmt::format("skin eroded at {:.3f} ms (ramp ends at {:.3f} ms)",
+                                       number(run.summary, "skin_failure_time_ms"),
+                                       number(run.summary, "ramp_time_ms"));
+    skin.note = at;
+    peak.note += "; peak of the intact block, before the skin eroded";
+    relaxed.note = "the hold did not run intact: " + at;
   }
-  return {banded(peak), relaxed, banded(hourglass)};
+  return {peak, relaxed, banded(hourglass), skin};
 }
 
 Overrides impact_keys(const FeOptions& o, const std::string& region, double velocity,
