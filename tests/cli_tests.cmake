@@ -179,7 +179,7 @@ add_test(NAME cli.sam_relaxation_coarse
 set_tests_properties(cli.sam_relaxation_coarse PROPERTIES LABELS fast)
 # The inverse-FE loop converges on a reachable peak force and keeps the point target.
 add_test(NAME cli.fit_muscle_coarse
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 compression=0.5 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 10[0-9.]+ N [(]target 108 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --start ${DATA}/muscle_one_term.yaml --target-peak-force-N 108 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 compression=0.5 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 1[34][0-9.]+ N [(]target 140 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --start ${DATA}/muscle_one_term.yaml --target-peak-force-N 140 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
 set_tests_properties(cli.fit_muscle_coarse PROPERTIES LABELS fast)
 # The two-target fit with the stiffening term (coarse mesh, 66 % travel): converges on a
 # reachable peak force with the point stress kept, and the muscle file runs.

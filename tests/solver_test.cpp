@@ -379,7 +379,10 @@ TEST(ExplicitSolver, InvertedGaussPointOfAPackedSelectiveElementIsNamedByThePoin
     ASSERT_EQ(corner.nodes.size(), 1U);
     m.mesh.node_sets.push_back(corner);
     m.mesh.node_sets.push_back(others);
-    m.materials.push_back(material::builtin("muscle"));
+    // The one-term muscle: the built-in's stiffening term would collapse the step first.
+    auto muscle = std::get<material::OgdenProny>(material::builtin("muscle")).parameters();
+    muscle.ogden.terms.resize(1);
+    m.materials.push_back(material::OgdenProny(muscle));
     m.fixed = {{"others", {true, true, true}}};
     m.velocities = {{"corner", 0, Curve({{0.0, 0.0}})},
                     {"corner", 1, Curve({{0.0, 0.0}})},

@@ -113,6 +113,7 @@ material::OgdenPronyParameters stiffened_to_point(material::OgdenPronyParameters
   // (1 - share), which meets the target exactly (the stress is homogeneous of degree one in
   // the mu's) and leaves the first term alone (1 - share) of it. A term's stress is not taken
   // alone: a steep term by itself has a bulk modulus of its own that its stress rivals.
+  p.ogden.terms.resize(1); // a start set's own second term is replaced, not kept
   p = scaled_to_point(p, p.ogden.terms.front().alpha, spec);
   const double target = spec.target_stress_MPa / (1.0 - share);
   const auto residual = [&](double mu2) {
