@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Install the dependencies, build, and run the tests: the optimised build runs the default
-# (fast) set, then an ASan+UBSan build runs the same set again, less five long verification
+# (fast) set, then an ASan+UBSan build runs the same set again, less seven long verification
 # runs that the optimised build has just passed (Hertz contact, the calibration round trip,
-# the default indentation, the fit chain and the muscle fit: 2-14 minutes each under the
+# the default indentation, the fit chain, the two muscle fits and the quick validation
+# scoreboard: 2-20 minutes each under the
 # sanitizers; their code paths run under ASan in shorter tests), and three study checks (MPI
 # ranks, which OpenMPI's own allocations keep out of ASan; workers and threshold, 3 min each
 # there: the threads, store and scheduler run under ASan in the resume and report checks). `--all` also runs the slow validation runs
