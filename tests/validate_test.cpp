@@ -7,8 +7,12 @@
 #include "mesh/block_generator.hpp"
 #include "point/driver.hpp"
 #include "setups/setup.hpp"
+#include "study/analysis.hpp"
+#include "study/results_store.hpp"
+#include "study/study.hpp"
 #include "test_support.hpp"
 #include "validate/fe_experiments.hpp"
+#include "validate/literature.hpp"
 #include "validate/point_experiments.hpp"
 #include "validate/scoreboard.hpp"
 
@@ -131,6 +135,48 @@ TEST(Scoreboard, IsWrittenWithARowWhoseRunFailed) {
   EXPECT_EQ(j["rows"][1]["verdict"], "run failed");
   EXPECT_TRUE(j["rows"][1]["value"].is_null());
   EXPECT_EQ(j["rows"][0]["value"], 23.66);
+}
+
+TEST(Literature, ThresholdsAtTheLiteraturePointsAsRatios) {
+  // A store with a bracket per mass: fails at 100 / 60 / 20 m/s for 1 / 5 / 40 g, not 5 m/s below.
+  const auto dir = scratch("literature");
+  study::StudyDefinition d;
+  d.source = "test";
+  d.mode = study::Mode::matrix; // every stored case counts (no bisection path)
+  d.masses_g = {1, 5, 40};
+  d.configurations = {study::builtin_configuration("baseline")};
+  const std::vector<std::pair<double, double>> hi{{1, 100}, {5, 60}, {40, 20}};
+  {
+    study::ResultsStore store(dir / "results.sqlite");
+    store.save_study(d);
+    for (const auto& [m, v] : hi) {
+      for (const double u : {v - 5.0, v}) {
+        study::CaseResult r;
+        r.failed = u == v;
+        r.max_damage = 0.45;
+        const study::CaseSpec c{0, m, u};
+        store.commit(study::case_id(d, c), {"baseline", m, u, "setup: sam-impact\n", r, "t0"});
+      }
+    }
+  }
+  const std::vector<Row> rows = literature_rows(dir);
+  ASSERT_EQ(rows.size(), study::literature_thresholds().size());
+  // Bir et al.'s bands at the 12-gauge round's 2.158 g/cm^2: between the 5 and 40 g thresholds.
+  const double r = 8.636;
+  const double sd = study::sectional_density_g_cm2(5.8, 9.25);
+  const double s5 = study::sectional_density_g_cm2(5, r);
+  const double s40 = study::sectional_density_g_cm2(40, r);
+  ASSERT_GT(sd, s5);
+  const double v = 60.0 + std::log(sd / s5) / std::log(s40 / s5) * (20.0 - 60.0);
+  const double e = study::energy_density_J_cm2(sd * study::presented_area_cm2(r), v, r);
+  EXPECT_NEAR(rows[0].value, e, 1e-12 * e);
+  EXPECT_EQ(rows[0].verdict, Verdict::outside);
+  EXPECT_NE(rows[0].note.find("ratio"), std::string::npos) << rows[0].note;
+  // DiMaio's points: a ratio of energy densities; Jussila's: the range of the model's velocities.
+  EXPECT_TRUE(std::isfinite(rows[2].value));
+  EXPECT_NE(rows[2].note.find("ratio"), std::string::npos) << rows[2].note;
+  EXPECT_NE(rows.back().note.find("20-100 m/s"), std::string::npos) << rows.back().note;
+  EXPECT_THROW((void)literature_rows(scratch("empty")), std::runtime_error);
 }
 
 TEST(CaseRunner, ARunStoppedOnANumericalFailureWritesNoSetUpFigures) {
