@@ -183,7 +183,8 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
       const double elapsed = std::chrono::duration<double>(now - start).count();
       const double eta = row.time_ms > 0.0 ? elapsed * (end_ms - row.time_ms) / row.time_ms : 0.0;
       progress << fmt::format("t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s\n",
-                              row.time_ms, end_ms, row.cycle, row.time_step_ms, eta);
+                              row.time_ms, end_ms, row.cycle, row.time_step_ms, eta)
+               << std::flush; // a log file is read while it grows
       next_progress = now + std::chrono::seconds(2);
     }
   });
