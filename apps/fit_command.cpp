@@ -10,7 +10,8 @@
 ///   dermadyn fit damage --tension data/tension.csv --params qlv.yaml --out skin.yaml
 ///   dermadyn fit compression --compression data/compression.csv --params skin.yaml --out c.yaml
 ///   dermadyn fit weibull --points risk.csv --x energy_density_J_cm2 --y damage
-///   dermadyn new sam-relaxation > relax.yaml && dermadyn fit muscle --case relax.yaml --out m.yaml
+///   dermadyn new sam-relaxation > relax.yaml &&
+///     dermadyn fit muscle --case relax.yaml --stiffening-alpha -20 --out m.yaml
 
 #include "apps/commands.hpp"
 #include "fit/compression_fit.hpp"

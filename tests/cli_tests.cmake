@@ -193,6 +193,9 @@ set_tests_properties(cli.fit_muscle_stiffening_bad PROPERTIES LABELS fast)
 add_test(NAME cli.validate_quick
          COMMAND bash -c "${EXPECT} 0 'validate: [0-9]+ rows [(][0-9]+ inside their band, 0 failed[)]' -- ${DERMADYN} validate --quick --out ${OUT}/val && grep -q 'sub-system tube test, 66 % travel' ${OUT}/val/scoreboard.md && grep -q 'dynamic indentation, curved-sandwiched' ${OUT}/val/scoreboard.md && /usr/bin/python3 -c \"import json,sys; b=json.load(open('${OUT}/val/scoreboard.json')); q=[r['quantity'] for r in b['rows']]; print(len(q)); sys.exit(not (b['quick'] and len(q) >= 45 and 'peak force change at 120 mm' in q))\" && test -s ${OUT}/val/skin-average.png")
 set_tests_properties(cli.validate_quick PROPERTIES LABELS fast)
+add_test(NAME cli.fit_muscle_two_terms_one_term_form
+         COMMAND bash -c "${DERMADYN} new sam-relaxation > ${OUT}/sam2.yaml && ${EXPECT} 2 'expected a start set with one Ogden term, found 2 [(]fit a two-term set with --stiffening-alpha' -- ${DERMADYN} fit muscle --case ${OUT}/sam2.yaml --out ${OUT}/never2.yaml")
+set_tests_properties(cli.fit_muscle_two_terms_one_term_form PROPERTIES LABELS fast)
 cli_test(validate_bad_material nonzero "--material: expected a built-in set .*found 'skin-nonesuch'"
          validate --material skin-nonesuch --quick --out ${OUT}/val_bad)
 cli_test(validate_muscle_refused nonzero "--material muscle: expected a skin law"

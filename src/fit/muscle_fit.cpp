@@ -145,9 +145,11 @@ material::OgdenPronyParameters stiffened_to_point(material::OgdenPronyParameters
 MuscleFitResult fit_muscle(const MuscleFitSpec& spec, std::ostream& progress) {
   const bool stiffening = spec.form == MuscleForm::stiffening;
   if (stiffening ? spec.start.ogden.terms.empty() : spec.start.ogden.terms.size() != 1) {
-    throw std::invalid_argument(
-        fmt::format("muscle fit: expected a start set with {} Ogden term, found {}",
-                    stiffening ? "at least one" : "one", spec.start.ogden.terms.size()));
+    throw std::invalid_argument(fmt::format(
+        "muscle fit: expected a start set with {} Ogden term, found {}{}",
+        stiffening ? "at least one" : "one", spec.start.ogden.terms.size(),
+        stiffening ? ""
+                   : " (fit a two-term set with --stiffening-alpha, or --start a one-term set)"));
   }
   if (!stiffening && !(spec.alpha_lo > 0.0 && spec.alpha_hi > spec.alpha_lo)) {
     throw std::invalid_argument(
