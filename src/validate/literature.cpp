@@ -50,7 +50,6 @@ std::vector<Row> literature_rows(const std::filesystem::path& study_dir) {
       Row r;
       r.material = "study " + c.name;
       r.experiment = fmt::format("threshold, {}: {}", l.source, l.what);
-      r.source_model = "0.8-3.8 J/cm² (ch. 8, baseline: an order of magnitude low)";
       if (std::isfinite(l.sectional_density_g_cm2)) {
         r.quantity = "energy_density_J_cm2 (model / experiment)";
         r.experiment_text =
