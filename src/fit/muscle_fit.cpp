@@ -22,7 +22,7 @@ material::OgdenPronyParameters muscle_at(const MuscleFitSpec& spec, double x) {
              : stiffened_to_point(spec.start, spec.stiffening_alpha, x, spec);
 }
 
-/// One FE evaluation: the case with the muscle replaced, ramp only, no fields.
+/// One FE evaluation: the case with the muscle replaced, the ramp and spec.hold_ms, no fields.
 MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostream& progress) {
   MuscleFitRun out{};
   const material::OgdenPronyParameters p = muscle_at(spec, x);

@@ -91,6 +91,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
 
   run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",
                        "wall_force_N", "skin_eroded_elements"};
+  constexpr std::size_t eroded_column = 4; // skin_eroded_elements
   run.probe.values = [total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
     const double travel = -row.bodies[0].displacement_mm(2);
     return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
@@ -120,7 +121,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                     const std::vector<std::vector<double>>& rows) {
     std::size_t intact = rows.size();
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i][4] > 0.0) {
+      if (rows[i][eroded_column] > 0.0) {
         intact = i;
         break;
       }
@@ -133,8 +134,9 @@ SetupRun build(const CaseValues& v, material::Material skin) {
         before.size() >= 2 ? force(before, rows_before) : sam::FilteredForce{};
     // A zero-phase filter keeps a record's last values: a record cut at an erosion ends on the
     // eroding element's spike, so its last filter period (1 / cutoff) is not searched.
+    const double inf = std::numeric_limits<double>::infinity();
     const double searched_to =
-        skin_failed ? times[intact - 1] - 1.0e3 / cutoff : std::numeric_limits<double>::infinity();
+        !skin_failed ? inf : (intact > 0 ? times[intact - 1] - 1.0e3 / cutoff : -inf);
     double peak = 0.0;
     double peak_time = NAN;
     for (std::size_t i = 0; i < f.filtered_N.size() && f.times_ms[i] <= searched_to; ++i) {
