@@ -98,8 +98,7 @@ def main():
             board = json.load(f)
     except (OSError, json.JSONDecodeError) as e:
         sys.exit(f"{path}: expected a dermadyn scoreboard, found {e}")
-    for m in board.get("materials", []):
-        label = os.path.splitext(os.path.basename(m))[0] if m.endswith((".yaml", ".yml")) else m
+    for label in board.get("labels", []):
         d = os.path.join(out, label)
         fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
         tension(axes[0][0], d)

@@ -15,6 +15,7 @@
 #include "validate/literature.hpp"
 #include "validate/point_experiments.hpp"
 #include "validate/scoreboard.hpp"
+#include "validate/validate.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -93,6 +94,11 @@ TEST(Scoreboard, RelaxationRowsGiveOneRelaxedFractionPerHold) {
     EXPECT_LT(r.value, 0.95) << r.quantity;
   }
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "relaxation.csv"));
+}
+
+TEST(Scoreboard, EveryMaterialGetsItsOwnFolder) {
+  EXPECT_EQ(material_labels({"skin-average", "/a/skin.yaml", "/b/skin.yaml", "/c/skin.yml"}),
+            (std::vector<std::string>{"skin-average", "skin", "skin-2", "skin-3"}));
 }
 
 TEST(Scoreboard, ABadCaseComesBackAsAFailedRunWithTheKey) {

@@ -74,6 +74,7 @@ nlohmann::json json(const Scoreboard& b) {
   j["version"] = b.version;
   j["quick"] = b.quick;
   j["materials"] = b.materials;
+  j["labels"] = b.labels;
   j["muscle"] = b.muscle;
   j["wall_s"] = b.wall_s;
   j["rows"] = nlohmann::json::array();

@@ -40,7 +40,8 @@ struct Scoreboard {
   std::string version;
   bool quick = false;
   std::vector<std::string> materials;
-  std::string muscle; ///< the sub-system's muscle
+  std::vector<std::string> labels; ///< each material's name in the rows and its folder
+  std::string muscle;              ///< the sub-system's muscle
   std::vector<Row> rows;
   double wall_s = 0.0;
 };

@@ -11,6 +11,7 @@
 #include <ctime>
 #include <fmt/format.h>
 #include <mutex>
+#include <set>
 #include <thread>
 
 namespace dermadyn::validate {
@@ -71,6 +72,20 @@ std::vector<Row> run_tasks(const std::vector<Task>& tasks, int jobs, std::ostrea
 
 } // namespace
 
+std::vector<std::string> material_labels(const std::vector<std::string>& materials) {
+  std::vector<std::string> labels;
+  std::set<std::string> taken;
+  for (const std::string& m : materials) {
+    std::string label = folder_name(m);
+    for (int k = 2; taken.contains(label); ++k) {
+      label = fmt::format("{}-{}", folder_name(m), k);
+    }
+    taken.insert(label);
+    labels.push_back(label);
+  }
+  return labels;
+}
+
 std::vector<std::string> resolve_materials(const ValidateOptions& o) {
   std::vector<std::string> names = o.materials;
   if (names.empty()) {
@@ -114,8 +129,10 @@ Scoreboard run_validation(const ValidateOptions& o, std::ostream& progress) {
   board.muscle = muscle;
   std::filesystem::create_directories(o.out);
   std::vector<Task> tasks;
-  for (const std::string& name : board.materials) {
-    const std::string label = folder_name(name);
+  board.labels = material_labels(board.materials);
+  for (std::size_t i = 0; i < board.materials.size(); ++i) {
+    const std::string& name = board.materials[i];
+    const std::string& label = board.labels[i];
     const std::filesystem::path dir = o.out / label;
     std::filesystem::create_directories(dir);
     const material::Material m = io::resolve_material(name);

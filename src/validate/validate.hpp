@@ -32,6 +32,10 @@ struct ValidateOptions {
 /// any run.
 [[nodiscard]] std::vector<std::string> resolve_materials(const ValidateOptions& o);
 
+/// The scoreboard's name and folder of each material: a set's name or a file's stem, made
+/// unique by -2, -3, ... (a/skin.yaml and b/skin.yaml: skin, skin-2).
+[[nodiscard]] std::vector<std::string> material_labels(const std::vector<std::string>& materials);
+
 /// Runs everything and writes the scoreboard (also when rows failed). Progress lines go to
 /// `progress`. Throws only for bad options (before any run) or an unwritable output folder.
 [[nodiscard]] Scoreboard run_validation(const ValidateOptions& o, std::ostream& progress);
