@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <ctime>
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <mutex>
 #include <set>
@@ -18,12 +19,7 @@ namespace dermadyn::validate {
 namespace {
 
 std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &tm);
-  return text;
+  return fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::time(nullptr)));
 }
 
 /// A folder name for a material: its set name, or the file's stem.
