@@ -24,6 +24,8 @@
 #include "data/rank_sum.hpp"
 #include "data/table_checks.hpp"
 #include "data/tension_metrics.hpp"
+#include "io/input_error.hpp"
+#include "io/output_file.hpp"
 #include "io/table_csv.hpp"
 
 #include <filesystem>
@@ -40,10 +42,7 @@ const std::string stretch_col = "stretch";
 const std::string stress_col = "eng_stress_MPa";
 
 void write_json(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!(out << j.dump(2) << '\n') || !out.flush()) {
-    throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
-  }
+  io::write_file(path, j.dump(2) + "\n");
 }
 
 bool is_json(const std::string& path) {
@@ -58,8 +57,14 @@ struct MetricsArgs {
   std::string out;
 };
 
+/// A tension test's loading: the stretch rises row by row from a positive start (reversed or
+/// unloading rows would give a negative energy and meaningless moduli).
 data::TensionCurve read_tension(const std::string& path) {
-  const io::Table t = io::read_table(path, {{stretch_col, stress_col}, "", 2});
+  const io::Table t = io::read_table(path, {{stretch_col, stress_col}, stretch_col, 2});
+  if (!(t.column(stretch_col).front() > 0.0)) {
+    throw io::InputError(path, data::row_line(t, 0), stretch_col, "a positive stretch",
+                         fmt::format("{}", t.column(stretch_col).front()));
+  }
   return {t.column(stretch_col), t.column(stress_col),
           t.has("failed") ? t.column("failed") : std::vector<double>{}};
 }

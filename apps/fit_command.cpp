@@ -21,6 +21,7 @@
 #include "fit/synthesize.hpp"
 #include "fit/weibull_fit.hpp"
 #include "io/material_file.hpp"
+#include "io/output_file.hpp"
 #include "io/table_csv.hpp"
 
 #include <algorithm>
@@ -108,10 +109,7 @@ void write_result(
     text += fmt::format("    - {{file: \"{}\", nrmse: {:.5g}, points: {}}}\n", escaped(e.path),
                         e.nrmse, e.points);
   }
-  std::ofstream file(a.out);
-  if (!(file << text) || !file.flush()) {
-    throw std::runtime_error(fmt::format("{}: cannot write the material file", a.out));
-  }
+  io::write_file(a.out, text);
   const fs::path dir = a.out + ".curves";
   fs::create_directories(dir);
   std::vector<std::string> names;
@@ -224,14 +222,11 @@ int run_weibull(const FitArgs& a) {
              "points\n",
              w.scale, w.shape, w.rmse, w.r2, w.points);
   if (!a.out.empty()) {
-    std::ofstream out(a.out);
-    out << fmt::format(
-        "{{\n  \"scale\": {:.10g},\n  \"shape\": {:.10g},\n  \"rmse\": {:.6g},\n"
-        "  \"r2\": {:.8g},\n  \"points\": {},\n  \"x\": \"{}\",\n  \"y\": \"{}\"\n}}\n",
-        w.scale, w.shape, w.rmse, w.r2, w.points, a.x_column, a.y_column);
-    if (!out) {
-      throw std::runtime_error(fmt::format("{}: cannot write", a.out));
-    }
+    io::write_file(
+        a.out,
+        fmt::format("{{\n  \"scale\": {:.10g},\n  \"shape\": {:.10g},\n  \"rmse\": {:.6g},\n"
+                    "  \"r2\": {:.8g},\n  \"points\": {},\n  \"x\": \"{}\",\n  \"y\": \"{}\"\n}}\n",
+                    w.scale, w.shape, w.rmse, w.r2, w.points, a.x_column, a.y_column));
     fmt::print("wrote {}\n", a.out);
   }
   return 0;
@@ -300,10 +295,7 @@ int run_muscle(MuscleArgs a) {
       columns[i].push_back(values[i]);
     }
   }
-  std::ofstream file(a.out);
-  if (!(file << text) || !file.flush()) {
-    throw std::runtime_error(fmt::format("{}: cannot write the material file", a.out));
-  }
+  io::write_file(a.out, text);
   io::write_table(
       a.spec.work_dir / "runs.csv",
       {"alpha", "mu_MPa", "share", "mu2_MPa", "point_stress_MPa", "peak_force_N", "wall_s"},

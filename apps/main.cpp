@@ -9,9 +9,30 @@
 #include "material/parameter.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fmt/format.h>
+#include <unistd.h>
+
+namespace {
+
+/// OpenMP's threads spin while they wait for work unless OMP_WAIT_POLICY says "passive", and
+/// the runtime reads it once, when it loads, before main. On a machine shared with other work
+/// spinning made small runs 10-80x slower on 2 threads than on 1 (issue 29), so unless the user
+/// chose a policy, dermadyn starts itself again with the passive one (the same process: exec
+/// keeps its id, its arguments and its open files). If that fails it goes on as it is.
+void wait_passively(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) {
+    return;
+  }
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) == 0) {
+    execv("/proc/self/exe", argv);
+  }
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
+  wait_passively(argv);
   CLI::App app{"dermadyn: QLV-Ogden skin damage and blunt-impact laceration prediction"};
   app.set_version_flag("--version", "dermadyn 0.1.0");
   app.require_subcommand(1);
@@ -27,10 +48,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message; a bad command line is bad input like any other (exit 2), and
+    // --help and --version end well (0).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    return action();
+    const int status = action();
+    // `new > file` on a full disk: what reached standard output is checked like any file.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+      fmt::print(stderr, "dermadyn: error: standard output: cannot write\n");
+      return 1;
+    }
+    return status;
   } catch (const dermadyn::io::InputError& e) {
     fmt::print(stderr, "dermadyn: error: {}\n", e.what());
   } catch (const dermadyn::material::InvalidParameter& e) {

@@ -7,6 +7,7 @@
 
 #include "apps/commands.hpp"
 #include "io/material_file.hpp"
+#include "io/output_file.hpp"
 
 #include <fmt/format.h>
 #include <fstream>
@@ -42,10 +43,7 @@ int write_material(const std::string& which, const std::string& out) {
     fmt::print("{}", text);
     return 0;
   }
-  std::ofstream file(out);
-  if (!(file << text) || !file.flush()) {
-    throw std::runtime_error(fmt::format("{}: cannot write the material file", out));
-  }
+  io::write_file(out, text);
   fmt::print("wrote {}\n", out);
   return 0;
 }

@@ -37,6 +37,11 @@ int run_new(const NewArgs& a) {
     if (eq == std::string::npos || eq == 0) {
       throw io::InputError("command line", 0, "", "key=value", "'" + kv + "'");
     }
+    // A line break or '#' in the text would write a key (or hide a value) of its own.
+    if (kv.find_first_of("\r\n#") != std::string::npos) {
+      throw io::InputError("command line", 0, kv.substr(0, eq), "a value on one line without '#'",
+                           fmt::format("'{}'", kv.substr(eq + 1, 60)));
+    }
     overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
   if (a.setup == "study") {

@@ -9,6 +9,8 @@
 #include "io/case_runner.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -22,22 +24,51 @@ struct RunArgs {
   int threads = 0;
 };
 
+/// Set by the first SIGINT or SIGTERM: the run ends after the cycle it is in, with its summary
+/// and tables written. The handler is then the default again, so a second signal ends the
+/// process at once.
+std::atomic<bool> stop_requested{false};
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "set from a signal handler");
+
+extern "C" void on_stop_signal(int signal) {
+  stop_signal.store(signal, std::memory_order_relaxed);
+  stop_requested.store(true, std::memory_order_relaxed);
+}
+
+void catch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESETHAND; // the second signal takes the default action: exit now
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
 int run_run(const RunArgs& a) {
   io::LoadedCase loaded = io::load_case(a.case_file);
   const std::string out =
       a.out.empty() ? std::filesystem::path(a.case_file).replace_extension("").string() : a.out;
-  const io::CaseOutcome o = io::run_case(loaded, out, a.threads, std::cerr);
+  catch_stop_signals();
+  const io::CaseOutcome o = io::run_case(loaded, out, a.threads, std::cerr, &stop_requested);
   std::string how = o.end.reason == solver::RunEnd::Reason::failed
                         ? std::string("FAILED")
                         : std::string(io::end_reason_key(o.end.reason));
   std::replace(how.begin(), how.end(), '_', ' '); // "first erosion", "impactor stopped"
 
-  fmt::print("{}: {} after {} cycles in {:.2f} s; wrote {}/history.csv, summary.json, "
-             "fields.pvd\n",
-             loaded.setup->name, how, o.cycles, o.wall_s, out);
+  const int frames = o.summary.value("field_frames", 0);
+  fmt::print("{}: {} after {} cycles in {:.2f} s; wrote {}/history.csv, summary.json{}\n",
+             loaded.setup->name, how, o.cycles, o.wall_s, out,
+             frames > 0 ? fmt::format(", fields.pvd ({} frames)", frames) : std::string());
   if (o.end.reason == solver::RunEnd::Reason::failed) {
     fmt::print(stderr, "dermadyn: error: {} (outputs so far kept in {})\n", o.end.message, out);
     return 1;
+  }
+  if (o.end.reason == solver::RunEnd::Reason::interrupted) {
+    fmt::print(stderr, "dermadyn: {} by signal {} (outputs so far kept in {})\n", o.end.message,
+               stop_signal.load(), out);
+    return 128 + stop_signal.load(); // as a shell reports a process the signal ended
   }
   return 0;
 }

@@ -8,6 +8,7 @@
 ///   dermadyn report baseline                   # baseline/report.md and its PNGs
 
 #include "apps/commands.hpp"
+#include "io/folder_lock.hpp"
 #include "study/mpi.hpp"
 #include "study/report.hpp"
 #include "study/study_file.hpp"
@@ -44,7 +45,8 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
   const auto start = std::chrono::steady_clock::now();
   study::check_configurations(s);
   std::filesystem::create_directories(a.out);
-  const study::FolderLock lock(a.out);
+  // A second study on the same folder would run the same cases twice: refused.
+  const io::FolderLock lock(a.out, "results.lock", "study");
   study::ResultsStore store(std::filesystem::path(a.out) / "results.sqlite");
   study::check_store(s, store);
   store.save_study(s);

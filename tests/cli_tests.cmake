@@ -50,7 +50,7 @@ cli_test(bad_rate_flag nonzero "--rate-per-s: expected a positive strain rate"
 cli_test(bad_path nonzero "unknown path 'shear'" point --path shear --out ${OUT}/x.csv)
 cli_test(missing_out nonzero "--out is required" point)
 cli_test(missing_subcommand nonzero "A subcommand is required" )
-cli_test(bad_out_dir nonzero "cannot open for writing" point --steps 10 --out /nonexistent/dir/x.csv)
+cli_test(bad_out_dir nonzero "/nonexistent/dir/x.csv: cannot write \\(No such file or directory\\)" point --steps 10 --out /nonexistent/dir/x.csv)
 
 # Case files: new and run.
 add_test(NAME cli.new_and_run_single_element
@@ -122,6 +122,10 @@ cli_test(data_ranksum 0 "two-sided p = 0\\.0285714 \\(exact"
 cli_test(data_ranksum_lists 0 "p = 0\\.1 \\(exact" data ranksum --a 4,5,6 --b 1,2,3)
 cli_test(data_bad_missing_column nonzero "data_missing_column.csv:1: key 'eng_stress_MPa': expected a column"
          data metrics ${DATA}/data_missing_column.csv)
+cli_test(data_bad_reversed nonzero "data_reversed.csv:4: key 'stretch': expected a value above the previous row's 1.2"
+         data metrics ${DATA}/data_reversed.csv)
+cli_test(data_bad_negative_stretch nonzero "data_negative_stretch.csv:2: key 'stretch': expected a positive stretch, found -5"
+         data metrics ${DATA}/data_negative_stretch.csv)
 cli_test(data_bad_nan nonzero "data_nan.csv:4: key 'eng_stress_MPa': expected a finite number, found 'nan'"
          data corridor ${DATA}/data_nan.csv ${DATA}/data_tension_a.csv --out ${OUT}/data_x.csv)
 cli_test(data_bad_filter_column nonzero "data_signal.csv:1: key 'forc_N': expected a column 'forc_N'"
@@ -219,6 +223,21 @@ set_tests_properties(cli.bad_sam_filter PROPERTIES LABELS fast)
 add_test(NAME cli.bad_sam_edge
          COMMAND bash -c "${DERMADYN} new sam-impact impactor_edge_radius_mm=30 > ${OUT}/same.yaml && ${EXPECT} nonzero \"same.yaml:[0-9]+: key 'impactor_edge_radius_mm': expected an edge radius at most the radius 20 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/same.yaml --out ${OUT}/same")
 set_tests_properties(cli.bad_sam_edge PROPERTIES LABELS fast)
+
+# The output folder and outputs of a run when things go wrong (tests/run_cli.sh): a full
+# disk, a second run on one folder, a rerun, SIGTERM.
+foreach(check full_disk lock rerun signal)
+  add_test(NAME cli.run_${check}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh ${check} ${DERMADYN} ${OUT})
+  set_tests_properties(cli.run_${check} PROPERTIES LABELS fast)
+endforeach()
+cli_test(new_line_break_in_value nonzero "key 'material': expected a value on one line"
+         new single-element "material=skin-average\nend_stretch: 3")
+cli_test(bad_case_directory 2 "data: expected a readable YAML file, found a directory"
+         run ${DATA} --out ${OUT}/x)
+cli_test(bad_threads_zero 2 "--threads: Value 0 not in range" run ${DATA}/case_se.yaml --threads 0)
+cli_test(bad_tolerance nonzero "key 'threshold_tolerance_m_s': expected at least 1.5e-07 m/s"
+         study ${DATA}/bad_study_tolerance.yaml --out ${OUT}/bad_study)
 
 # Impact studies (tests/study_cli.sh): workers, MPI ranks, threshold against matrix, kill and
 # resume, report.

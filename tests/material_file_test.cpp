@@ -103,7 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_mu_alpha.yaml", 8, "ogden.mu_MPa", "sum mu_j a_j > 0"},
         BadFile{"bad_missing_key.yaml", 13, "damage.failure_stretch", "this key to be present"},
         BadFile{"bad_rate.yaml", 12, "prony.beta_per_s[2]", "found -10"},
-        BadFile{"bad_law.yaml", 2, "law", "qlv-ogden-damage"}),
+        BadFile{"bad_law.yaml", 2, "law", "qlv-ogden-damage"},
+        BadFile{"bad_duplicate_key.yaml", 10, "ogden.mu_MPa", "again (first at line 8)"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
       const std::string file = info.param.file;
       return file.substr(0, file.find('.'));

@@ -5,15 +5,18 @@
 #include "io/input_error.hpp"
 #include "study/analysis.hpp"
 #include "study/results_store.hpp"
+#include "study/runner.hpp"
 #include "study/scheduler.hpp"
 #include "study/study_file.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <set>
+#include <sstream>
 
 namespace dermadyn::study {
 namespace {
@@ -100,6 +103,27 @@ TEST(StudyScheduler, BisectionBracketsTheThresholdWithinTolerance) {
     EXPECT_LT(std::max(tm[i].lo_m_s, tt[i].lo_m_s), std::min(tm[i].hi_m_s, tt[i].hi_m_s));
     EXPECT_LE(tm[i].hi_m_s - tm[i].lo_m_s, d.velocity_step_m_s);
   }
+}
+
+TEST(StudyScheduler, BisectionEndsAtTheVelocitiesResolution) {
+  // A tolerance under a double's spacing near the threshold: the search must stop where the
+  // midpoint rounds onto an end, not ask for it again (it spun forever before).
+  StudyDefinition d = small_study(Mode::threshold);
+  d.tolerance_m_s = 1e-300;
+  d.masses_g = {1};
+  Scheduler s(d, {});
+  const std::vector<std::string> ids = drive(s, d, 10000);
+  EXPECT_TRUE(s.finished());
+  EXPECT_LT(ids.size(), 100u); // about 53 halvings of a 145 m/s bracket, and both bounds
+  EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()).size(), ids.size());
+  const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
+    const auto it = s.results().find(case_id(d, c));
+    return it == s.results().end() ? nullptr : &it->second;
+  };
+  const Bisection b = bisect(d, 0, 1, lookup);
+  EXPECT_TRUE(b.wanted.empty());
+  EXPECT_EQ(std::nextafter(b.lo_m_s, 1000.0), b.hi_m_s);
+  EXPECT_EQ(b.hi_m_s, 97.3);
 }
 
 TEST(StudyScheduler, BoundsOutsideTheThreshold) {
@@ -310,6 +334,68 @@ TEST(StudyStore, RoundTripAndOneRowPerCase) {
   std::filesystem::remove(file);
 }
 
+TEST(StudyStore, AnErrorIsReplacedByItsRetryAndAResultIsNot) {
+  const std::filesystem::path file = temp("retry.sqlite");
+  std::filesystem::remove(file);
+  const StudyDefinition d = small_study(Mode::matrix);
+  ResultsStore store(file);
+  CaseResult error;
+  error.ok = false;
+  error.end = kErrorEnd;
+  error.message = "std::bad_alloc";
+  store.commit("baseline/m1g/v5ms", {"baseline", 1, 5, "x", error, "t0"});
+  const CaseResult good = synthetic({0, 1, 5});
+  store.commit("baseline/m1g/v5ms", {"baseline", 1, 5, "x", good, "t1"}); // the retry
+  EXPECT_EQ(store.cases().at("baseline/m1g/v5ms").worker, "t1");
+  EXPECT_THROW(store.commit("baseline/m1g/v5ms", {"baseline", 1, 5, "x", good, "t2"}),
+               std::runtime_error);
+  // A resumed study runs an error again, and not a numerical failure.
+  CaseResult numerical;
+  numerical.ok = false;
+  numerical.end = "failed";
+  store.commit("baseline/m1g/v10ms", {"baseline", 1, 10, "x", numerical, "t0"});
+  store.commit("baseline/m1g/v15ms", {"baseline", 1, 15, "x", error, "t0"});
+  std::ostringstream progress;
+  Coordinator coordinator(d, store, progress);
+  std::set<std::string> handed;
+  while (const std::optional<Task> t = coordinator.take()) {
+    handed.insert(t->id);
+  }
+  EXPECT_EQ(handed.count("baseline/m1g/v15ms"), 1u);
+  EXPECT_EQ(handed.count("baseline/m1g/v10ms"), 0u);
+  EXPECT_EQ(handed.count("baseline/m1g/v5ms"), 0u);
+  EXPECT_EQ(coordinator.cases_from_store(), 2);
+  std::filesystem::remove(file);
+}
+
+TEST(StudyStore, ADamagedStoreIsRefusedOnOpen) {
+  const std::filesystem::path file = temp("torn.sqlite");
+  std::filesystem::remove(file);
+  {
+    ResultsStore store(file);
+    const std::string text(3000, 'k'); // a page or so a case
+    for (int v = 1; v <= 40; ++v) {
+      store.commit(fmt::format("baseline/m1g/v{}ms", v),
+                   {"baseline", 1, double(v), text, synthetic({0, 1, double(v)}), "t0"});
+    }
+  }
+  ASSERT_GT(std::filesystem::file_size(file), 16u * 4096u);
+  { // a torn page: 4 KB of zeros in the middle of the file
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(8 * 4096);
+    const std::string zeros(4096, '\0');
+    f.write(zeros.data(), std::streamsize(zeros.size()));
+  }
+  try {
+    const ResultsStore damaged(file);
+    ADD_FAILURE() << "a torn store was opened";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the results store is damaged"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(file);
+}
+
 TEST(StudyFile, NewStudyReadsBack) {
   const std::filesystem::path file = temp("all.yaml");
   std::ofstream(file) << study_yaml({{"configurations", "all"}, {"mesh_size_mm", "3"}});
@@ -345,6 +431,13 @@ TEST(StudyFile, RefusesWithLineAndKey) {
   refuses(head + "configurations: []\n", 7, "configurations");
   refuses(head + "case: 3\nconfigurations:\n  - name: a\n", 7, "case");
   refuses("mode: sweep\n" + head.substr(13) + "configurations:\n  - name: a\n", 1, "mode");
+  const std::string one = "configurations:\n  - name: a\n";
+  std::string fine = head;
+  fine.replace(fine.find("tolerance_m_s: 1"), 16, "tolerance_m_s: 1e-12");
+  refuses(fine + one, 6, "threshold_tolerance_m_s");
+  std::string dense = head;
+  dense.replace(dense.find("step_m_s: 5"), 11, "step_m_s: 1e-9");
+  refuses(dense + one, 5, "velocity_step_m_s");
   std::filesystem::remove(file);
 }
 

@@ -37,6 +37,13 @@ TEST(TableCsv, ReadsColumnsByNameAndWritesThemBack) {
   EXPECT_EQ(back.columns, t.columns);
 }
 
+TEST(TableCsv, ReadsASpreadsheetsByteOrderMark) {
+  const TableRules rules{{"time_ms", "stretch"}, "time_ms", 2};
+  const Table t = read_table(write("bom", "\xEF\xBB\xBFtime_ms,stretch\n0,1\n1,1.25\n"), rules);
+  EXPECT_EQ(t.names.front(), "time_ms");
+  EXPECT_EQ(t.column("time_ms")[1], 1.0);
+}
+
 TEST(TableCsv, RefusesMissingColumnsBadValuesAndNonMonotonicTime) {
   const TableRules rules{{"time_ms", "true_stress_MPa"}, "time_ms", 2};
   EXPECT_NE(refusal("missing", "time_ms,stress\n0,1\n1,2\n", rules)
@@ -58,6 +65,21 @@ TEST(TableCsv, RefusesMissingColumnsBadValuesAndNonMonotonicTime) {
             std::string::npos);
   EXPECT_NE(refusal("empty", "", rules).find("expected a header line"), std::string::npos);
   EXPECT_THROW((void)read_table("/nonexistent/x.csv", rules), InputError);
+  EXPECT_NE(refusal("twice", "time_ms,true_stress_MPa,time_ms\n0,1,0\n1,2,1\n", rules)
+                .find(":1: key 'time_ms': expected each column name once, found 'time_ms' as "
+                      "columns 1 and 3"),
+            std::string::npos);
+  try {
+    (void)read_table(std::filesystem::temp_directory_path(), rules);
+    ADD_FAILURE() << "a directory was read as a table";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("found a directory"), std::string::npos) << e.what();
+  }
+  // A pasted value is cut in the message, with its length.
+  const std::string huge(100000, '7');
+  const std::string cut = refusal("huge", "time_ms,true_stress_MPa\n0,1\n1,x" + huge + "\n", rules);
+  EXPECT_LT(cut.size(), 600u);
+  EXPECT_NE(cut.find("(100003 characters)"), std::string::npos) << cut.substr(0, 600);
 }
 
 } // namespace

@@ -1,9 +1,12 @@
 #include "io/case_runner.hpp"
 
 #include "io/field_writer.hpp"
+#include "io/output_file.hpp"
+#include "io/run_folder.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -54,9 +57,11 @@ std::vector<std::string> body_columns(const solver::Model& m) {
   return names;
 }
 
-void write_profile(const std::filesystem::path& path, const std::vector<std::string>& columns,
+void write_profile(RunFolder& folder, const std::string& name,
+                   const std::vector<std::string>& columns,
                    const std::vector<std::vector<double>>& rows) {
-  std::ofstream out(path);
+  folder.record(name);
+  OutputFile out(folder.dir() / name);
   for (std::size_t i = 0; i < columns.size(); ++i) {
     out << (i ? "," : "") << columns[i];
   }
@@ -67,6 +72,7 @@ void write_profile(const std::filesystem::path& path, const std::vector<std::str
     }
     out << '\n';
   }
+  out.commit();
 }
 
 double finite_or_nan(double v) {
@@ -85,6 +91,8 @@ const char* end_reason_key(solver::RunEnd::Reason reason) {
     return "impactor_stopped";
   case solver::RunEnd::Reason::body_left:
     return "impactor_left";
+  case solver::RunEnd::Reason::interrupted:
+    return "interrupted";
   case solver::RunEnd::Reason::failed:
     break;
   }
@@ -92,18 +100,24 @@ const char* end_reason_key(solver::RunEnd::Reason reason) {
 }
 
 CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
-                     std::ostream& progress) {
+                     std::ostream& progress, const std::atomic<bool>* stop) {
   if (threads > 0) {
     omp_set_num_threads(threads);
   }
-  std::filesystem::create_directories(out_dir);
+  RunFolder folder(out_dir);
   setups::SetupRun& run = loaded.run;
   solver::ExplicitSolver solver(run.model);
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
+  progress << fmt::format("{}: {} elements, {} nodes, {} thread(s), OpenMP waiting {}\n",
+                          loaded.setup->name, run.model.mesh.element_count(),
+                          run.model.mesh.node_count(), omp_get_max_threads(),
+                          wait_policy != nullptr ? wait_policy : "as the runtime's default")
+           << std::flush;
 
-  std::ofstream history(out_dir / "history.csv");
-  if (!history) {
-    throw std::runtime_error(fmt::format("{}: cannot write", (out_dir / "history.csv").string()));
-  }
+  folder.record("history.csv");
+  const std::filesystem::path history_path = out_dir / "history.csv";
+  std::ofstream history(history_path);
+  check_written(history, history_path);
   history << "time_ms,time_step_ms,cycle,kinetic_mJ,internal_mJ,hourglass_mJ,bulk_viscous_mJ,"
              "external_work_mJ,eroded_mJ,contact_mJ,friction_mJ,energy_balance_error,"
              "eroded_elements,max_damage";
@@ -120,6 +134,10 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
 
   FieldWriter fields(out_dir);
   const double field_interval = loaded.values.number("field_interval_ms");
+  if (field_interval > 0.0) {
+    folder.record("fields.pvd");
+    folder.record("fields");
+  }
   double next_field = 0.0;
   std::vector<double> times;
   std::vector<std::vector<double>> probes;
@@ -131,73 +149,78 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   auto next_progress = start + std::chrono::seconds(2);
   const double end_ms = run.model.controls.end_time_ms;
 
-  const solver::RunEnd end = solver.run([&](const solver::HistoryRow& row) {
-    const solver::Energy& e = row.energy;
-    balance.emplace_back(e.balance_error(), e.scale());
-    if (row.eroded_elements == 0 && e.internal > 0.0) {
-      hourglass_ratio = e.hourglass / e.internal;
-    }
-    history << fmt::format(
-        "{:.9g},{:.6g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.3g},{},{:.6g}",
-        row.time_ms, row.time_step_ms, row.cycle, e.kinetic, e.internal, e.hourglass,
-        e.bulk_viscous, e.external_work, e.eroded, e.contact, e.friction, e.balance_error(),
-        row.eroded_elements, row.max_damage);
-    const auto vec = [&](const tensor::Vec3& r) {
-      history << fmt::format(",{:.9g},{:.9g},{:.9g}", r(0), r(1), r(2));
-    };
-    for (const tensor::Vec3& r : row.reaction_N) {
-      vec(r);
-    }
-    for (const solver::HistoryRow::Body& b : row.bodies) {
-      vec(b.displacement_mm);
-      vec(b.velocity_mm_per_ms);
-      vec(b.contact_force_N);
-    }
-    for (std::size_t p = 0; p < row.contact_force_N.size(); ++p) {
-      vec(row.contact_force_N[p]);
-      history << ',' << row.contact_nodes[p];
-    }
-    std::vector<double> values = run.probe.values(solver, row);
-    if (values.size() != run.probe.columns.size()) {
-      throw std::logic_error(fmt::format("set-up {}: {} probe values for {} columns",
-                                         loaded.setup->name, values.size(),
-                                         run.probe.columns.size()));
-    }
-    for (const double v : values) {
-      history << fmt::format(",{:.9g}", v);
-    }
-    history << '\n';
-    history.flush();
-    times.push_back(row.time_ms);
-    probes.push_back(std::move(values));
-    if (run.profile && row.eroded_elements == 0) {
-      profile_rows = run.profile->rows(solver);
-    }
-    last = row;
-    if (field_interval > 0.0 && row.time_ms >= next_field * (1.0 - 1e-12)) {
-      fields.write(solver);
-      next_field = row.time_ms + field_interval;
-    }
-    const auto now = Clock::now();
-    if (now >= next_progress) {
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double eta = row.time_ms > 0.0 ? elapsed * (end_ms - row.time_ms) / row.time_ms : 0.0;
-      progress << fmt::format("t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s\n",
-                              row.time_ms, end_ms, row.cycle, row.time_step_ms, eta)
-               << std::flush; // a log file is read while it grows
-      next_progress = now + std::chrono::seconds(2);
-    }
-  });
+  const solver::RunEnd end = solver.run(
+      [&](const solver::HistoryRow& row) {
+        const solver::Energy& e = row.energy;
+        balance.emplace_back(e.balance_error(), e.scale());
+        if (row.eroded_elements == 0 && e.internal > 0.0) {
+          hourglass_ratio = e.hourglass / e.internal;
+        }
+        history << fmt::format("{:.9g},{:.6g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{"
+                               ":.9g},{:.3g},{},{:.6g}",
+                               row.time_ms, row.time_step_ms, row.cycle, e.kinetic, e.internal,
+                               e.hourglass, e.bulk_viscous, e.external_work, e.eroded, e.contact,
+                               e.friction, e.balance_error(), row.eroded_elements, row.max_damage);
+        const auto vec = [&](const tensor::Vec3& r) {
+          history << fmt::format(",{:.9g},{:.9g},{:.9g}", r(0), r(1), r(2));
+        };
+        for (const tensor::Vec3& r : row.reaction_N) {
+          vec(r);
+        }
+        for (const solver::HistoryRow::Body& b : row.bodies) {
+          vec(b.displacement_mm);
+          vec(b.velocity_mm_per_ms);
+          vec(b.contact_force_N);
+        }
+        for (std::size_t p = 0; p < row.contact_force_N.size(); ++p) {
+          vec(row.contact_force_N[p]);
+          history << ',' << row.contact_nodes[p];
+        }
+        std::vector<double> values = run.probe.values(solver, row);
+        if (values.size() != run.probe.columns.size()) {
+          throw std::logic_error(fmt::format("set-up {}: {} probe values for {} columns",
+                                             loaded.setup->name, values.size(),
+                                             run.probe.columns.size()));
+        }
+        for (const double v : values) {
+          history << fmt::format(",{:.9g}", v);
+        }
+        history << '\n';
+        check_written(history,
+                      history_path); // flushed: a log read while it grows, or kept on a crash
+        times.push_back(row.time_ms);
+        probes.push_back(std::move(values));
+        if (run.profile && row.eroded_elements == 0) {
+          profile_rows = run.profile->rows(solver);
+        }
+        last = row;
+        if (field_interval > 0.0 && row.time_ms >= next_field * (1.0 - 1e-12)) {
+          fields.write(solver);
+          next_field = row.time_ms + field_interval;
+        }
+        const auto now = Clock::now();
+        if (now >= next_progress) {
+          const double elapsed = std::chrono::duration<double>(now - start).count();
+          const double eta =
+              row.time_ms > 0.0 ? elapsed * (end_ms - row.time_ms) / row.time_ms : 0.0;
+          progress << fmt::format(
+                          "t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s\n",
+                          row.time_ms, end_ms, row.cycle, row.time_step_ms, eta)
+                   << std::flush; // a log file is read while it grows
+          next_progress = now + std::chrono::seconds(2);
+        }
+      },
+      stop);
   if (field_interval > 0.0 && (fields.frames() == 0 || solver.time_ms() > times.back() - 1e-12)) {
     fields.write(solver); // the last state, also when the run stopped early
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (run.profile) {
-    write_profile(out_dir / (run.profile->name + ".csv"), run.profile->columns, profile_rows);
+    write_profile(folder, run.profile->name + ".csv", run.profile->columns, profile_rows);
   }
   if (run.tables) {
     for (const setups::SeriesTable& t : run.tables(times, probes)) {
-      write_profile(out_dir / (t.name + ".csv"), t.columns, t.rows);
+      write_profile(folder, t.name + ".csv", t.columns, t.rows);
     }
   }
 
@@ -212,6 +235,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["elements"] = run.model.mesh.element_count();
   summary["nodes"] = run.model.mesh.node_count();
   summary["threads"] = omp_get_max_threads();
+  summary["omp_wait_policy"] = wait_policy != nullptr ? wait_policy : "";
   summary["wall_s"] = wall;
   summary["element_cycles_per_s"] =
       wall > 0.0 ? double(run.model.mesh.element_count()) * double(solver.cycles()) / wall : 0.0;
@@ -241,17 +265,20 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   // A run stopped on a numerical failure has no valid set-up figures (a peak force there may
   // be the spike of an inverted element): they are written as null, and what they read before
   // the failure goes under before_failure for diagnosis.
-  const bool valid = end.reason != solver::RunEnd::Reason::failed;
+  // An interrupted run's figures are those of a run cut short: kept apart the same way.
+  const bool interrupted = end.reason == solver::RunEnd::Reason::interrupted;
+  const bool valid = end.reason != solver::RunEnd::Reason::failed && !interrupted;
   summary["results_valid"] = valid;
   for (const auto& [key, value] : run.summary(times, probes)) {
     if (valid) {
       summary[key] = finite_or_nan(value);
     } else {
       summary[key] = nullptr;
-      summary["before_failure"][key] = finite_or_nan(value);
+      summary[interrupted ? "before_interruption" : "before_failure"][key] = finite_or_nan(value);
     }
   }
-  std::ofstream(out_dir / "summary.json") << summary.dump(2) << '\n';
+  folder.record("summary.json");
+  write_file(out_dir / "summary.json", summary.dump(2) + "\n");
   return {end, solver.cycles(), wall, std::move(summary)};
 }
 

@@ -6,6 +6,7 @@
 
 #include "io/case_file.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -19,12 +20,17 @@ struct CaseOutcome {
   nlohmann::json summary; ///< what summary.json holds
 };
 
-/// The summary's `end` value: end_time, first_erosion, impactor_stopped, impactor_left, failed.
+/// The summary's `end` value: end_time, first_erosion, impactor_stopped, impactor_left,
+/// interrupted, failed.
 [[nodiscard]] const char* end_reason_key(solver::RunEnd::Reason reason);
 
-/// `threads` > 0 sets the OpenMP thread count. Progress lines go to `progress` once the run has
-/// taken more than 2 s of wall time.
+/// Runs a case into `out_dir` (a RunFolder: locked against a second run, an earlier run's
+/// outputs cleared). `threads` > 0 sets the OpenMP thread count. The first progress line gives
+/// the model's size and threads; later ones come once the run has taken more than 2 s. A set
+/// `stop` (a signal handler's flag) ends the run after the current cycle with the summary and
+/// tables written (end "interrupted"). A write that fails throws OutputError naming the file;
+/// what was written before it stays.
 CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
-                     std::ostream& progress);
+                     std::ostream& progress, const std::atomic<bool>* stop = nullptr);
 
 } // namespace dermadyn::io

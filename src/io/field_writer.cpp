@@ -1,7 +1,8 @@
 #include "io/field_writer.hpp"
 
+#include "io/output_file.hpp"
+
 #include <fmt/format.h>
-#include <fstream>
 #include <stdexcept>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -26,11 +27,17 @@ vtkNew<vtkDoubleArray> array(const char* name, int components, vtkIdType tuples)
 
 } // namespace
 
-FieldWriter::FieldWriter(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::filesystem::create_directories(dir_ / "fields");
-}
+FieldWriter::FieldWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
 void FieldWriter::write(const solver::ExplicitSolver& solver) {
+  if (frames_.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_ / "fields", ec);
+    if (ec) {
+      throw OutputError(
+          fmt::format("{}: cannot write ({})", (dir_ / "fields").string(), ec.message()));
+    }
+  }
   const mesh::Mesh& mesh = solver.model().mesh;
   const auto& u = solver.displacement_mm();
   const auto& v = solver.velocity_mm_per_ms();
@@ -84,27 +91,23 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   if (writer->Write() != 1) {
-    throw std::runtime_error(
-        fmt::format("{}: VTK could not write the frame", (dir_ / name).string()));
+    throw OutputError(
+        fmt::format("{}: cannot write (VTK could not write the frame)", (dir_ / name).string()));
   }
   frames_.emplace_back(solver.time_ms(), name);
   write_series();
 }
 
 void FieldWriter::write_series() const {
-  const std::filesystem::path path = dir_ / "fields.pvd";
-  std::ofstream out(path);
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <Collection>\n";
+  std::string text = "<?xml version=\"1.0\"?>\n"
+                     "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                     "  <Collection>\n";
   for (const auto& [time, file] : frames_) {
-    out << fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                       time, file);
+    text += fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                        time, file);
   }
-  out << "  </Collection>\n</VTKFile>\n";
-  if (!out.flush()) {
-    throw std::runtime_error(fmt::format("{}: cannot write the series", path.string()));
-  }
+  text += "  </Collection>\n</VTKFile>\n";
+  write_file(dir_ / "fields.pvd", text); // whole: a viewer never opens half a series
 }
 
 } // namespace dermadyn::io

@@ -14,11 +14,11 @@ namespace dermadyn::io {
 
 class FieldWriter {
 public:
-  /// Frames go to DIR/fields/frame_NNNNN.vtu and DIR/fields.pvd.
+  /// Frames go to DIR/fields/frame_NNNNN.vtu and DIR/fields.pvd (made at the first frame).
   explicit FieldWriter(std::filesystem::path dir);
   /// Writes the current state: point data displacement_mm, velocity_mm_per_ms; cell data
   /// cauchy_stress_MPa (9 components), max_principal_stretch, damage, eroded. Throws
-  /// std::runtime_error naming the file when it cannot be written.
+  /// OutputError naming the file when it cannot be written.
   void write(const solver::ExplicitSolver& solver);
   [[nodiscard]] int frames() const { return static_cast<int>(frames_.size()); }
 

@@ -5,11 +5,22 @@
 namespace dermadyn::io {
 namespace {
 
+/// The most characters of one part of a message: a value pasted by mistake (a whole file in
+/// one key) must not flood the terminal.
+constexpr std::size_t kMaxPart = 200;
+
+std::string shortened(const std::string& text) {
+  if (text.size() <= kMaxPart) {
+    return text;
+  }
+  return fmt::format("{}... ({} characters)", text.substr(0, kMaxPart), text.size());
+}
+
 std::string message(const std::string& file, int line, const std::string& key,
                     const std::string& expected, const std::string& found) {
   const std::string where = line > 0 ? fmt::format("{}:{}", file, line) : file;
-  const std::string what = key.empty() ? std::string() : fmt::format(" key '{}':", key);
-  return fmt::format("{}:{} expected {}, found {}", where, what, expected, found);
+  const std::string what = key.empty() ? std::string() : fmt::format(" key '{}':", shortened(key));
+  return fmt::format("{}:{} expected {}, found {}", where, what, expected, shortened(found));
 }
 
 } // namespace

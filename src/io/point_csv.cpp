@@ -1,11 +1,8 @@
 #include "io/point_csv.hpp"
 
-#include <cerrno>
-#include <cstring>
+#include "io/output_file.hpp"
+
 #include <fmt/format.h>
-#include <fmt/os.h>
-#include <fstream>
-#include <stdexcept>
 
 namespace dermadyn::io {
 
@@ -15,11 +12,7 @@ std::string point_csv_header() {
 }
 
 void write_point_csv(const std::string& path, const std::vector<point::PointRow>& rows) {
-  std::ofstream out(path);
-  if (!out) {
-    throw std::runtime_error(
-        fmt::format("{}: cannot open for writing ({})", path, std::strerror(errno)));
-  }
+  OutputFile out(path);
   out << point_csv_header() << '\n';
   for (const point::PointRow& r : rows) {
     out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:d},{:.10g},{:.10g},{:d},"
@@ -28,9 +21,7 @@ void write_point_csv(const std::string& path, const std::vector<point::PointRow>
                        r.max_stretch, r.failed ? 1 : 0, r.lateral_stretch, r.J,
                        r.drucker_stable ? 1 : 0, r.lateral_stress_MPa, r.wave_speed_mm_per_ms);
   }
-  if (!out.flush()) {
-    throw std::runtime_error(fmt::format("{}: write failed", path));
-  }
+  out.commit();
 }
 
 } // namespace dermadyn::io

@@ -1,6 +1,7 @@
 #include "io/table_csv.hpp"
 
 #include "io/input_error.hpp"
+#include "io/output_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -48,9 +49,13 @@ bool Table::has(const std::string& name) const {
 }
 
 Table read_table(const std::filesystem::path& path, const TableRules& rules) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError(path.string(), 0, "file", "a readable CSV file", "a directory");
+  }
   std::ifstream in(path);
   if (!in) {
-    throw InputError(path.string(), 0, "file", "a readable CSV file", "no such file");
+    throw InputError(path.string(), 0, "file", "a readable CSV file",
+                     std::filesystem::exists(path) ? "a file that cannot be read" : "no such file");
   }
   Table t;
   t.path = path.string();
@@ -66,7 +71,19 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
     throw InputError(t.path, number, "header", "a header line of column names", "an empty file");
   }
   const int header_line = number;
+  // Spreadsheets (Excel's "CSV UTF-8") start the file with a byte-order mark.
+  if (header_line == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) {
+    line.erase(0, 3);
+  }
   t.names = split(line);
+  for (std::size_t i = 0; i < t.names.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (t.names[i] == t.names[j]) {
+        throw InputError(t.path, header_line, t.names[i], "each column name once",
+                         fmt::format("'{}' as columns {} and {}", t.names[i], j + 1, i + 1));
+      }
+    }
+  }
   t.columns.assign(t.names.size(), {});
   for (const std::string& name : rules.required) {
     if (!t.has(name)) {
@@ -111,10 +128,7 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
 
 void write_table(const std::filesystem::path& path, const std::vector<std::string>& names,
                  const std::vector<std::vector<double>>& columns) {
-  std::ofstream out(path);
-  if (!out) {
-    throw std::runtime_error(fmt::format("{}: cannot open for writing", path.string()));
-  }
+  OutputFile out(path);
   out << fmt::format("{}\n", fmt::join(names, ","));
   const std::size_t rows = columns.empty() ? 0 : columns[0].size();
   for (std::size_t r = 0; r < rows; ++r) {
@@ -123,9 +137,7 @@ void write_table(const std::filesystem::path& path, const std::vector<std::strin
     }
     out << '\n';
   }
-  if (!out) {
-    throw std::runtime_error(fmt::format("{}: write failed", path.string()));
-  }
+  out.commit();
 }
 
 } // namespace dermadyn::io

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
+#include <map>
 
 namespace dermadyn::io {
 namespace {
@@ -44,17 +46,56 @@ std::string describe(const YAML::Node& node) {
 }
 
 YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
-  if (!std::filesystem::is_regular_file(path_)) {
+  std::ifstream in(path_, std::ios::binary);
+  if (std::filesystem::is_directory(path_)) {
+    throw InputError(path_, 0, "", "a readable YAML file", "a directory");
+  }
+  if (!std::filesystem::exists(path_)) {
     throw InputError(path_, 0, "", "a readable YAML file", "no such file");
   }
+  if (!in) {
+    throw InputError(path_, 0, "", "a readable YAML file", "a file that cannot be read");
+  }
+  std::vector<YAML::Node> documents;
   try {
-    root_ = YAML::LoadFile(path_);
+    documents = YAML::LoadAll(in);
   } catch (const YAML::ParserException& e) {
     throw InputError(path_, e.mark.line + 1, "", "well-formed YAML", e.msg);
   }
+  if (documents.size() > 1) {
+    throw InputError(path_, line_of_node(documents[1]), "", "one YAML document",
+                     fmt::format("{} documents (a second '---')", documents.size()));
+  }
+  root_ = documents.empty() ? YAML::Node() : documents.front();
   if (!root_.IsMap()) {
     throw InputError(path_, line_of_node(root_), "", "a mapping of keys to values",
                      describe(root_));
+  }
+  refuse_duplicate_keys(root_, "");
+}
+
+void YamlFile::refuse_duplicate_keys(const YAML::Node& node, const std::string& path) const {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      refuse_duplicate_keys(node[i], fmt::format("{}[{}]", path, i));
+    }
+    return;
+  }
+  if (!node.IsMap()) {
+    return;
+  }
+  // yaml-cpp keeps both entries of a repeated key and finds the first: refuse instead, as a
+  // second value that is never read (nor checked) is a silent wrong result.
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : describe(entry.first);
+    const std::string dotted = path.empty() ? key : path + "." + key;
+    const int line = line_of_node(entry.first);
+    if (const auto [it, fresh] = first_line.emplace(key, line); !fresh) {
+      throw InputError(path_, line, dotted, "each key once in its map",
+                       fmt::format("'{}' again (first at line {})", key, it->second));
+    }
+    refuse_duplicate_keys(entry.second, dotted);
   }
 }
 

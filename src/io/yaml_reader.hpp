@@ -44,8 +44,9 @@ private:
   int line_;
 };
 
-/// A parsed YAML file. Throws InputError for a missing file, malformed YAML (with the line
-/// the parser stopped at) or a document that is not a mapping.
+/// A parsed YAML file. Throws InputError for a missing, unreadable or directory path, malformed
+/// YAML (with the line the parser stopped at), more than one document, a document that is not a
+/// mapping, or a key repeated in any of its maps (with both lines).
 class YamlFile {
 public:
   explicit YamlFile(std::string path);
@@ -63,6 +64,9 @@ public:
                          const std::string& found) const;
 
 private:
+  /// Throws InputError at the second occurrence of a key in any map under `node`.
+  void refuse_duplicate_keys(const YAML::Node& node, const std::string& path) const;
+
   std::string path_;
   YAML::Node root_;
 };

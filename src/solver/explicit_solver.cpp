@@ -765,7 +765,8 @@ std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
   return RunEnd::Reason::body_left;
 }
 
-RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history) {
+RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history,
+                           const std::atomic<bool>* stop) {
   const Controls& c = model_.controls;
   const auto fail = [&] { return RunEnd{RunEnd::Reason::failed, *failure_}; };
   double stable = element_forces(0.0);
@@ -956,6 +957,13 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
         on_history(history_row());
       }
       return {*reason, {}};
+    }
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      if (!emitted) {
+        on_history(history_row());
+      }
+      return {RunEnd::Reason::interrupted,
+              fmt::format("interrupted at t = {:.6g} ms (cycle {})", t_, cycle_)};
     }
   }
   if (!emitted) {

@@ -10,6 +10,7 @@
 #include "solver/hex8.hpp"
 #include "solver/model.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -66,7 +67,14 @@ struct HistoryRow {
 
 /// How a run ended.
 struct RunEnd {
-  enum class Reason { end_time, first_erosion, body_stopped, body_left, failed } reason;
+  enum class Reason {
+    end_time,
+    first_erosion,
+    body_stopped,
+    body_left,
+    interrupted,
+    failed
+  } reason;
   std::string message; ///< for `failed`: element, time and a hint
 };
 
@@ -76,8 +84,10 @@ public:
   explicit ExplicitSolver(Model model);
 
   /// Runs to the end time (or the first erosion); `on_history` receives a row at t = 0, every
-  /// history interval, and at the end.
-  RunEnd run(const std::function<void(const HistoryRow&)>& on_history);
+  /// history interval, and at the end. A `stop` found set at the end of a cycle ends the run
+  /// there (Reason::interrupted), with a last row.
+  RunEnd run(const std::function<void(const HistoryRow&)>& on_history,
+             const std::atomic<bool>* stop = nullptr);
 
   [[nodiscard]] const Model& model() const { return model_; }
   [[nodiscard]] const std::vector<tensor::Vec3>& displacement_mm() const { return u_; }

@@ -14,12 +14,8 @@ std::string num(double v, const char* format) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "";
 }
 
-std::ofstream open(const std::filesystem::path& p) {
-  std::ofstream out(p);
-  if (!out) {
-    throw std::runtime_error(fmt::format("{}: cannot write", p.string()));
-  }
-  return out;
+io::OutputFile open(const std::filesystem::path& p) {
+  return io::OutputFile(p);
 }
 
 } // namespace report_detail
@@ -44,12 +40,12 @@ std::string field(const std::string& text) {
 void write_cases(const std::filesystem::path& dir, const StudyAnalysis& a) {
   const StudyDefinition& s = a.study;
   const std::vector<CaseRow>& rows = a.rows;
-  std::ofstream out = open(dir / "cases.csv");
+  io::OutputFile out = open(dir / "cases.csv");
   out << "id,configuration,mass_g,velocity_m_s,sectional_density_g_cm2,energy_density_J_cm2,"
          "momentum_density_Ns_cm2,ok,failed,max_damage,failure_time_ms,max_skin_displacement_mm,"
          "edge_max_stretch,edge_ok,peak_force_N,impactor_rebound_m_s,hourglass_to_internal,"
          "energy_balance_error,end\n";
-  std::ofstream timing = open(dir / "timing.csv");
+  io::OutputFile timing = open(dir / "timing.csv");
   timing << "id,worker,elements,cycles,wall_s,element_cycles_per_s\n";
   for (const CaseRow& c : rows) {
     const double r = s.configurations[std::size_t(c.configuration)].impactor_radius_mm;
@@ -69,12 +65,14 @@ void write_cases(const std::filesystem::path& dir, const StudyAnalysis& a) {
                           x.cycles, x.wall_s,
                           x.wall_s > 0 ? double(x.elements) * double(x.cycles) / x.wall_s : 0.0);
   }
+  out.commit();
+  timing.commit();
 }
 
 void write_thresholds(const std::filesystem::path& dir, const StudyAnalysis& a) {
   const std::vector<Threshold>& ts = a.thresholds;
   const auto name = [&](int k) { return a.name(k); };
-  std::ofstream t = open(dir / "thresholds.csv");
+  io::OutputFile t = open(dir / "thresholds.csv");
   t << "configuration,mass_g,sectional_density_g_cm2,status,no_failure_m_s,failure_m_s,"
        "energy_density_J_cm2,momentum_density_Ns_cm2,failure_displacement_mm,"
        "damage_initiation_m_s,cases\n";
@@ -84,15 +82,16 @@ void write_thresholds(const std::filesystem::path& dir, const StudyAnalysis& a) 
                      num(x.hi_m_s), num(x.energy_density_J_cm2), num(x.momentum_density_Ns_cm2),
                      num(x.failure_displacement_mm), num(x.initiation_m_s), x.cases);
   }
+  t.commit();
 }
 
 /// injury_response.csv and the points it was fitted to (response_points.csv).
 void write_responses(const std::filesystem::path& dir, const StudyAnalysis& a) {
   const std::vector<InjuryResponse>& responses = a.responses;
   const auto name = [&](int k) { return a.name(k); };
-  std::ofstream ir = open(dir / "injury_response.csv");
+  io::OutputFile ir = open(dir / "injury_response.csv");
   ir << "configuration,scale_J_cm2,shape,rmse,r2,points,note\n";
-  std::ofstream rp = open(dir / "response_points.csv");
+  io::OutputFile rp = open(dir / "response_points.csv");
   rp << "configuration,energy_density_J_cm2,normalised_damage\n";
   for (const InjuryResponse& r : responses) {
     ir << fmt::format("{},{},{},{},{},{},{}\n", name(r.configuration),
@@ -104,13 +103,15 @@ void write_responses(const std::filesystem::path& dir, const StudyAnalysis& a) {
                         num(p.normalised_damage));
     }
   }
+  ir.commit();
+  rp.commit();
 }
 
 /// munitions.csv (with each configuration's threshold at the munition) and literature.csv.
 void write_references(const std::filesystem::path& dir, const StudyAnalysis& a) {
   const StudyDefinition& s = a.study;
   const std::vector<Threshold>& ts = a.thresholds;
-  std::ofstream mu = open(dir / "munitions.csv");
+  io::OutputFile mu = open(dir / "munitions.csv");
   mu << "name,radius_mm,mass_g,velocity_m_s,sectional_density_g_cm2,energy_density_J_cm2,"
         "momentum_density_Ns_cm2";
   for (const Configuration& c : s.configurations) {
@@ -127,7 +128,7 @@ void write_references(const std::filesystem::path& dir, const StudyAnalysis& a) 
     }
     mu << '\n';
   }
-  std::ofstream lit = open(dir / "literature.csv");
+  io::OutputFile lit = open(dir / "literature.csv");
   lit << "source,what,energy_density_lo_J_cm2,energy_density_hi_J_cm2,sectional_density_g_cm2,"
          "velocity_m_s\n";
   for (const LiteratureThreshold& l : literature_thresholds()) {
@@ -135,6 +136,8 @@ void write_references(const std::filesystem::path& dir, const StudyAnalysis& a) 
                        num(l.energy_density_lo_J_cm2), num(l.energy_density_hi_J_cm2),
                        num(l.sectional_density_g_cm2), num(l.velocity_m_s));
   }
+  mu.commit();
+  lit.commit();
 }
 
 } // namespace

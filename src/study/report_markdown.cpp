@@ -184,13 +184,14 @@ void quality_section(std::ostream& md, const StudyAnalysis& a) {
 } // namespace
 
 void write_markdown(const std::filesystem::path& dir, const StudyAnalysis& a) {
-  std::ofstream md = open(dir / "report.md");
+  io::OutputFile md = open(dir / "report.md");
   header(md, a);
   threshold_section(md, a);
   response_section(md, a);
   munition_section(md, a);
   edge_section(md, a);
   quality_section(md, a);
+  md.commit();
 }
 
 } // namespace dermadyn::study::report_detail

@@ -3,6 +3,7 @@
 /// Internal to study/: what write_report computes once from the store and hands to the writers
 /// of its CSV tables (report.cpp) and of report.md (report_markdown.cpp).
 
+#include "io/output_file.hpp"
 #include "study/analysis.hpp"
 #include "study/results_store.hpp"
 
@@ -31,7 +32,7 @@ constexpr double edge_limit = 1.05;
 /// A number for CSV and markdown: empty for NaN.
 [[nodiscard]] std::string num(double v, const char* format = "{:.6g}");
 /// Opens a file for writing; throws std::runtime_error naming it.
-[[nodiscard]] std::ofstream open(const std::filesystem::path& p);
+[[nodiscard]] io::OutputFile open(const std::filesystem::path& p);
 
 /// report.md: the tables and the plots of scripts/plot_study.py.
 void write_markdown(const std::filesystem::path& dir, const StudyAnalysis& a);

@@ -1,9 +1,11 @@
 #include "study/results_store.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 #include <stdexcept>
@@ -71,6 +73,12 @@ public:
     return sqlite3_column_type(s_, i) == SQLITE_NULL ? NAN : sqlite3_column_double(s_, i);
   }
   long column_integer(int i) const { return long(sqlite3_column_int64(s_, i)); }
+  /// Runs a statement that returns no rows; throws with the database's message otherwise.
+  void step_done(sqlite3* db, const std::filesystem::path& file) {
+    if (sqlite3_step(s_) != SQLITE_DONE) {
+      throw std::runtime_error(fmt::format("{}: {}", file.string(), sqlite3_errmsg(db)));
+    }
+  }
 
 private:
   sqlite3_stmt* s_ = nullptr;
@@ -126,6 +134,24 @@ ResultsStore::ResultsStore(const std::filesystem::path& file) : file_(file) {
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=FULL");
   exec(schema);
+  // A torn page (a disk fault, a copy cut short) must not read as cases with every figure 0.
+  std::vector<std::string> problems;
+  {
+    Statement q(db_, "PRAGMA integrity_check", file_);
+    while (sqlite3_step(q.get()) == SQLITE_ROW) {
+      problems.push_back(q.column_text(0));
+    }
+  }
+  if (problems.empty() || problems.front() != "ok") {
+    problems.resize(std::min<std::size_t>(problems.size(), 3)); // the first few say enough
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error(fmt::format(
+        "{}: the results store is damaged (SQLite integrity check: {}); restore it from a copy, "
+        "or run the study into a new folder",
+        file.string(),
+        problems.empty() ? "no answer" : fmt::format("{}", fmt::join(problems, "; "))));
+  }
 }
 
 ResultsStore::~ResultsStore() {
@@ -182,6 +208,12 @@ std::map<std::string, StoredCase> ResultsStore::cases() const {
 }
 
 void ResultsStore::commit(const std::string& id, const StoredCase& c) {
+  { // a case stored as an error is being run again: its new result replaces it
+    Statement retry(db_, "DELETE FROM cases WHERE id = ?1 AND end_reason = ?2", file_);
+    retry.text(1, id);
+    retry.text(2, kErrorEnd);
+    retry.step_done(db_, file_);
+  }
   Statement q(db_,
               "INSERT INTO cases VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
               "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22)",

@@ -2,16 +2,15 @@
 
 #include "io/case_file.hpp"
 #include "io/case_runner.hpp"
+#include "io/output_file.hpp"
 #include "study/analysis.hpp"
 #include "study/study_file.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <sys/file.h>
 #include <thread>
 #include <unistd.h>
 
@@ -98,19 +97,21 @@ CaseResult result_from_json(const nlohmann::json& j) {
 
 CaseResult run_task(const std::filesystem::path& out, const Task& task) {
   const std::filesystem::path dir = out / "cases" / task.id;
-  std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "case.yaml";
-  std::ofstream(file) << task.case_yaml;
   CaseResult r;
   try {
+    std::filesystem::create_directories(dir);
+    io::write_file(file, task.case_yaml);
     io::LoadedCase loaded = io::load_case(file.string());
     std::ostream quiet(nullptr);
     const io::CaseOutcome o = io::run_case(loaded, dir, 1, quiet);
     r = result_from_json(o.summary);
     r.ok = o.end.reason != solver::RunEnd::Reason::failed;
   } catch (const std::exception& e) {
+    // Not the model's answer (memory, a full disk, a bad case text): stored as an error, so
+    // that the report lists it and a resumed study runs it again (Coordinator).
     r.ok = false;
-    r.end = "failed";
+    r.end = kErrorEnd;
     r.message = e.what();
   }
   return r;
@@ -120,7 +121,9 @@ Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std:
     : study_(study), store_(store), progress_(progress), started_s_(now_s()) {
   std::map<std::string, CaseResult> known;
   for (auto& [id, c] : store.cases()) {
-    known.emplace(id, c.result);
+    if (c.result.end != kErrorEnd) { // an error is retried; a numerical failure is a result
+      known.emplace(id, c.result);
+    }
   }
   scheduler_.emplace(study, std::move(known));
   from_store_ = int(study_rows(study, scheduler_->results()).size());
@@ -165,23 +168,6 @@ bool Coordinator::finished() {
 void Coordinator::abort() {
   const std::lock_guard lock(mutex_);
   aborted_ = true;
-}
-
-FolderLock::FolderLock(const std::filesystem::path& dir)
-    : fd_(::open((dir / "results.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
-  if (fd_ < 0) {
-    throw std::runtime_error(fmt::format("{}: cannot create", (dir / "results.lock").string()));
-  }
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(fd_);
-    throw std::runtime_error(fmt::format(
-        "{}: another dermadyn study is running in this folder (wait for it, or stop it)",
-        dir.string()));
-  }
-}
-
-FolderLock::~FolderLock() {
-  ::close(fd_); // releases the lock
 }
 
 void check_store(const StudyDefinition& study, const ResultsStore& store) {

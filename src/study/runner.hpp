@@ -70,19 +70,6 @@ private:
   double started_s_;
 };
 
-/// Holds DIR/results.lock (flock) for the life of a study: a second `dermadyn study` on the same
-/// folder is refused instead of running the same cases twice. Throws std::runtime_error.
-class FolderLock {
-public:
-  explicit FolderLock(const std::filesystem::path& dir);
-  ~FolderLock();
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
-private:
-  int fd_;
-};
-
 /// Builds each configuration's first case: a refusal by the set-up becomes an InputError at
 /// the configuration's line in the study file.
 void check_configurations(const StudyDefinition& study);

@@ -10,8 +10,11 @@ namespace {
 
 /// Whether a bracket (lo, hi) is still wider than the tolerance: bisect and speculate must
 /// agree on it, or the speculative velocities would not be the ones the search asks for.
+/// A bracket whose midpoint rounds onto an end (adjacent doubles) is closed whatever the
+/// tolerance: its midpoint is already a known velocity, and asking for it again would never end.
 bool still_open(const StudyDefinition& study, double lo, double hi) {
-  return hi - lo > study.tolerance_m_s * (1.0 + 1e-12);
+  const double mid = 0.5 * (lo + hi);
+  return hi - lo > study.tolerance_m_s * (1.0 + 1e-12) && lo < mid && mid < hi;
 }
 
 /// The midpoints of the brackets `open` and of their halves that a search may want next,

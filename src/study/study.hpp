@@ -48,9 +48,13 @@ struct CaseSpec {
 /// "CONFIG/mMASSg/vVELOCITYms" with the shortest exact decimal of each number.
 [[nodiscard]] std::string case_id(const StudyDefinition& study, const CaseSpec& c);
 
+/// The `end` of a case that did not run to an answer (out of memory, a full disk): stored so
+/// that the report lists it, and run again when the study is resumed.
+inline constexpr const char* kErrorEnd = "error";
+
 /// What a study keeps of one case run (the sam-impact summary keys, timing and status).
 struct CaseResult {
-  bool ok = true;      ///< false: the run stopped on a numerical failure (see message)
+  bool ok = true;      ///< false: a numerical failure, or an error (end kErrorEnd; see message)
   std::string message; ///< the run's end message
   bool failed = false; ///< skin failed (first erosion): open skin injury
   double max_damage = 0.0;

@@ -17,6 +17,14 @@ namespace {
 
 using KeyValues = std::vector<std::pair<std::string, std::string>>;
 
+/// The finest threshold tolerance, as a share of the highest velocity: 1e-9 of 200 m/s is
+/// 0.2 µm/s, far under any launcher's repeatability and far over a double's spacing.
+constexpr double kFinestToleranceShare = 1e-9;
+
+/// The most velocities a matrix may hold per configuration and mass: the source's ch. 8 study
+/// has 30, a dense one a few hundred; a million only comes from a mistyped step.
+constexpr double kMaxMatrixVelocities = 1e5;
+
 const setups::Setup& impact_setup() {
   return setups::find_setup("sam-impact");
 }
@@ -142,6 +150,24 @@ StudyDefinition read_study(const std::string& path) {
     root.fail("velocity_max_m_s",
               fmt::format("more than velocity_min_m_s ({})", s.velocity_min_m_s),
               fmt::format("{}", s.velocity_max_m_s));
+  }
+  const double velocities =
+      std::floor((s.velocity_max_m_s - s.velocity_min_m_s) / s.velocity_step_m_s) + 1.0;
+  if (s.mode == Mode::matrix && velocities > kMaxMatrixVelocities) {
+    root.fail("velocity_step_m_s",
+              fmt::format("a step that gives at most {:g} velocities from {} to {} m/s",
+                          kMaxMatrixVelocities, s.velocity_min_m_s, s.velocity_max_m_s),
+              fmt::format("{:g} ({:g} velocities)", s.velocity_step_m_s, velocities));
+  }
+  // A bisection ends when its bracket is narrower than the tolerance; a tolerance under the
+  // velocities' resolution would ask for ever finer brackets that are no longer impacts anyone
+  // can set (and, below a double's spacing, for the same velocity again).
+  const double finest = kFinestToleranceShare * s.velocity_max_m_s;
+  if (s.tolerance_m_s < finest) {
+    root.fail(
+        "threshold_tolerance_m_s",
+        fmt::format("at least {:g} m/s ({:g} of velocity_max_m_s)", finest, kFinestToleranceShare),
+        fmt::format("{:g}", s.tolerance_m_s));
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   if (root.has("case")) {

@@ -1,8 +1,9 @@
 #include "validate/scoreboard.hpp"
 
+#include "io/output_file.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -28,17 +29,6 @@ std::string cell(std::string text) {
     }
   }
   return out.empty() ? "-" : out;
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!(f << text) || !f.flush()) {
-      throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
-    }
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 std::string markdown(const Scoreboard& b) {
@@ -127,8 +117,8 @@ Row banded(Row row) {
 
 void write_scoreboard(const std::filesystem::path& dir, const Scoreboard& board) {
   std::filesystem::create_directories(dir);
-  write_file(dir / "scoreboard.md", markdown(board));
-  write_file(dir / "scoreboard.json", json(board).dump(2) + "\n");
+  io::write_file(dir / "scoreboard.md", markdown(board));
+  io::write_file(dir / "scoreboard.json", json(board).dump(2) + "\n");
 }
 
 } // namespace dermadyn::validate
