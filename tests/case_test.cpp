@@ -37,7 +37,7 @@ TEST(CaseFile, SingleElementErodesAtTheFailureStretch) {
   const nlohmann::json s =
       run_and_summarise(case_yaml(setups::find_setup("single-element"), {}), "se");
   EXPECT_EQ(s["end"], "first_erosion");
-  EXPECT_EQ(s["failed"], 1.0);
+  EXPECT_EQ(s["failed"], true); // a flag, as a JSON boolean
   EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.61, 0.002);
   EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.01);
 }
@@ -82,7 +82,7 @@ TEST(CaseFile, SelectiveSkinAndAdiposeCarryNoHourglassEnergyInAnImpact) {
   const nlohmann::json s =
       run_and_summarise(case_yaml(setups::find_setup("sam-impact"), keys), "sam_selective");
   EXPECT_EQ(s["end"], "first_erosion");
-  EXPECT_EQ(s["failed"], 1.0);
+  EXPECT_EQ(s["failed"], true); // a flag, as a JSON boolean
   const nlohmann::json& blocks = s["energy_by_block_mJ"];
   EXPECT_EQ(blocks["skin"]["hourglass"].get<double>(), 0.0);
   EXPECT_EQ(blocks["adipose"]["hourglass"].get<double>(), 0.0);

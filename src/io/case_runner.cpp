@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <omp.h>
+#include <set>
 
 namespace dermadyn::io {
 namespace {
@@ -81,6 +83,24 @@ double finite_or_nan(double v) {
 
 } // namespace
 
+double summary_number(const nlohmann::json& summary, const char* key) {
+  if (!summary.contains(key)) {
+    return NAN;
+  }
+  const nlohmann::json& v = summary[key];
+  if (v.is_boolean()) {
+    return v.get<bool>() ? 1.0 : 0.0;
+  }
+  return v.is_number() ? v.get<double>() : NAN;
+}
+
+bool is_flag_key(const std::string& key) {
+  constexpr std::string_view suffix = "_failed";
+  return key == "failed" ||
+         (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(),
+                                                    suffix) == 0);
+}
+
 const char* end_reason_key(solver::RunEnd::Reason reason) {
   switch (reason) {
   case solver::RunEnd::Reason::end_time:
@@ -118,19 +138,26 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   const std::filesystem::path history_path = out_dir / "history.csv";
   std::ofstream history(history_path);
   check_written(history, history_path);
-  history << "time_ms,time_step_ms,cycle,kinetic_mJ,internal_mJ,hourglass_mJ,bulk_viscous_mJ,"
-             "external_work_mJ,eroded_mJ,contact_mJ,friction_mJ,energy_balance_error,"
-             "eroded_elements,max_damage";
-  for (const std::string& c : reaction_columns(run.model)) {
-    history << ',' << c;
+  std::vector<std::string> names = {"time_ms",         "time_step_ms",     "cycle",
+                                    "kinetic_mJ",      "internal_mJ",      "hourglass_mJ",
+                                    "bulk_viscous_mJ", "external_work_mJ", "eroded_mJ",
+                                    "contact_mJ",      "friction_mJ",      "energy_balance_error",
+                                    "eroded_elements", "max_damage"};
+  for (const std::vector<std::string>& more :
+       {reaction_columns(run.model), body_columns(run.model)}) {
+    names.insert(names.end(), more.begin(), more.end());
   }
-  for (const std::string& c : body_columns(run.model)) {
-    history << ',' << c;
-  }
+  // Every name once (pandas and MATLAB's readtable refuse repeats): a set-up's probe column
+  // of a name the runner already writes holds the same value and is not written again.
+  std::set<std::string> written(names.begin(), names.end());
+  std::vector<bool> probe_written;
   for (const std::string& c : run.probe.columns) {
-    history << ',' << c;
+    probe_written.push_back(written.insert(c).second);
+    if (probe_written.back()) {
+      names.push_back(c);
+    }
   }
-  history << '\n';
+  history << fmt::format("{}\n", fmt::join(names, ","));
 
   FieldWriter fields(out_dir);
   const double field_interval = loaded.values.number("field_interval_ms");
@@ -182,8 +209,10 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
                                              loaded.setup->name, values.size(),
                                              run.probe.columns.size()));
         }
-        for (const double v : values) {
-          history << fmt::format(",{:.9g}", v);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (probe_written[i]) {
+            history << fmt::format(",{:.9g}", values[i]);
+          }
         }
         history << '\n';
         check_written(history,
@@ -203,9 +232,14 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
           const double elapsed = std::chrono::duration<double>(now - start).count();
           const double eta =
               row.time_ms > 0.0 ? elapsed * (end_ms - row.time_ms) / row.time_ms : 0.0;
+          const std::string hourglass =
+              hourglass_ratio > kHourglassWarning
+                  ? fmt::format(", WARNING hourglass/internal energy {:.2g} (over {:g})",
+                                hourglass_ratio, kHourglassWarning)
+                  : std::string();
           progress << fmt::format(
-                          "t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s\n",
-                          row.time_ms, end_ms, row.cycle, row.time_step_ms, eta)
+                          "t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s{}\n",
+                          row.time_ms, end_ms, row.cycle, row.time_step_ms, eta, hourglass)
                    << std::flush; // a log file is read while it grows
           next_progress = now + std::chrono::seconds(2);
         }
@@ -250,6 +284,25 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["energy_balance_error_max"] = worst_balance;
   summary["energy_balance_error_final"] = last.energy.balance_error();
   summary["hourglass_to_internal"] = finite_or_nan(hourglass_ratio);
+  std::vector<std::string> warnings;
+  if (hourglass_ratio > kHourglassWarning) {
+    warnings.push_back(fmt::format(
+        "hourglass energy {:.3g} of the internal energy before any erosion (over {:g}): the "
+        "one-point elements' hourglass modes carry the deformation; use element_formulation: "
+        "selective-reduced or hourglass_form: stiffness",
+        hourglass_ratio, kHourglassWarning));
+  }
+  if (worst_balance > kEnergyBalanceWarning) {
+    warnings.push_back(fmt::format(
+        "energy balance error up to {:.3g} of the energies (over {:g}): the run does not "
+        "conserve energy; a smaller time_step_safety or a finer mesh may help",
+        worst_balance, kEnergyBalanceWarning));
+  }
+  summary["numerically_suspect"] = !warnings.empty();
+  summary["warnings"] = warnings;
+  for (const std::string& w : warnings) {
+    progress << fmt::format("{}: WARNING {}\n", loaded.setup->name, w) << std::flush;
+  }
   summary["external_work_mJ"] = last.energy.external_work;
   summary["internal_energy_mJ"] = last.energy.internal;
   summary["hourglass_energy_mJ"] = last.energy.hourglass;
@@ -270,11 +323,14 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   const bool valid = end.reason != solver::RunEnd::Reason::failed && !interrupted;
   summary["results_valid"] = valid;
   for (const auto& [key, value] : run.summary(times, probes)) {
+    const nlohmann::json figure = is_flag_key(key) && std::isfinite(value)
+                                      ? nlohmann::json(value != 0.0)
+                                      : nlohmann::json(finite_or_nan(value));
     if (valid) {
-      summary[key] = finite_or_nan(value);
+      summary[key] = figure;
     } else {
       summary[key] = nullptr;
-      summary[interrupted ? "before_interruption" : "before_failure"][key] = finite_or_nan(value);
+      summary[interrupted ? "before_interruption" : "before_failure"][key] = figure;
     }
   }
   folder.record("summary.json");

@@ -20,6 +20,22 @@ struct CaseOutcome {
   nlohmann::json summary; ///< what summary.json holds
 };
 
+/// Above these a run is numerically suspect: it says so in its progress line, on stderr at the
+/// end and in summary.json (`warnings`, `numerically_suspect`). Hourglass energy past 10 % of
+/// the internal energy (before any erosion) is the usual limit for one-point elements (LS-DYNA
+/// users' rule of thumb, and the one the source applied); an energy balance error past 10 % of
+/// the energies means the run does not conserve what it should.
+inline constexpr double kHourglassWarning = 0.1;
+inline constexpr double kEnergyBalanceWarning = 0.1;
+
+/// A summary.json figure: the number, 1 or 0 for a flag (a boolean such as `failed`), NaN when
+/// the key is missing or null.
+[[nodiscard]] double summary_number(const nlohmann::json& summary, const char* key);
+
+/// Whether a set-up's summary key is a flag, written as a JSON boolean: `failed` and any
+/// `*_failed`.
+[[nodiscard]] bool is_flag_key(const std::string& key);
+
 /// The summary's `end` value: end_time, first_erosion, impactor_stopped, impactor_left,
 /// interrupted, failed.
 [[nodiscard]] const char* end_reason_key(solver::RunEnd::Reason reason);

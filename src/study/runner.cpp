@@ -22,10 +22,6 @@ double now_s() {
 }
 
 /// A number of the JSON, NaN when missing or null.
-double number_or_nan(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
-}
-
 std::string duration_text(double s) {
   if (s < 90.0) {
     return fmt::format("{:.0f} s", s);
@@ -61,7 +57,7 @@ nlohmann::json result_json(const CaseResult& r) {
   return {{"ok", r.ok},
           {"message", r.message},
           {"end", r.end},
-          {"failed", r.failed ? 1.0 : 0.0},
+          {"failed", r.failed},
           {"max_damage", real(r.max_damage)},
           {"failure_time_ms", real(r.failure_time_ms)},
           {"max_skin_displacement_mm", real(r.max_skin_displacement_mm)},
@@ -80,15 +76,15 @@ CaseResult result_from_json(const nlohmann::json& j) {
   r.ok = j.value("ok", true);
   r.message = j.value("message", "");
   r.end = j.value("end", "");
-  r.failed = number_or_nan(j, "failed") > 0.5;
-  r.max_damage = number_or_nan(j, "max_damage");
-  r.failure_time_ms = number_or_nan(j, "failure_time_ms");
-  r.max_skin_displacement_mm = number_or_nan(j, "max_skin_displacement_mm");
-  r.edge_max_stretch = number_or_nan(j, "edge_max_stretch");
-  r.peak_force_N = number_or_nan(j, "peak_force_N");
-  r.impactor_rebound_m_s = number_or_nan(j, "impactor_rebound_m_s");
-  r.hourglass_to_internal = number_or_nan(j, "hourglass_to_internal");
-  r.energy_balance_error = number_or_nan(j, "energy_balance_error_max");
+  r.failed = io::summary_number(j, "failed") > 0.5;
+  r.max_damage = io::summary_number(j, "max_damage");
+  r.failure_time_ms = io::summary_number(j, "failure_time_ms");
+  r.max_skin_displacement_mm = io::summary_number(j, "max_skin_displacement_mm");
+  r.edge_max_stretch = io::summary_number(j, "edge_max_stretch");
+  r.peak_force_N = io::summary_number(j, "peak_force_N");
+  r.impactor_rebound_m_s = io::summary_number(j, "impactor_rebound_m_s");
+  r.hourglass_to_internal = io::summary_number(j, "hourglass_to_internal");
+  r.energy_balance_error = io::summary_number(j, "energy_balance_error_max");
   r.cycles = j.value("cycles", 0L);
   r.elements = j.value("elements", 0L);
   r.wall_s = j.value("wall_s", 0.0);

@@ -13,7 +13,7 @@ namespace dermadyn::validate {
 namespace {
 
 double number(const nlohmann::json& j, const char* key) {
-  return (j.contains(key) && j[key].is_number()) ? j[key].get<double>() : NAN;
+  return io::summary_number(j, key);
 }
 
 Row base_row(const FeOptions& o, std::string experiment, std::string quantity) {
