@@ -172,6 +172,13 @@ set(PY /usr/bin/python3)
 add_test(NAME cli.sam_impact_coarse
          COMMAND bash -c "${DERMADYN} new sam-impact impactor=sphere impactor_radius_mm=8.636 velocity_m_s=20 mesh_size_mm=2.5 coarse_size_mm=6 field_interval_ms=0 > ${OUT}/sami.yaml && ${EXPECT} 0 'sam-impact: (impactor stopped|first erosion) after [0-9]+ cycles' -- ${DERMADYN} run ${OUT}/sami.yaml --out ${OUT}/sami && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/sami/summary.json')); h=open('${OUT}/sami/history.csv').readline().strip().split(','); keys=['failed','failure_time_ms','max_damage','max_skin_displacement_mm','edge_max_stretch','impactor_rebound_m_s','peak_force_N']; print({k: s[k] for k in keys}); sys.exit(not (all(k in s for k in keys) and s['peak_force_N'] > 0 and s['max_skin_displacement_mm'] > 0 and 1.0 <= s['edge_max_stretch'] < 1.05 and s['energy_balance_error_max'] < 0.05 and type(s['failed']) is bool and len(set(h)) == len(h)))\" && test $(wc -l < ${OUT}/sami/impactor_force.csv) -gt 20")
 set_tests_properties(cli.sam_impact_coarse PROPERTIES LABELS fast)
+# Keys that are each in range but cannot be right together.
+add_test(NAME cli.bad_sam_impactor_larger_than_model
+         COMMAND bash -c "${DERMADYN} new sam-impact impactor_radius_mm=500 > ${OUT}/big.yaml && ${EXPECT} 2 \"big.yaml:[0-9]+: key 'impactor_radius_mm': expected less than the model radius 60 mm, found 500 mm\" -- ${DERMADYN} run ${OUT}/big.yaml --out ${OUT}/big")
+set_tests_properties(cli.bad_sam_impactor_larger_than_model PROPERTIES LABELS fast)
+add_test(NAME cli.bad_di_hole_edge
+         COMMAND bash -c "${DERMADYN} new indentation hole_edge_radius_mm=30 > ${OUT}/edge.yaml && ${EXPECT} 2 \"edge.yaml:[0-9]+: key 'hole_edge_radius_mm': expected less than the hole's radius 25.4 mm, found 30 mm\" -- ${DERMADYN} run ${OUT}/edge.yaml --out ${OUT}/edge")
+set_tests_properties(cli.bad_di_hole_edge PROPERTIES LABELS fast)
 # One-point elements with viscous hourglass control under a sphere: the run says it is suspect.
 add_test(NAME cli.sam_impact_hourglass_warning
          COMMAND bash -c "${DERMADYN} new sam-impact impactor=sphere impactor_radius_mm=8.636 velocity_m_s=20 mesh_size_mm=2.5 coarse_size_mm=6 field_interval_ms=0 element_formulation=one-point hourglass_form=viscous thickness_size_mm=0 muscle_element_thickness_mm=0 far_field_one_point=none > ${OUT}/samhg.yaml && ${EXPECT} 0 'sam-impact: WARNING hourglass energy 0\\.[1-9][0-9]* of the internal energy' -- ${DERMADYN} run ${OUT}/samhg.yaml --out ${OUT}/samhg && ${PY} -c \"import json,sys; s=json.load(open('${OUT}/samhg/summary.json')); print(s['hourglass_to_internal'], s['warnings']); sys.exit(not (s['numerically_suspect'] is True and s['hourglass_to_internal'] > 0.1 and len(s['warnings']) == 1))\"")

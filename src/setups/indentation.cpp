@@ -85,6 +85,16 @@ SetupRun build(const CaseValues& v, material::Material law) {
                                      "screws between the hole and the sample's edge",
                                      fmt::format("{} mm", v.number("screw_offset_mm")));
   }
+  if (sandwiched && !(v.number("hole_edge_radius_mm") < R)) {
+    throw material::InvalidParameter("hole_edge_radius_mm",
+                                     fmt::format("less than the hole's radius {} mm", R),
+                                     fmt::format("{} mm", v.number("hole_edge_radius_mm")));
+  }
+  if (!(0.5 * v.number("indenter_diameter_mm") < R)) {
+    throw material::InvalidParameter("indenter_diameter_mm",
+                                     fmt::format("less than the hole's diameter {} mm", 2.0 * R),
+                                     fmt::format("{} mm", v.number("indenter_diameter_mm")));
+  }
   if (v.number("poisson_ratio") > 0.0) {
     law = material::with_poisson_ratio(law, v.number("poisson_ratio"));
   }

@@ -80,6 +80,11 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     throw material::InvalidParameter("thickness_size_mm", "0 (mesh_size_mm) or at least 0.05 mm",
                                      fmt::format("{} mm", thickness_size));
   }
+  if (!(a < R)) { // the impactor must meet skin inside the model, away from its held edge
+    throw material::InvalidParameter("impactor_radius_mm",
+                                     fmt::format("less than the model radius {} mm", R),
+                                     fmt::format("{} mm", a));
+  }
   const double dome = v.number("dome_radius_mm");
   if (dome > 0.0 && !(dome > R)) {
     throw material::InvalidParameter("dome_radius_mm",
@@ -257,21 +262,21 @@ Setup sam_impact_setup() {
       {"impactor_mass_g", KeyKind::number, "40", "g", "impactor mass", 1e-3, 1e6},
       {"velocity_m_s", KeyKind::number, "11", "m/s", "impact velocity", 1e-3, 1e4},
       {"friction", KeyKind::number, "0.1", "-", "skin-impactor Coulomb friction", 0.0, 10.0},
-      {"mesh_size_mm", KeyKind::number, "1", "mm",
+      {"mesh_size_mm", KeyKind::number, "1.5", "mm",
        "element size under and around the impactor (at least 2 through the skin)", 0.05, 20.0},
       {"coarse_size_mm", KeyKind::number, "4", "mm",
        "element size at the model edge and towards the base", 0.05, 100.0},
-      {"thickness_size_mm", KeyKind::number, "0", "mm",
+      {"thickness_size_mm", KeyKind::number, "0.75", "mm",
        "element thickness through the skin and at the top of the adipose, growing downwards "
        "from there (0: mesh_size_mm)",
        0.0, 20.0},
-      {"muscle_element_thickness_mm", KeyKind::number, "0", "mm",
+      {"muscle_element_thickness_mm", KeyKind::number, "3", "mm",
        "least element thickness in the muscle (0: as graded from the adipose): thicker muscle "
        "elements raise the stable step, which the nearly incompressible muscle sets",
        0.0, 100.0},
-      {"far_field_one_point", KeyKind::text, "none", "-",
+      {"far_field_one_point", KeyKind::text, "adipose,muscle", "-",
        "blocks whose elements outside the fine region (the graded ring) are one-point whatever "
-       "element_formulation says, comma-separated (none; the studies: adipose,muscle)"},
+       "element_formulation says, comma-separated (none, or block names)"},
       {"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
        64},
       {"fine_radius_factor", KeyKind::number, "2.5", "-",
@@ -287,9 +292,15 @@ Setup sam_impact_setup() {
   for (const CaseKey& k : sam::tissue_keys()) {
     keys.push_back(k);
   }
-  return {"sam-impact", "rigid impactor on a skin-adipose-muscle body region (ch. 7 and 8)",
+  return {"sam-impact",
+          "rigid impactor on a skin-adipose-muscle body region (ch. 7 and 8)",
           "source ch. 7 sub-system impacts (40 g, 40 mm cylinder at 5 and 11 m/s), ch. 8 study",
-          std::move(keys), build};
+          std::move(keys),
+          build,
+          // The study mesh (docs/notes/study-mesh-sensitivity.md): one-point elements with the
+          // viscous form under an impactor carried 0.36-0.49 of the internal energy as
+          // hourglass energy and gave thresholds up to 1.9x too high (issue 29).
+          {{"hourglass_form", "stiffness"}, {"element_formulation", "selective-reduced"}}};
 }
 
 } // namespace dermadyn::setups

@@ -128,8 +128,9 @@ Overrides impact_keys(const FeOptions& o, const std::string& region, double velo
               {"model_radius_mm", fmt::format("{:g}", radius_mm)},
               {"field_interval_ms", "0"},
               {"end_time_ms", fmt::format("{:g}", end_ms)}};
-  if (o.quick) {
+  if (o.quick) { // a smoke test: 2 mm elements through the depth too
     k.emplace_back("mesh_size_mm", "2");
+    k.emplace_back("thickness_size_mm", "0");
     k.emplace_back("coarse_size_mm", "6");
   }
   return k;
