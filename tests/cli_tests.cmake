@@ -276,3 +276,9 @@ cli_test(bad_study_new nonzero "command line: key 'configurations': expected a b
 cli_test(bad_report_dir nonzero "nothere/results.sqlite: no results store"
          report ${OUT}/nothere)
 cli_test(new_study 0 "- name: ra-sphere" new study configurations=all mode=matrix)
+
+# The kill test (issue 30; slow): a small study and a single run killed at 10 random moments
+# (SIGKILL and SIGTERM in turn), resumed, compared with uninterrupted runs byte for byte.
+add_test(NAME cli.kill_test
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill_test.sh ${DERMADYN} ${OUT}/kill 10)
+set_tests_properties(cli.kill_test PROPERTIES LABELS slow)

@@ -115,11 +115,22 @@ int YamlFile::line_of(std::string_view dotted_key) const {
       index = std::atoi(part.c_str() + bracket + 1);
       part.resize(bracket);
     }
-    if (!at.IsMap() || !at[part]) {
+    if (!at.IsMap()) {
       return line;
     }
-    at = at[part];
-    line = line_of_node(at);
+    // The key's own line: an empty value's node is marked at the next token, a line below.
+    bool found = false;
+    for (const auto& entry : at) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == part) {
+        line = line_of_node(entry.first);
+        at = entry.second;
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      return line;
+    }
     if (index >= 0 && at.IsSequence() && index < static_cast<int>(at.size())) {
       at = at[static_cast<std::size_t>(index)];
       line = line_of_node(at);
@@ -131,7 +142,10 @@ int YamlFile::line_of(std::string_view dotted_key) const {
 
 void YamlFile::fail(const YAML::Node& at, const std::string& key, const std::string& expected,
                     const std::string& found) const {
-  throw InputError(path_, line_of_node(at), key, expected, found);
+  // An empty value's node is marked at the next token: the key's line instead.
+  const bool empty = !at.IsDefined() || at.IsNull();
+  throw InputError(path_, empty && !key.empty() ? line_of(key) : line_of_node(at), key, expected,
+                   found);
 }
 
 void YamlFile::fail(int line, const std::string& key, const std::string& expected,

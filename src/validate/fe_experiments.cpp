@@ -128,10 +128,14 @@ Overrides impact_keys(const FeOptions& o, const std::string& region, double velo
               {"model_radius_mm", fmt::format("{:g}", radius_mm)},
               {"field_interval_ms", "0"},
               {"end_time_ms", fmt::format("{:g}", end_ms)}};
-  if (o.quick) { // a smoke test: 2 mm elements through the depth too
+  if (o.quick) {
+    // A smoke test of the chain, not a figure: 2 mm elements through the depth too, and the
+    // one-point element (with the stiffness form), a fifth of the selective one's cost. Its
+    // hourglass energy is over the warning limit, and the run says so.
     k.emplace_back("mesh_size_mm", "2");
     k.emplace_back("thickness_size_mm", "0");
     k.emplace_back("coarse_size_mm", "6");
+    k.emplace_back("element_formulation", "one-point");
   }
   return k;
 }
