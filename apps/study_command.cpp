@@ -52,9 +52,14 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
   store.save_study(s);
   study::Coordinator coordinator(s, store, std::cerr);
   const int ranks = mpi ? mpi->size() : 1;
-  fmt::print(stderr, "study {}: {} configuration(s), {} mass(es), {} mode; {} worker(s){}\n",
+  fmt::print(stderr,
+             "study {}: {} configuration(s), {} mass(es), {} cases, {} of them in the store; "
+             "{} worker(s){}\n",
              s.source, s.configurations.size(), s.masses_g.size(),
-             s.mode == study::Mode::matrix ? "matrix" : "threshold", workers + ranks - 1,
+             s.mode == study::Mode::matrix
+                 ? fmt::format("matrix mode: {}", coordinator.planned())
+                 : fmt::format("threshold mode: at most {}", coordinator.planned()),
+             coordinator.cases_from_store(), workers + ranks - 1,
              mpi ? fmt::format(" ({} on rank 0, one on each of {} other ranks)", workers, ranks - 1)
                  : "");
   std::function<void()> serve;
@@ -65,7 +70,8 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("study: {} cases run, {} from the store; {} with skin failure, {} stopped on a "
-             "numerical failure; {:.1f} s; wrote {}/results.sqlite (next: dermadyn report {})\n",
+             "numerical failure or an error; {:.1f} s; wrote {}/results.sqlite (next: dermadyn "
+             "report {})\n",
              coordinator.cases_run(), coordinator.cases_from_store(), coordinator.skin_failures(),
              coordinator.errors(), wall, a.out, a.out);
   if (coordinator.errors() > 0) {

@@ -15,21 +15,26 @@ RANDOM=20261218 # the same moments on every machine, for the same speed
 
 rows() { $py -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from cases').fetchone()[0])" "$1/results.sqlite" 2>/dev/null || echo 0; }
 cases() { "$dermadyn" report "$1" --no-plots > /dev/null && cat "$1/cases.csv"; }
-moment() { printf '0.%02d\n' $((RANDOM % 100)); } # 0.00-0.99 of the reference time
+moment() { printf '0.%02d\n' $((RANDOM % 60)); } # 0.00-0.59 of the uninterrupted time
 signal_of() { if [ $(($1 % 2)) -eq 0 ]; then echo KILL; else echo TERM; fi; }
 
-# --- the study: 2 masses x 3 velocities, coarse one-point mesh (tests/study_cli.sh's) ---
+# --- the study: 2 masses x 6 velocities, coarse one-point mesh (tests/study_cli.sh's) ---
 "$dermadyn" new study mode=matrix masses_g=1,40 velocity_min_m_s=20 velocity_max_m_s=110 \
-  velocity_step_m_s=45 threshold_tolerance_m_s=8 mesh_size_mm=3 thickness_size_mm=0 \
+  velocity_step_m_s=18 threshold_tolerance_m_s=8 mesh_size_mm=3 thickness_size_mm=0 \
   coarse_size_mm=6 element_formulation=one-point > study.yaml
 start=$(date +%s.%N)
 "$dermadyn" study study.yaml --out whole --workers 2 > whole.log 2>&1
 whole_s=$($py -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$start" "$(date +%s.%N)")
 total=$(rows whole)
 killed=0
-for i in $(seq "$kills"); do
-  [ "$(rows killed)" -ge "$total" ] && break
-  wait_s=$($py -c "import sys; print(float(sys.argv[1]) * float(sys.argv[2]))" "$(moment)" "$whole_s")
+i=0
+while [ "$killed" -lt "$kills" ] && [ "$i" -lt $((4 * kills)) ]; do
+  i=$((i + 1))
+  done_rows=$(rows killed)
+  [ "$done_rows" -ge "$total" ] && break
+  # A moment within what is left to run: a resume has fewer cases ahead of it.
+  wait_s=$($py -c "import sys; m, t, d, n = map(float, sys.argv[1:]); print(m * t * (n - d) / n)" \
+    "$(moment)" "$whole_s" "$done_rows" "$total")
   "$dermadyn" study study.yaml --out killed --workers 2 >> killed.log 2>&1 &
   pid=$!
   sleep "$wait_s"
@@ -49,7 +54,9 @@ start=$(date +%s.%N)
 "$dermadyn" run run.yaml --out run_whole --threads 1 > /dev/null 2>&1
 run_s=$($py -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$start" "$(date +%s.%N)")
 run_kills=0
-for i in $(seq "$kills"); do
+i=0
+while [ "$run_kills" -lt "$kills" ] && [ "$i" -lt $((4 * kills)) ]; do
+  i=$((i + 1))
   wait_s=$($py -c "import sys; print(float(sys.argv[1]) * float(sys.argv[2]))" "$(moment)" "$run_s")
   "$dermadyn" run run.yaml --out run_killed --threads 1 > /dev/null 2>&1 &
   pid=$!

@@ -20,7 +20,7 @@ std::string scalar(const YamlFile& file, const YAML::Node& node, const std::stri
 
 } // namespace
 
-LoadedCase load_case(const std::string& path) {
+LoadedCase load_case(const std::string& path, CaseStage stage) {
   const YamlFile file(path);
   const YAML::Node& root = file.document();
   LoadedCase out{path, nullptr, {}, {}, {}};
@@ -87,6 +87,9 @@ LoadedCase load_case(const std::string& path) {
     if (k.kind == setups::KeyKind::material) {
       out.values.set_material(std::string(k.key), resolve(std::string(k.key)));
     }
+  }
+  if (stage == CaseStage::values) {
+    return out;
   }
   try {
     out.run = out.setup->build(out.values, std::move(law));

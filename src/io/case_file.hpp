@@ -22,8 +22,12 @@ struct LoadedCase {
   setups::SetupRun run;
 };
 
+/// How far load_case goes: the checked keys and materials only (`run` left empty: what the
+/// reader's fuzz harness exercises), or the model built from them too.
+enum class CaseStage { values, model };
+
 /// Reads, checks and builds a case. Material files are found relative to the case file.
-[[nodiscard]] LoadedCase load_case(const std::string& path);
+[[nodiscard]] LoadedCase load_case(const std::string& path, CaseStage stage = CaseStage::model);
 
 /// The complete case YAML for a set-up with every key, its unit, meaning and range as a
 /// comment; `overrides` are key=value pairs from the command line, checked like file values

@@ -96,9 +96,8 @@ double summary_number(const nlohmann::json& summary, const char* key) {
 
 bool is_flag_key(const std::string& key) {
   constexpr std::string_view suffix = "_failed";
-  return key == "failed" ||
-         (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(),
-                                                    suffix) == 0);
+  return key == "failed" || (key.size() > suffix.size() &&
+                             key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0);
 }
 
 const char* end_reason_key(solver::RunEnd::Reason reason) {
@@ -286,11 +285,12 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["hourglass_to_internal"] = finite_or_nan(hourglass_ratio);
   std::vector<std::string> warnings;
   if (hourglass_ratio > kHourglassWarning) {
+    const bool viscous = loaded.values.text("hourglass_form") == "viscous";
     warnings.push_back(fmt::format(
         "hourglass energy {:.3g} of the internal energy before any erosion (over {:g}): the "
         "one-point elements' hourglass modes carry the deformation; use element_formulation: "
-        "selective-reduced or hourglass_form: stiffness",
-        hourglass_ratio, kHourglassWarning));
+        "selective-reduced{}",
+        hourglass_ratio, kHourglassWarning, viscous ? " or hourglass_form: stiffness" : ""));
   }
   if (worst_balance > kEnergyBalanceWarning) {
     warnings.push_back(fmt::format(

@@ -51,6 +51,8 @@ public:
   [[nodiscard]] bool finished();
   /// Stops handing out cases (a worker failed outside a case: the store, the disk).
   void abort();
+  /// Cases the study needs at most (a matrix: all; a search: its bounds and halvings).
+  [[nodiscard]] int planned() const { return scheduler_->planned(); }
   [[nodiscard]] int cases_run() const { return run_; }
   [[nodiscard]] int cases_from_store() const { return from_store_; }
   [[nodiscard]] int skin_failures() const { return failures_; }

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# fuzz.sh [SECONDS] [TARGET...] — runs the libFuzzer harnesses of fuzz/ (one per reader: case,
+# material, study, table, store) for SECONDS each (default 30), seeded from the examples and the
+# test data, with ASan + UBSan + LeakSanitizer; an input slower than 1 s or over 2 GB is a
+# finding. Builds the `fuzz` preset first (clang). Prints each target's executions and exits 1
+# on any finding (the input is kept under out/fuzz/findings/TARGET/).
+#   bash scripts/fuzz.sh 30               # the CI run
+#   bash scripts/fuzz.sh 3600 case        # a long run of one target
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(case material study table store)
+
+bash scripts/install-deps.sh > /dev/null
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz
+
+out=out/fuzz
+mkdir -p "$out"
+seeds() { # seeds TARGET DIR: the files a reader of that kind is given in the examples and tests
+  mkdir -p "$2"
+  case $1 in
+  case) cp examples/appendix-a/*.yaml tests/data/case_*.yaml "$2"/ ;;
+  material) cp examples/materials/*.yaml tests/data/bad_*.yaml tests/data/lve.yaml \
+      tests/data/ogden_prony.yaml tests/data/muscle_one_term.yaml "$2"/ ;;
+  study) cp tests/data/bad_study_*.yaml "$2"/ ;;
+  table) find tests/data -name '*.csv' -size -20k -exec cp {} "$2"/ \; ;;
+  store)
+    # A real store: a two-case study on the coarsest mesh, if the release build is there.
+    local d=build/release/apps/dermadyn
+    if [ -x "$d" ] && [ ! -s "$2/results.sqlite" ]; then
+      "$d" new study mode=matrix masses_g=40 velocity_min_m_s=20 velocity_max_m_s=40 \
+        velocity_step_m_s=20 mesh_size_mm=3 thickness_size_mm=0 coarse_size_mm=6 \
+        element_formulation=one-point > "$out/seed-study.yaml"
+      "$d" study "$out/seed-study.yaml" --out "$out/seed-study" --workers 1 > /dev/null
+      cp "$out/seed-study/results.sqlite" "$2/results.sqlite"
+    fi
+    ;;
+  esac
+}
+
+status=0
+for t in "${targets[@]}"; do
+  corpus=$out/corpus/$t findings=$out/findings/$t
+  mkdir -p "$corpus" "$findings"
+  seeds "$t" "$out/seeds/$t"
+  log=$out/$t.log
+  if build/fuzz/fuzz/fuzz_"$t" "$corpus" "$out/seeds/$t" -max_total_time="$seconds" -timeout=1 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" > "$log" 2>&1; then
+    result=ok
+  else
+    result=FINDING
+    status=1
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  echo "fuzz $t: $result, $runs executions in $seconds s ($speed/s), corpus $(ls "$corpus" | wc -l) inputs"
+  [ "$result" = ok ] || tail -40 "$log"
+done
+exit $status
