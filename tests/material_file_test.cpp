@@ -104,7 +104,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_missing_key.yaml", 13, "damage.failure_stretch", "this key to be present"},
         BadFile{"bad_rate.yaml", 12, "prony.beta_per_s[2]", "found -10"},
         BadFile{"bad_law.yaml", 2, "law", "qlv-ogden-damage"},
-        BadFile{"bad_duplicate_key.yaml", 10, "ogden.mu_MPa", "again (first at line 8)"}),
+        BadFile{"bad_duplicate_key.yaml", 10, "ogden.mu_MPa", "again (first at line 8)"},
+        // fuzz/fuzz_material's first finding: yaml-cpp's LoadAll looped on the leading ','.
+        BadFile{"fuzz_material_leading_comma.yaml", 1, "", "a mapping of keys to values"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
       const std::string file = info.param.file;
       return file.substr(0, file.find('.'));

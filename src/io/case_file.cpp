@@ -107,7 +107,9 @@ std::string case_yaml(const setups::Setup& setup,
   for (const setups::CaseKey& k : keys) {
     values.emplace_back(k.default_value);
   }
-  for (const auto& [key, text] : overrides) {
+  for (const auto& override_pair : overrides) {
+    const std::string& key = override_pair.first; // not a binding: clang 14 cannot capture one
+    const std::string& text = override_pair.second;
     const auto it = std::find_if(keys.begin(), keys.end(),
                                  [&](const setups::CaseKey& k) { return k.key == key; });
     if (it == keys.end() || key == "setup") {

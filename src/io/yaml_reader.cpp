@@ -1,12 +1,15 @@
 #include "io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <sstream>
 
 namespace dermadyn::io {
 namespace {
@@ -28,6 +31,27 @@ std::optional<double> parse_number(const std::string& text) {
     return std::nullopt;
   }
   return value;
+}
+
+/// The line of a document start ('---') that follows content, 0 if none: YAML::Load reads the
+/// first document only, and a second one would be ignored.
+int second_document_line(const std::string& text) {
+  std::istringstream lines(text);
+  bool content = false;
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const bool marker = line.rfind("---", 0) == 0 &&
+                        (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    if (marker && content) {
+      return number;
+    }
+    const auto first = line.find_first_not_of(" \t\r");
+    if (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%') {
+      content = true;
+    }
+  }
+  return 0;
 }
 
 } // namespace
@@ -56,17 +80,17 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   if (!in) {
     throw InputError(path_, 0, "", "a readable YAML file", "a file that cannot be read");
   }
-  std::vector<YAML::Node> documents;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
-    documents = YAML::LoadAll(in);
+    // YAML::Load, not LoadAll: yaml-cpp 0.7's LoadAll loops for ever, allocating, on a stray
+    // ',' (jbeder/yaml-cpp#1040, fixed upstream after 0.7; found by fuzz/fuzz_material).
+    root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path_, e.mark.line + 1, "", "well-formed YAML", e.msg);
   }
-  if (documents.size() > 1) {
-    throw InputError(path_, line_of_node(documents[1]), "", "one YAML document",
-                     fmt::format("{} documents (a second '---')", documents.size()));
+  if (const int second = second_document_line(text); second > 0) {
+    throw InputError(path_, second, "", "one YAML document", "a second '---' document");
   }
-  root_ = documents.empty() ? YAML::Node() : documents.front();
   if (!root_.IsMap()) {
     throw InputError(path_, line_of_node(root_), "", "a mapping of keys to values",
                      describe(root_));

@@ -6,6 +6,8 @@ namespace dermadyn::material {
 namespace {
 
 template <class... F> struct Overload : F... { using F::operator()...; };
+/// Spelled out for compilers without C++20 aggregate deduction (clang 14, the fuzz build).
+template <class... F> Overload(F...) -> Overload<F...>;
 
 } // namespace
 

@@ -254,7 +254,9 @@ std::string study_yaml(const KeyValues& assignments) {
                                                 {"velocity_step_m_s", "5"},
                                                 {"threshold_tolerance_m_s", "1"}};
   KeyValues common = study_case_defaults();
-  for (const auto& [key, value] : assignments) {
+  for (const auto& assignment : assignments) {
+    const std::string& key = assignment.first; // not a binding: clang 14 cannot capture one
+    const std::string& value = assignment.second;
     if (key == "configurations") {
       configs = value == "all" ? builtin_configuration_names() : split(value);
       for (const std::string& c : configs) {
