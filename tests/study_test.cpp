@@ -16,6 +16,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <set>
+#include <sqlite3.h>
 #include <sstream>
 
 namespace dermadyn::study {
@@ -365,6 +366,32 @@ TEST(StudyStore, AnErrorIsReplacedByItsRetryAndAResultIsNot) {
   EXPECT_EQ(handed.count("baseline/m1g/v10ms"), 0u);
   EXPECT_EQ(handed.count("baseline/m1g/v5ms"), 0u);
   EXPECT_EQ(coordinator.cases_from_store(), 2);
+  std::filesystem::remove(file);
+}
+
+TEST(StudyStore, ADamagedStudyDefinitionIsAClearError) {
+  // fuzz/fuzz_store's finding: a definition that is not the JSON dermadyn writes escaped as a
+  // JSON library exception.
+  const std::filesystem::path file = temp("definition.sqlite");
+  std::filesystem::remove(file);
+  ResultsStore store(file);
+  store.save_study(small_study(Mode::matrix));
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "UPDATE study SET definition_json = '{\"mode\": 3'", nullptr,
+                           nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  try {
+    (void)store.study();
+    ADD_FAILURE() << "a damaged definition was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the stored study definition is damaged"),
+              std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove(file);
 }
 

@@ -130,6 +130,16 @@ ResultsStore::ResultsStore(const std::filesystem::path& file) : file_(file) {
     throw std::runtime_error(
         fmt::format("{}: cannot open the results store: {}", file.string(), why));
   }
+  try {
+    prepare();
+  } catch (...) { // not a store (or a damaged one): the destructor will not run
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void ResultsStore::prepare() {
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=FULL");
@@ -144,12 +154,10 @@ ResultsStore::ResultsStore(const std::filesystem::path& file) : file_(file) {
   }
   if (problems.empty() || problems.front() != "ok") {
     problems.resize(std::min<std::size_t>(problems.size(), 3)); // the first few say enough
-    sqlite3_close(db_);
-    db_ = nullptr;
     throw std::runtime_error(fmt::format(
         "{}: the results store is damaged (SQLite integrity check: {}); restore it from a copy, "
         "or run the study into a new folder",
-        file.string(),
+        file_.string(),
         problems.empty() ? "no answer" : fmt::format("{}", fmt::join(problems, "; "))));
   }
 }
@@ -261,7 +269,13 @@ StudyDefinition ResultsStore::study() const {
     throw std::runtime_error(
         fmt::format("{}: no study definition (not written by dermadyn study)", file_.string()));
   }
-  return from_json(nlohmann::json::parse(q.column_text(0)));
+  try {
+    return from_json(nlohmann::json::parse(q.column_text(0)));
+  } catch (const nlohmann::json::exception& e) { // found by fuzz/fuzz_store
+    throw std::runtime_error(fmt::format(
+        "{}: the stored study definition is damaged ({}); run the study into a new folder",
+        file_.string(), e.what()));
+  }
 }
 
 } // namespace dermadyn::study

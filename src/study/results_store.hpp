@@ -44,6 +44,8 @@ public:
 
 private:
   void exec(const char* sql) const;
+  /// The pragmas, the schema and the integrity check of a freshly opened store.
+  void prepare();
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
 };
