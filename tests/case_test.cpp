@@ -78,7 +78,8 @@ TEST(CaseFile, SelectiveSkinAndAdiposeCarryNoHourglassEnergyInAnImpact) {
       {"coarse_size_mm", "6"},
       {"field_interval_ms", "0"},
       {"element_formulation", "selective-reduced"},
-      {"formulation_blocks", "skin, adipose"}};
+      {"formulation_blocks", "skin, adipose"},
+      {"far_field_one_point", "none"}};
   const nlohmann::json s =
       run_and_summarise(case_yaml(setups::find_setup("sam-impact"), keys), "sam_selective");
   EXPECT_EQ(s["end"], "first_erosion");

@@ -57,10 +57,8 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostre
     throw std::runtime_error(
         fmt::format("muscle fit: run {} (variable {}) failed: {}", index, x, o.end.message));
   }
-  std::ifstream summary(dir / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(summary);
-  out.peak_force_N = s.at("peak_force_N").get<double>();
-  out.skin_failed = s.value("skin_failed", 0.0) == 1.0;
+  out.peak_force_N = io::summary_number(o.summary, "peak_force_N");
+  out.skin_failed = io::summary_number(o.summary, "skin_failed") == 1.0; // a JSON boolean
   out.wall_s = o.wall_s;
   progress << fmt::format("run {}: alpha {:.4g}, mu {:.4g} MPa{}, point stress {:.4g} MPa, "
                           "peak force {:.4g} N ({:.1f} s)\n",
