@@ -216,7 +216,7 @@ int run_compression(const FitArgs& a) {
 }
 
 int run_weibull(const FitArgs& a) {
-  const io::Table t = io::read_table(a.points, {{a.x_column, a.y_column}, "", 3});
+  const io::Table t = io::read_table(a.points, {{a.x_column, a.y_column}, "", 3, true});
   const fit::WeibullFit w = fit::fit_weibull(t.column(a.x_column), t.column(a.y_column));
   fmt::print("fit weibull: P = 1 - exp(-(x / {:.6g})^{:.6g}); RMSE {:.4g}, R^2 {:.6f}, {} "
              "points\n",

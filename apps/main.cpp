@@ -7,6 +7,7 @@
 #include "apps/commands.hpp"
 #include "io/input_error.hpp"
 #include "material/parameter.hpp"
+#include "mesh/size_limit.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,16 @@ int main(int argc, char** argv) {
   CLI::App app{"dermadyn: QLV-Ogden skin damage and blunt-impact laceration prediction"};
   app.set_version_flag("--version", "dermadyn 0.1.0");
   app.require_subcommand(1);
+  // Any subcommand takes it (`dermadyn run big.yaml --allow-large`): CLI11 hands options a
+  // subcommand does not know to the app.
+  app.fallthrough();
+  bool allow_large = false;
+  app.add_flag("--allow-large", allow_large,
+               "build models over the memory limit (refused by default, with the estimate)");
+  double memory_limit_gib = 0.0;
+  app.add_option("--memory-limit-gib", memory_limit_gib,
+                 "the memory a model may need, GiB (default: 3/4 of this machine's)")
+      ->check(CLI::PositiveNumber);
   dermadyn::apps::Action action;
   dermadyn::apps::add_point_command(app, action);
   dermadyn::apps::add_material_command(app, action);
@@ -51,6 +62,12 @@ int main(int argc, char** argv) {
     // CLI11 prints the message; a bad command line is bad input like any other (exit 2), and
     // --help and --version end well (0).
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (memory_limit_gib > 0.0) {
+    dermadyn::mesh::set_memory_limit_bytes(memory_limit_gib * 1024.0 * 1024.0 * 1024.0);
+  }
+  if (allow_large) {
+    dermadyn::mesh::set_memory_limit_bytes(0.0);
   }
   try {
     const int status = action();

@@ -43,7 +43,8 @@ struct ReportArgs {
 int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
                const study::MpiSession* mpi) {
   const auto start = std::chrono::steady_clock::now();
-  study::check_configurations(s);
+  const std::vector<study::ConfigurationCost> costs = study::check_configurations(s);
+  study::check_workers_memory(costs, workers);
   std::filesystem::create_directories(a.out);
   // A second study on the same folder would run the same cases twice: refused.
   const io::FolderLock lock(a.out, "results.lock", "study");
@@ -62,6 +63,9 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
              coordinator.cases_from_store(), workers + ranks - 1,
              mpi ? fmt::format(" ({} on rank 0, one on each of {} other ranks)", workers, ranks - 1)
                  : "");
+  fmt::print(stderr, "{}",
+             study::cost_lines(costs, coordinator.planned() - coordinator.cases_from_store(),
+                               workers + ranks - 1));
   std::function<void()> serve;
   if (mpi) {
     serve = [&] { study::serve_ranks(coordinator, *mpi); };

@@ -199,7 +199,7 @@ add_test(NAME cli.sam_relaxation_skin_tears
 set_tests_properties(cli.sam_relaxation_skin_tears PROPERTIES LABELS fast)
 # The inverse-FE loop converges on a reachable peak force and keeps the point target.
 add_test(NAME cli.fit_muscle_coarse
-         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 compression=0.5 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 1[34][0-9.]+ N [(]target 140 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --start ${DATA}/muscle_one_term.yaml --target-peak-force-N 140 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
+         COMMAND bash -c "${DERMADYN} new sam-relaxation mesh_size_mm=2 coarse_size_mm=3 compression=0.5 > ${OUT}/samf.yaml && ${EXPECT} 0 'muscle: alpha [0-9.]+, mu [0-9.e-]+ MPa; peak force 1[34][0-9.]+ N [(]target 140 N[)]' -- ${DERMADYN} fit muscle --case ${OUT}/samf.yaml --start ${DATA}/muscle_one_term.yaml --target-peak-force-N 140 --alpha-min 3 --alpha-max 12 --tolerance 0.02 --out ${OUT}/samf_muscle.yaml > ${OUT}/samf.log && grep -Eq 'fit muscle: each FE run [0-9]+ elements, about [0-9.]+ GiB, first step [0-9.e-]+ ms: about [0-9]+ cycles to t = [0-9.]+ ms, about [0-9]+ (s|min) on [0-9]+ thread.s.; at most 12 runs' ${OUT}/samf.log && grep -q '^run 0: alpha' ${OUT}/samf.log && grep -q 'point_stress_MPa: -0.06,' ${OUT}/samf_muscle.yaml && grep -q 'converged: true' ${OUT}/samf_muscle.yaml && ${DERMADYN} point --material ${OUT}/samf_muscle.yaml --out ${OUT}/samf_point.csv")
 set_tests_properties(cli.fit_muscle_coarse PROPERTIES LABELS fast)
 # The two-target fit with the stiffening term (coarse mesh, 66 % travel): converges on a
 # reachable peak force with the point stress kept, and the muscle file runs.
@@ -282,3 +282,18 @@ cli_test(new_study 0 "- name: ra-sphere" new study configurations=all mode=matri
 add_test(NAME cli.kill_test
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill_test.sh ${DERMADYN} ${OUT}/kill 10)
 set_tests_properties(cli.kill_test PROPERTIES LABELS slow)
+
+# Size and cost up front (issues 29 and 30): a model over the memory limit is refused at the
+# key that sizes it, before anything is allocated, with the estimate; a path of too many rows
+# is refused; a run prints its size and its estimated cycles and time first.
+add_test(NAME cli.run_too_large
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new sam-impact > ${OUT}/large.yaml && ${EXPECT} 2 'large.yaml:[0-9]+: key .mesh_size_mm.: expected a model of at most 0.1 GiB .--memory-limit-gib, of [0-9.]+ GiB of this machine; --allow-large lifts the limit., found 1.934e.04 elements, about 0.1[0-9]+ GiB' -- $<TARGET_FILE:dermadyn> run ${OUT}/large.yaml --out ${OUT}/large --memory-limit-gib 0.1 && test ! -e ${OUT}/large/history.csv")
+set_tests_properties(cli.run_too_large PROPERTIES LABELS fast)
+add_test(NAME cli.run_mesh_too_large_before_allocation
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new sam-impact mesh_size_mm=0.05 thickness_size_mm=0.05 > ${OUT}/huge.yaml && ${EXPECT} 2 'huge.yaml:[0-9]+: key .mesh_size_mm.: expected a model of at most .* found [0-9.]+e.0[78] elements, at least [0-9]+ GiB' -- $<TARGET_FILE:dermadyn> run ${OUT}/huge.yaml --out ${OUT}/huge --memory-limit-gib 4")
+set_tests_properties(cli.run_mesh_too_large_before_allocation PROPERTIES LABELS fast)
+cli_test(point_too_many_rows 2 "--steps, --cycles: expected at most 1e.07 rows in all, found 2e.11"
+         point --path load-unload --cycles 100000000 --out ${OUT}/rows.csv)
+add_test(NAME cli.run_prints_cost
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element > ${OUT}/cost.yaml && ${EXPECT} 0 'single-element: 1 elements .0 selectively reduced., 8 nodes, about 0.0[0-9]+ GiB; 1 thread' -- $<TARGET_FILE:dermadyn> run ${OUT}/cost.yaml --out ${OUT}/cost --threads 1 && ${EXPECT} 0 'single-element: first step [0-9.e-]+ ms: about [0-9]+ cycles to t = [0-9.]+ ms at that step, about [0-9.]+ s on 1 thread' -- $<TARGET_FILE:dermadyn> run ${OUT}/cost.yaml --out ${OUT}/cost --threads 1 && grep -Eq '\"estimated_cycles\": [0-9]+' ${OUT}/cost/summary.json && grep -Eq '\"estimated_wall_s\": [0-9]' ${OUT}/cost/summary.json")
+set_tests_properties(cli.run_prints_cost PROPERTIES LABELS fast)

@@ -27,9 +27,14 @@ small matrix > matrix.yaml
 case $check in
 workers)
   "$dermadyn" study matrix.yaml --out w1 --workers 1
-  "$dermadyn" study matrix.yaml --out w2 --workers 2
+  "$dermadyn" study matrix.yaml --out w2 --workers 2 2> w2.log
   diff <(cases w1) <(cases w2)
   test "$(rows w1)" -eq 6
+  # The size and cost before the first case; two workers' models over the limit are refused.
+  grep -Eq "^  baseline: [0-9]+ elements \(0 selectively reduced\), about [0-9.]+ GiB; first step [0-9.e-]+ ms: about [0-9.]+ s of wall time per simulated ms" w2.log
+  grep -Eq "^  6 case\(s\) on 2 worker\(s\): at most about" w2.log
+  if "$dermadyn" study matrix.yaml --out w3 --workers 2 --memory-limit-gib 0.021 2> w3.log; then exit 1; fi
+  grep -q "2 worker(s), each with the largest configuration's model (--workers): expected a model of at most 0.021 GiB" w3.log
   ;;
 mpi)
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none

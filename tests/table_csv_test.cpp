@@ -44,6 +44,19 @@ TEST(TableCsv, ReadsASpreadsheetsByteOrderMark) {
   EXPECT_EQ(t.column("time_ms")[1], 1.0);
 }
 
+TEST(TableCsv, RequiredOnlyReadsThoseColumnsBesideText) {
+  // A study's cases.csv: the id is text; only the columns asked for are read and kept.
+  const std::string text = "id,energy_J_cm2,failed\nbaseline/m1g/v20ms,0.5,0\nb/v40,2,1\n";
+  const Table t = read_table(write("text", text), {{"energy_J_cm2", "failed"}, "", 2, true});
+  EXPECT_EQ(t.names, (std::vector<std::string>{"energy_J_cm2", "failed"}));
+  EXPECT_EQ(t.column("failed"), (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(t.lines, (std::vector<int>{2, 3}));
+  // The columns asked for are still checked, and without the flag the text is refused.
+  EXPECT_NE(refusal("text2", "id,x\na,b\nc,1\n", {{"x"}, "", 2, true}).find(":2: key 'x'"),
+            std::string::npos);
+  EXPECT_NE(refusal("text3", text, {{"failed"}, "", 2}).find(":2: key 'id'"), std::string::npos);
+}
+
 TEST(TableCsv, RefusesMissingColumnsBadValuesAndNonMonotonicTime) {
   const TableRules rules{{"time_ms", "true_stress_MPa"}, "time_ms", 2};
   EXPECT_NE(refusal("missing", "time_ms,stress\n0,1\n1,2\n", rules)

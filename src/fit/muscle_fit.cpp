@@ -3,12 +3,14 @@
 #include "io/case_runner.hpp"
 #include "io/material_file.hpp"
 #include "point/driver.hpp"
+#include "solver/run_estimate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <omp.h>
 #include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
@@ -20,6 +22,22 @@ material::OgdenPronyParameters muscle_at(const MuscleFitSpec& spec, double x) {
   return spec.form == MuscleForm::one_term
              ? scaled_to_point(spec.start, x, spec)
              : stiffened_to_point(spec.start, spec.stiffening_alpha, x, spec);
+}
+
+/// What the fit will cost, from its first run's model: the FE runs' size and time at the
+/// first step, and that time for spec.max_runs runs.
+std::string cost_line(const MuscleFitSpec& spec, const solver::Model& model) {
+  const solver::RunEstimate e = solver::estimate_run(model);
+  const int threads = spec.threads > 0 ? spec.threads : omp_get_max_threads();
+  const double step = solver::first_step_ms(model);
+  const double cycles = std::ceil(model.controls.end_time_ms / step);
+  const double run_s = cycles * e.seconds_per_cycle(threads);
+  return fmt::format("fit muscle: each FE run {:.0f} elements, about {:.2g} GiB, first step "
+                     "{:.3g} ms: about {:.0f} cycles to t = {:g} ms, about {} on {} thread(s); "
+                     "at most {} runs: about {}\n",
+                     e.elements, e.memory_bytes / (1024.0 * 1024.0 * 1024.0), step, cycles,
+                     model.controls.end_time_ms, solver::readable_duration(run_s), threads,
+                     spec.max_runs, solver::readable_duration(run_s * spec.max_runs));
 }
 
 /// One FE evaluation: the case with the muscle replaced, the ramp and spec.hold_ms, no fields.
@@ -51,6 +69,9 @@ MuscleFitRun evaluate(const MuscleFitSpec& spec, double x, int index, std::ostre
   const std::filesystem::path case_path = dir / "case.yaml";
   std::ofstream(case_path) << c << '\n';
   io::LoadedCase loaded = io::load_case(case_path.string());
+  if (index == 0) {
+    progress << cost_line(spec, loaded.run.model) << std::flush;
+  }
   std::ofstream log(dir / "run.log");
   const io::CaseOutcome o = io::run_case(loaded, dir, spec.threads, log);
   if (o.end.reason == solver::RunEnd::Reason::failed) {

@@ -2,6 +2,8 @@
 
 #include "io/material_file.hpp"
 #include "io/yaml_reader.hpp"
+#include "mesh/size_limit.hpp"
+#include "solver/run_estimate.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -91,9 +93,18 @@ LoadedCase load_case(const std::string& path, CaseStage stage) {
   if (stage == CaseStage::values) {
     return out;
   }
+  // A model too large for the memory is refused at the key that sizes it, before the solver
+  // allocates its state (and, inside the generators, before the mesh is allocated).
+  const bool meshed = std::any_of(keys.begin(), keys.end(),
+                                  [](const setups::CaseKey& k) { return k.key == "mesh_size_mm"; });
+  const std::string size_key = meshed ? "mesh_size_mm" : "setup";
   try {
     out.run = out.setup->build(out.values, std::move(law));
     setups::check_controls(out.run.model);
+    solver::check_memory(solver::estimate_run(out.run.model),
+                         fmt::format("{} model", out.setup->name));
+  } catch (const mesh::TooLarge& e) {
+    throw InputError(path, file.line_of(size_key), size_key, mesh::TooLarge::expected(), e.found());
   } catch (const material::InvalidParameter& e) {
     throw InputError(path, file.line_of(e.key()), e.key(), e.expected(), e.found());
   }

@@ -3,6 +3,7 @@
 #include "io/field_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/run_folder.hpp"
+#include "solver/run_estimate.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -77,6 +78,26 @@ void write_profile(RunFolder& folder, const std::string& name,
   out.commit();
 }
 
+/// The start-of-run estimate: cycles to the end time at the first step and the wall time
+/// they take at the measured throughputs, with a warning above kLongRunWarningS. An estimate,
+/// not a bound: the step shrinks as the tissue stiffens (a single element pulled to failure
+/// took 2.2 times the cycles), and most runs end before the end time.
+std::string cost_line(std::string_view setup, double end_ms, double step_ms, double cycles,
+                      double wall_s, int threads) {
+  std::string line =
+      fmt::format("{}: first step {:.3g} ms: about {:.0f} cycles to t = {:g} ms "
+                  "at that step, about {} on {} thread(s) (more if the step "
+                  "shrinks as the tissue stiffens, less if the run ends sooner)\n",
+                  setup, step_ms, cycles, end_ms, solver::readable_duration(wall_s), threads);
+  if (wall_s > kLongRunWarningS) {
+    line += fmt::format("{}: WARNING a long run: about {} (over {}); a coarser mesh or more "
+                        "threads shorten it, Ctrl-C ends it with what it has written\n",
+                        setup, solver::readable_duration(wall_s),
+                        solver::readable_duration(kLongRunWarningS));
+  }
+  return line;
+}
+
 double finite_or_nan(double v) {
   return std::isfinite(v) ? v : NAN;
 }
@@ -125,11 +146,15 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   }
   RunFolder folder(out_dir);
   setups::SetupRun& run = loaded.run;
+  const solver::RunEstimate estimate = solver::estimate_run(run.model);
+  solver::check_memory(estimate, fmt::format("{} model", loaded.setup->name));
   solver::ExplicitSolver solver(run.model);
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
-  progress << fmt::format("{}: {} elements, {} nodes, {} thread(s), OpenMP waiting {}\n",
+  progress << fmt::format("{}: {} elements ({} selectively reduced), {} nodes, about {:.2g} GiB; "
+                          "{} thread(s), OpenMP waiting {}\n",
                           loaded.setup->name, run.model.mesh.element_count(),
-                          run.model.mesh.node_count(), omp_get_max_threads(),
+                          estimate.selective_elements, run.model.mesh.node_count(),
+                          estimate.memory_bytes / (1024.0 * 1024.0 * 1024.0), omp_get_max_threads(),
                           wait_policy != nullptr ? wait_policy : "as the runtime's default")
            << std::flush;
 
@@ -175,8 +200,17 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   auto next_progress = start + std::chrono::seconds(2);
   const double end_ms = run.model.controls.end_time_ms;
 
+  double estimated_cycles = NAN;
+  double estimated_wall = NAN;
   const solver::RunEnd end = solver.run(
       [&](const solver::HistoryRow& row) {
+        if (row.cycle == 0) {
+          estimated_cycles = std::ceil(end_ms / row.time_step_ms);
+          estimated_wall = estimated_cycles * estimate.seconds_per_cycle(omp_get_max_threads());
+          progress << cost_line(loaded.setup->name, end_ms, row.time_step_ms, estimated_cycles,
+                                estimated_wall, omp_get_max_threads())
+                   << std::flush;
+        }
         const solver::Energy& e = row.energy;
         balance.emplace_back(e.balance_error(), e.scale());
         if (row.eroded_elements == 0 && e.internal > 0.0) {
@@ -270,6 +304,9 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["threads"] = omp_get_max_threads();
   summary["omp_wait_policy"] = wait_policy != nullptr ? wait_policy : "";
   summary["wall_s"] = wall;
+  summary["estimated_cycles"] = finite_or_nan(estimated_cycles);
+  summary["estimated_wall_s"] = finite_or_nan(estimated_wall);
+  summary["estimated_memory_bytes"] = estimate.memory_bytes;
   summary["element_cycles_per_s"] =
       wall > 0.0 ? double(run.model.mesh.element_count()) * double(solver.cycles()) / wall : 0.0;
   // The largest balance error once the energies are past 1 % of their final size (the first

@@ -27,6 +27,8 @@ struct CaseOutcome {
 /// the energies means the run does not conserve what it should.
 inline constexpr double kHourglassWarning = 0.1;
 inline constexpr double kEnergyBalanceWarning = 0.1;
+/// A run whose start-of-run estimate passes this many seconds says so before it goes on.
+inline constexpr double kLongRunWarningS = 600.0;
 
 /// A summary.json figure: the number, 1 or 0 for a flag (a boolean such as `failed`), NaN when
 /// the key is missing or null.

@@ -91,6 +91,11 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
                        fmt::format("columns {}", fmt::join(t.names, ", ")));
     }
   }
+  std::vector<bool> read(t.names.size(), true);
+  for (std::size_t i = 0; i < t.names.size() && rules.required_only; ++i) {
+    read[i] =
+        std::find(rules.required.begin(), rules.required.end(), t.names[i]) != rules.required.end();
+  }
   while (std::getline(in, line)) {
     ++number;
     if (skipped(line)) {
@@ -102,6 +107,9 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
                        fmt::format("{}", fields.size()));
     }
     for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (!read[i]) {
+        continue;
+      }
       double value = 0.0;
       const char* begin = fields[i].data();
       const char* end = begin + fields[i].size();
@@ -118,6 +126,16 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
       t.columns[i].push_back(value);
     }
     t.lines.push_back(number);
+  }
+  if (rules.required_only) {
+    Table kept{t.path, {}, {}, std::move(t.lines)};
+    for (std::size_t i = 0; i < t.names.size(); ++i) {
+      if (read[i]) {
+        kept.names.push_back(t.names[i]);
+        kept.columns.push_back(std::move(t.columns[i]));
+      }
+    }
+    t = std::move(kept);
   }
   if (t.rows() < rules.min_rows) {
     throw InputError(t.path, number, "rows", fmt::format("at least {} rows", rules.min_rows),

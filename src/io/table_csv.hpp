@@ -27,9 +27,13 @@ struct TableRules {
   /// A column that must increase strictly from row to row (e.g. "time_ms"); empty for none.
   std::string increasing;
   std::size_t min_rows = 2;
+  /// Read and check the required columns only, and keep only them: the others may hold text
+  /// (a study's cases.csv, whose first column is the case id).
+  bool required_only = false;
 };
 
-/// Reads `path`: a header line, then rows of finite numbers, as many as there are names.
+/// Reads `path`: a header line, then rows of finite numbers, as many as there are names
+/// (with `required_only`, a field of any text in the other columns).
 /// Blank lines and lines starting with '#' are skipped. Throws InputError for an unreadable
 /// file, a missing column, a short or long row, a value that is not a finite number (NaN and
 /// inf refused), a column that should increase and does not, or too few rows.

@@ -1,5 +1,6 @@
 #include "mesh/planform.hpp"
 
+#include "mesh/size_limit.hpp"
 #include "mesh/structured_grid.hpp"
 
 #include <algorithm>
@@ -43,6 +44,14 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
   // Radial cells of the ring: its longest radial line (on the axes, R - a) at most L long.
   const int nr = std::max(2, static_cast<int>(std::ceil((R - a) / L - 1e-9)));
   const int ns = 2 * nc; // cells along the circle
+  const double outer_size = spec.outer_mesh_size_mm > 0.0 ? spec.outer_mesh_size_mm : L;
+  const double circle_size = 0.5 * std::numbers::pi * R / ns;
+  const double grading = outer_size / circle_size;
+  const int no = W > 0.0 ? graded_divisions(W - R, circle_size, outer_size) : 0;
+  // Every quad becomes at least one element: refuse a planform that cannot fit before it is
+  // allocated.
+  check_size("quarter-disc planform", double(nc) * nc + double(ns) * (nr + no),
+             kOnePointElementBytes);
   Planform p;
   const auto core = [&](int i, int j) { return i + (nc + 1) * j; };
   // The core: a rounded square, its outer sides blended with the circle of radius a that
@@ -116,10 +125,6 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
   }
   p.circle = rings.back();
   if (W > 0.0) {
-    const double outer_size = spec.outer_mesh_size_mm > 0.0 ? spec.outer_mesh_size_mm : L;
-    const double circle_size = 0.5 * std::numbers::pi * R / ns;
-    const double grading = outer_size / circle_size;
-    const int no = graded_divisions(W - R, circle_size, outer_size);
     const auto edge_point = [&](int s) {
       if (spec.outer_circle) {
         return circle_point(s, W);
@@ -177,6 +182,8 @@ Mesh extrude(const Planform& planform, const std::vector<Layer>& layers,
     }
   }
   const auto np = static_cast<int>(planform.points_mm.size());
+  check_size("extruded mesh", double(planform.quads.size()) * double(z.size() - 1),
+             kOnePointElementBytes);
   const auto node = [&](int point, int level) { return point + np * level; };
   Mesh m;
   for (std::size_t k = 0; k < z.size(); ++k) {

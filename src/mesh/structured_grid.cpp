@@ -1,5 +1,7 @@
 #include "mesh/structured_grid.hpp"
 
+#include "mesh/size_limit.hpp"
+
 #include <cmath>
 
 namespace dermadyn::mesh {
@@ -16,6 +18,7 @@ Mesh structured_grid(int nx, int ny, int nz,
                      const std::function<tensor::Vec3(int, int, int)>& position,
                      std::string block_name, int material) {
   const auto node = [&](int i, int j, int k) { return grid_node(i, j, k, nx, ny); };
+  check_size("structured grid", double(nx) * double(ny) * double(nz), kOnePointElementBytes);
   Mesh m;
   m.coordinates_mm.resize(static_cast<std::size_t>((nx + 1) * (ny + 1) * (nz + 1)));
   for (int k = 0; k <= nz; ++k) {

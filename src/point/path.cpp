@@ -93,6 +93,18 @@ void validate(const PathOptions& o) {
   if (o.cycles < 1) {
     throw std::invalid_argument(fmt::format("--cycles: expected >= 1, found {}", o.cycles));
   }
+  // Counted before anything is allocated: every row is kept in memory and written to the CSV.
+  const double holds = o.hold_ms > 0.0 ? 1.0 : 0.0;
+  const double levels = double(o.stretches.size());
+  const double segment_count = o.kind == PathKind::load_unload  ? o.cycles * levels * (2.0 + holds)
+                               : o.kind == PathKind::relaxation ? levels * (1.0 + holds)
+                                                                : 1.0 + holds;
+  if (const double rows = double(o.steps) * segment_count; rows > kMaxPathRows) {
+    throw std::invalid_argument(fmt::format(
+        "--steps, --cycles: expected at most {:g} rows in all, found {:g} ({} steps in each of "
+        "{:g} ramps and holds)",
+        kMaxPathRows, rows, o.steps, segment_count));
+  }
 }
 
 std::vector<Segment> segments(const PathOptions& o) {

@@ -48,6 +48,9 @@ struct Segment {
   bool geometric;
 };
 
+/// The most rows a path may have (about 1 GB of CSV): more is refused by validate().
+inline constexpr double kMaxPathRows = 1.0e7;
+
 /// Throws std::invalid_argument for a non-positive rate or stretch, negative hold, fewer than
 /// one step, or a path whose level count does not fit its kind.
 void validate(const PathOptions& options);

@@ -80,11 +80,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   }
   std::vector<bool> selective_block;
   for (const mesh::ElementBlock& block : m.blocks) {
-    selective_block.push_back(
-        controls.element_formulation == ElementFormulation::selective_reduced &&
-        (controls.formulation_blocks.empty() ||
-         std::find(controls.formulation_blocks.begin(), controls.formulation_blocks.end(),
-                   block.name) != controls.formulation_blocks.end()));
+    selective_block.push_back(controls.selective(block.name));
   }
   for (std::size_t b = 0; b < m.blocks.size(); ++b) {
     const mesh::ElementBlock& block = m.blocks[b];

@@ -5,6 +5,13 @@
 
 namespace dermadyn::solver {
 
+bool Controls::selective(const std::string& block) const {
+  return element_formulation == ElementFormulation::selective_reduced &&
+         (formulation_blocks.empty() ||
+          std::find(formulation_blocks.begin(), formulation_blocks.end(), block) !=
+              formulation_blocks.end());
+}
+
 Curve::Curve(std::vector<std::pair<double, double>> points) : points_(std::move(points)) {
   if (points_.empty()) {
     throw std::invalid_argument("curve: expected at least one (time_ms, value) point, found none");

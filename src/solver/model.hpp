@@ -54,6 +54,9 @@ struct Controls {
   /// other blocks are one-point.
   ElementFormulation element_formulation = ElementFormulation::one_point;
   std::vector<std::string> formulation_blocks;
+  /// Whether the elements of `block` take the selectively reduced formulation (before
+  /// one_point_elements).
+  [[nodiscard]] bool selective(const std::string& block) const;
   /// Elements (indices in block order, the solver's numbering) that are one-point whatever
   /// their block's formulation: a far field where the full integration buys nothing (the
   /// graded ring of an impact model, sam-impact's `formulation_region: fine`).

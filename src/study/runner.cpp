@@ -3,6 +3,7 @@
 #include "io/case_file.hpp"
 #include "io/case_runner.hpp"
 #include "io/output_file.hpp"
+#include "mesh/size_limit.hpp"
 #include "study/analysis.hpp"
 #include "study/study_file.hpp"
 
@@ -185,16 +186,24 @@ void check_store(const StudyDefinition& study, const ResultsStore& store) {
   }
 }
 
-void check_configurations(const StudyDefinition& study) {
+double ConfigurationCost::case_to_end_s() const {
+  return std::ceil(end_time_ms / first_step_ms) * estimate.seconds_per_cycle(1);
+}
+
+std::vector<ConfigurationCost> check_configurations(const StudyDefinition& study) {
   const std::filesystem::path probe =
       std::filesystem::temp_directory_path() / fmt::format("dermadyn-study-check-{}", getpid());
   std::filesystem::create_directories(probe);
   const std::filesystem::path file = probe / "case.yaml";
+  std::vector<ConfigurationCost> costs;
   for (int k = 0; k < int(study.configurations.size()); ++k) {
     std::ofstream(file) << case_file_text(study,
                                           {k, study.masses_g.front(), study.velocity_min_m_s});
     try {
-      (void)io::load_case(file.string());
+      const io::LoadedCase loaded = io::load_case(file.string());
+      const solver::Model& model = loaded.run.model;
+      costs.push_back({study.configurations[std::size_t(k)].name, solver::estimate_run(model),
+                       solver::first_step_ms(model), model.controls.end_time_ms});
     } catch (const io::InputError& e) {
       std::filesystem::remove_all(probe);
       // The case file's error at the study's line for the configuration.
@@ -205,6 +214,43 @@ void check_configurations(const StudyDefinition& study) {
     }
   }
   std::filesystem::remove_all(probe);
+  return costs;
+}
+
+void check_workers_memory(const std::vector<ConfigurationCost>& costs, int workers) {
+  solver::RunEstimate largest;
+  for (const ConfigurationCost& c : costs) {
+    if (c.estimate.memory_bytes > largest.memory_bytes) {
+      largest = c.estimate;
+    }
+  }
+  largest.elements *= workers;
+  largest.selective_elements *= workers;
+  largest.memory_bytes = mesh::kBaseBytes + workers * (largest.memory_bytes - mesh::kBaseBytes);
+  solver::check_memory(largest, fmt::format("{} worker(s), each with the largest configuration's "
+                                            "model (--workers)",
+                                            workers));
+}
+
+std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases, int workers) {
+  std::string text;
+  double slowest = 0.0;
+  for (const ConfigurationCost& c : costs) {
+    text += fmt::format("  {}: {:.0f} elements ({:.0f} selectively reduced), about {:.2g} GiB; "
+                        "first step {:.3g} ms: about {} of wall time per simulated ms on one "
+                        "thread, {} for a case that runs to t = {:g} ms\n",
+                        c.name, c.estimate.elements, c.estimate.selective_elements,
+                        c.estimate.memory_bytes / (1024.0 * 1024.0 * 1024.0), c.first_step_ms,
+                        solver::readable_duration(c.case_to_end_s() / c.end_time_ms),
+                        solver::readable_duration(c.case_to_end_s()), c.end_time_ms);
+    slowest = std::max(slowest, c.case_to_end_s());
+  }
+  text += fmt::format("  {} case(s) on {} worker(s): at most about {} if every case ran to the "
+                      "end time at the first step (impacts that stop or fail end sooner; the "
+                      "progress lines' ETA follows the cases run)\n",
+                      cases, workers,
+                      solver::readable_duration(slowest * std::ceil(double(cases) / workers)));
+  return text;
 }
 
 void run_workers(Coordinator& coordinator, const std::filesystem::path& out, int workers,

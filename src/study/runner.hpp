@@ -9,6 +9,7 @@
 /// Results do not depend on the number of workers or ranks: each case is deterministic and the
 /// threshold search is a function of the results alone.
 
+#include "solver/run_estimate.hpp"
 #include "study/results_store.hpp"
 #include "study/scheduler.hpp"
 
@@ -72,9 +73,29 @@ private:
   double started_s_;
 };
 
-/// Builds each configuration's first case: a refusal by the set-up becomes an InputError at
-/// the configuration's line in the study file.
-void check_configurations(const StudyDefinition& study);
+/// A configuration's model, from its first case (lightest mass, lowest velocity).
+struct ConfigurationCost {
+  std::string name;
+  solver::RunEstimate estimate;
+  double first_step_ms; ///< the stable step of the first cycle
+  double end_time_ms;   ///< the latest end of a case
+  /// Wall time of a case that runs to the end time at the first step, on one thread, s.
+  [[nodiscard]] double case_to_end_s() const;
+};
+
+/// Builds each configuration's first case and runs its first cycle: a refusal by the set-up
+/// becomes an InputError at the configuration's line in the study file. Returns each one's
+/// size and step, for the estimate the study prints before it starts.
+[[nodiscard]] std::vector<ConfigurationCost> check_configurations(const StudyDefinition& study);
+
+/// Refuses (mesh::TooLarge) `workers` cases at once whose models need more than the memory
+/// limit together.
+void check_workers_memory(const std::vector<ConfigurationCost>& costs, int workers);
+
+/// The lines the study prints before it starts: per configuration its size and the time of a
+/// case that runs to the end time, and that time for `cases` cases on `workers` workers.
+[[nodiscard]] std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases,
+                                     int workers);
 /// Refuses a store whose cases of this study's configurations ran with other case files.
 void check_store(const StudyDefinition& study, const ResultsStore& store);
 

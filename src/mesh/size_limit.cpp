@@ -1,0 +1,62 @@
+#include "mesh/size_limit.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace dermadyn::mesh {
+namespace {
+
+constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+constexpr double kDefaultShare = 0.75;
+
+/// Negative: not set yet (the default is read from the machine on first use).
+std::atomic<double> limit_bytes{-1.0};
+
+} // namespace
+
+double machine_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+double memory_limit_bytes() {
+  const double set = limit_bytes.load(std::memory_order_relaxed);
+  return set >= 0.0 ? set : kDefaultShare * machine_memory_bytes();
+}
+
+void set_memory_limit_bytes(double bytes) {
+  limit_bytes.store(std::max(0.0, bytes), std::memory_order_relaxed);
+}
+
+TooLarge::TooLarge(const std::string& what, double elements, double bytes, bool at_least)
+    : std::invalid_argument(what), elements_(elements), bytes_(bytes), at_least_(at_least) {}
+
+std::string TooLarge::expected() {
+  const double machine = machine_memory_bytes();
+  const double limit = memory_limit_bytes();
+  const bool share = std::abs(limit - kDefaultShare * machine) <= 1e-9 * machine;
+  return fmt::format("a model of at most {:.3g} GiB ({} {:.3g} GiB of this machine; "
+                     "--allow-large lifts the limit)",
+                     limit / kGiB, share ? "3/4 of the" : "--memory-limit-gib, of", machine / kGiB);
+}
+
+std::string TooLarge::found() const {
+  return fmt::format("{:.4g} elements, {} {:.3g} GiB", elements_, at_least_ ? "at least" : "about",
+                     bytes_ / kGiB);
+}
+
+void check_size(std::string_view what, double elements, double bytes_per_element, bool at_least) {
+  const double limit = memory_limit_bytes();
+  const double bytes = kBaseBytes + elements * bytes_per_element;
+  if (limit > 0.0 && !(bytes <= limit)) {
+    const TooLarge counted("", elements, bytes, at_least);
+    throw TooLarge(
+        fmt::format("{}: expected {}, found {}", what, TooLarge::expected(), counted.found()),
+        elements, bytes, at_least);
+  }
+}
+
+} // namespace dermadyn::mesh
