@@ -16,6 +16,7 @@
 ///   dermadyn data ranksum --a 1.2,1.5,1.1 --b 2.0,2.4,1.9
 
 #include "apps/commands.hpp"
+#include "data/interpolate.hpp"
 #include "data/butterworth.hpp"
 #include "data/cfc_filter.hpp"
 #include "data/corridor.hpp"
@@ -160,16 +161,47 @@ struct FilterArgs {
   std::optional<int> order;
   std::optional<double> cutoff_hz;
   bool phaseless = false;
+  std::optional<double> resample_ms;
   std::string name;
   std::string out;
 };
+
+/// The time and the column linearly interpolated onto a uniform step from the first time
+/// (a solver history's rows fall on the first cycle past each interval, not on a grid).
+io::Table resampled(const io::Table& t, const std::string& time, const std::string& column,
+                    double step_ms) {
+  const std::vector<double>& x = t.column(time);
+  const double span = x.back() - x.front();
+  if (!(step_ms > 0.0) || !std::isfinite(step_ms) || span / step_ms > 1e7) {
+    throw std::invalid_argument(fmt::format(
+        "--resample-ms: expected a step > 0 ms with at most 1e7 samples over the {:g} ms of "
+        "{}, found {}",
+        span, t.path, step_ms));
+  }
+  const auto count = static_cast<std::size_t>(std::floor(span / step_ms * (1.0 + 1e-12))) + 1;
+  std::vector<double> grid(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    grid[i] = x.front() + double(i) * step_ms;
+  }
+  if (count < 2) {
+    throw std::invalid_argument(fmt::format(
+        "--resample-ms: expected a step below the {:g} ms of {}, found {}", span, t.path, step_ms));
+  }
+  io::Table out{t.path, {time, column}, {grid, data::interpolate_all(x, t.column(column), grid)},
+                {}};
+  return out;
+}
 
 int run_filter(const FilterArgs& a) {
   if (a.cfc.has_value() == a.order.has_value() || a.order.has_value() != a.cutoff_hz.has_value()) {
     throw std::invalid_argument(
         "filter: expected either --cfc CLASS or --butterworth ORDER with --cutoff-hz F");
   }
-  io::Table t = io::read_table(a.file, {{a.time_column, a.column}, a.time_column, 2});
+  io::Table t = io::read_table(a.file, {{a.time_column, a.column}, a.time_column, 2,
+                                        a.resample_ms.has_value()});
+  if (a.resample_ms) {
+    t = resampled(t, a.time_column, a.column, *a.resample_ms);
+  }
   const double fs = 1000.0 / data::uniform_step(t, a.time_column); // ms -> Hz
   const std::vector<double>& x = t.column(a.column);
   std::vector<double> y;
@@ -321,6 +353,9 @@ void add_filter(CLI::App* data, Action& action) {
   cmd->add_option("--butterworth", a->order, "Butterworth order");
   cmd->add_option("--cutoff-hz", a->cutoff_hz, "Butterworth -3 dB frequency, Hz");
   cmd->add_flag("--phaseless", a->phaseless, "run the Butterworth filter forward and backward");
+  cmd->add_option("--resample-ms", a->resample_ms,
+                  "first interpolate the time and the column onto this uniform step, ms (a "
+                  "history.csv); the output then holds those two and the filtered one");
   cmd->add_option("--name", a->name, "name of the new column (default e.g. cfc180_COLUMN)");
   cmd->add_option("--out", a->out, "output CSV file: the input columns and the filtered one")
       ->required();

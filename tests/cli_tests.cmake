@@ -113,6 +113,11 @@ cli_test(data_corridor 0 "corridor of 2 curves, 199 points \\(loading and post-U
          data corridor ${DATA}/data_tension_a.csv ${DATA}/data_tension_b.csv --out ${OUT}/data_corridor.csv)
 cli_test(data_filter_cfc 0 "cfc180 at 10000 Hz sampling -> column cfc180_force_N"
          data filter ${DATA}/data_signal.csv --column force_N --cfc 180 --out ${OUT}/data_cfc.csv)
+# A solver history's rows are not on a grid: --resample-ms interpolates the column onto one
+# (0, 0.05, ..., 0.4 ms from the 0-0.4 ms rows) before the filter.
+add_test(NAME cli.data_filter_resample
+         COMMAND bash -c "${EXPECT} 0 'cfc60 at 20000 Hz sampling -> column cfc60_force_N' -- $<TARGET_FILE:dermadyn> data filter ${DATA}/data_nonuniform.csv --column force_N --cfc 60 --resample-ms 0.05 --out ${OUT}/data_resampled.csv && test \"$(head -1 ${OUT}/data_resampled.csv)\" = time_ms,force_N,cfc60_force_N && sed -n 5p ${OUT}/data_resampled.csv | grep -q '^0.15,1.5,' && ${EXPECT} 2 'resample-ms: expected a step > 0 ms with at most 1e7 samples' -- $<TARGET_FILE:dermadyn> data filter ${DATA}/data_nonuniform.csv --column force_N --cfc 60 --resample-ms 1e-9 --out ${OUT}/data_x.csv")
+set_tests_properties(cli.data_filter_resample PROPERTIES LABELS fast)
 cli_test(data_filter_butterworth 0 "butterworth4_500Hz_phaseless at 10000 Hz sampling"
          data filter ${DATA}/data_signal.csv --column force_N --butterworth 4 --cutoff-hz 500 --phaseless --out ${OUT}/data_bw.csv)
 cli_test(data_compare 0 "ISO/TS 18571 rating +0\\.9[0-9]+ \\(good\\)"
@@ -132,7 +137,7 @@ cli_test(data_bad_filter_column nonzero "data_signal.csv:1: key 'forc_N': expect
          data filter ${DATA}/data_signal.csv --column forc_N --cfc 60 --out ${OUT}/data_x.csv)
 cli_test(data_bad_time_backwards nonzero "data_time_backwards.csv:5: key 'time_ms': expected a value above"
          data filter ${DATA}/data_time_backwards.csv --column force_N --cfc 60 --out ${OUT}/data_x.csv)
-cli_test(data_bad_time_nonuniform nonzero "data_nonuniform.csv:5: key 'time_ms': expected uniform sampling"
+cli_test(data_bad_time_nonuniform nonzero "data_nonuniform.csv:5: key 'time_ms': expected uniform sampling at the first step 0.1 .a solver history: dermadyn data filter --resample-ms STEP."
          data filter ${DATA}/data_nonuniform.csv --column force_N --cfc 60 --out ${OUT}/data_x.csv)
 cli_test(data_bad_compare_nan nonzero "data_nan.csv:4: key 'eng_stress_MPa': expected a finite number"
          data compare ${DATA}/data_tension_a.csv ${DATA}/data_nan.csv --x stretch --y eng_stress_MPa)
@@ -297,3 +302,18 @@ cli_test(point_too_many_rows 2 "--steps, --cycles: expected at most 1e.07 rows i
 add_test(NAME cli.run_prints_cost
          COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element > ${OUT}/cost.yaml && ${EXPECT} 0 'single-element: 1 elements .0 selectively reduced., 8 nodes, about 0.0[0-9]+ GiB; 1 thread' -- $<TARGET_FILE:dermadyn> run ${OUT}/cost.yaml --out ${OUT}/cost --threads 1 && ${EXPECT} 0 'single-element: first step [0-9.e-]+ ms: about [0-9]+ cycles to t = [0-9.]+ ms at that step, about [0-9.]+ s on 1 thread' -- $<TARGET_FILE:dermadyn> run ${OUT}/cost.yaml --out ${OUT}/cost --threads 1 && grep -Eq '\"estimated_cycles\": [0-9]+' ${OUT}/cost/summary.json && grep -Eq '\"estimated_wall_s\": [0-9]' ${OUT}/cost/summary.json")
 set_tests_properties(cli.run_prints_cost PROPERTIES LABELS fast)
+
+# The README's and the user guide's command blocks run as written, in order, from an empty
+# folder (scripts/guide.sh): the fast ones here, every one in the slow set.
+foreach(doc README docs/user-guide)
+  string(REPLACE "/" "_" doc_name ${doc})
+  add_test(NAME cli.guide_${doc_name}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/guide.sh --keep ${OUT}/guide ${PROJECT_SOURCE_DIR}/${doc}.md)
+  # Both guides run examples that write under the repository's out/: one at a time.
+  set_tests_properties(cli.guide_${doc_name} PROPERTIES LABELS fast TIMEOUT 600
+                       RESOURCE_LOCK repository_out)
+  add_test(NAME cli.guide_${doc_name}_all
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/guide.sh --all --keep ${OUT}/guide_all ${PROJECT_SOURCE_DIR}/${doc}.md)
+  set_tests_properties(cli.guide_${doc_name}_all PROPERTIES LABELS slow TIMEOUT 21600
+                       RESOURCE_LOCK repository_out)
+endforeach()

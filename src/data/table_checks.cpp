@@ -18,7 +18,9 @@ double uniform_step(const io::Table& table, const std::string& column) {
     const double step = t[i] - t[i - 1];
     if (std::abs(step - first) > uniform_step_tolerance * first) {
       throw io::InputError(table.path, row_line(table, i), column,
-                           fmt::format("uniform sampling at the first step {:g}", first),
+                           fmt::format("uniform sampling at the first step {:g} (a solver history: "
+                                       "dermadyn data filter --resample-ms STEP)",
+                                       first),
                            fmt::format("a step of {:g}", step));
     }
   }

@@ -188,6 +188,10 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   if (field_interval > 0.0) {
     folder.record("fields.pvd");
     folder.record("fields");
+    folder.record("fields.py");
+    if (!run.model.bodies.empty()) {
+      folder.record("bodies.pvd");
+    }
   }
   double next_field = 0.0;
   std::vector<double> times;
@@ -299,6 +303,9 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["message"] = end.message;
   summary["time_ms"] = solver.time_ms();
   summary["cycles"] = solver.cycles();
+  // A symmetric model's energies, reactions and contact forces are its own; the set-up's
+  // figures (force_N, peak_force_N, ...) are the whole specimen's.
+  summary["model_fraction"] = solver::model_fraction(run.model);
   summary["elements"] = run.model.mesh.element_count();
   summary["nodes"] = run.model.mesh.node_count();
   summary["threads"] = omp_get_max_threads();

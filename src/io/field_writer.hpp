@@ -16,17 +16,23 @@ class FieldWriter {
 public:
   /// Frames go to DIR/fields/frame_NNNNN.vtu and DIR/fields.pvd (made at the first frame).
   explicit FieldWriter(std::filesystem::path dir);
-  /// Writes the current state: point data displacement_mm, velocity_mm_per_ms; cell data
-  /// cauchy_stress_MPa (9 components), max_principal_stretch, damage, eroded. Throws
-  /// OutputError naming the file when it cannot be written.
+  /// Writes the current state: point data node_id (1-based), displacement_mm,
+  /// velocity_mm_per_ms; cell data block_id and element_id (1-based, block order),
+  /// cauchy_stress_MPa (9 components), von_mises_MPa, pressure_MPa (-tr sigma / 3),
+  /// max_principal_stretch, damage, eroded, and vtkGhostType marking eroded cells hidden. The
+  /// rigid bodies' surfaces go to DIR/fields/bodies_NNNNN.vtp and DIR/bodies.pvd; the first
+  /// frame also writes DIR/fields.py, a ParaView script that opens both reflected about the
+  /// model's symmetry planes. Throws OutputError naming the file when it cannot be written.
   void write(const solver::ExplicitSolver& solver);
   [[nodiscard]] int frames() const { return static_cast<int>(frames_.size()); }
 
 private:
-  void write_series() const;
+  static void write_series(const std::filesystem::path& path,
+                           const std::vector<std::pair<double, std::string>>& frames);
 
   std::filesystem::path dir_;
   std::vector<std::pair<double, std::string>> frames_;
+  std::vector<std::pair<double, std::string>> body_frames_;
 };
 
 } // namespace dermadyn::io

@@ -106,6 +106,8 @@ public:
   /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
+  /// Displacement of each rigid body (Model::bodies order), mm.
+  [[nodiscard]] const std::vector<tensor::Vec3>& body_displacement_mm() const { return body_u_; }
   [[nodiscard]] double time_ms() const { return t_; }
   [[nodiscard]] long cycles() const { return cycle_; }
   /// Element updates (elements times force evaluations) done by a packed kernel so far: the

@@ -1,6 +1,7 @@
 #include "solver/model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace dermadyn::solver {
@@ -37,6 +38,23 @@ double Curve::at(double time_ms) const {
   const auto lower = upper - 1;
   const double s = (time_ms - lower->first) / (upper->first - lower->first);
   return lower->second + s * (upper->second - lower->second);
+}
+
+std::vector<int> symmetry_axes(const Model& model) {
+  std::vector<int> axes;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string name = std::string("symmetry_") + "xyz"[axis];
+    if (std::any_of(model.fixed.begin(), model.fixed.end(), [&](const FixedBc& bc) {
+          return bc.node_set == name && bc.dofs[static_cast<std::size_t>(axis)];
+        })) {
+      axes.push_back(axis);
+    }
+  }
+  return axes;
+}
+
+double model_fraction(const Model& model) {
+  return std::pow(0.5, static_cast<double>(symmetry_axes(model).size()));
 }
 
 } // namespace dermadyn::solver

@@ -145,4 +145,13 @@ struct Model {
   Controls controls;
 };
 
+/// The axes (0, 1, 2) normal to the model's symmetry planes: a fixed boundary condition on the
+/// node set `symmetry_x`, `symmetry_y` or `symmetry_z` that holds that axis's degree of
+/// freedom (the generators put those sets on the planes x, y, z = 0).
+[[nodiscard]] std::vector<int> symmetry_axes(const Model& model);
+/// The share of the whole specimen the model holds: 1/2 per symmetry plane (a quarter model:
+/// 0.25). Energies, reactions and contact forces are the model's; a set-up's figures are the
+/// whole specimen's.
+[[nodiscard]] double model_fraction(const Model& model);
+
 } // namespace dermadyn::solver
