@@ -16,10 +16,10 @@
 ///   dermadyn data ranksum --a 1.2,1.5,1.1 --b 2.0,2.4,1.9
 
 #include "apps/commands.hpp"
-#include "data/interpolate.hpp"
 #include "data/butterworth.hpp"
 #include "data/cfc_filter.hpp"
 #include "data/corridor.hpp"
+#include "data/interpolate.hpp"
 #include "data/iso18571.hpp"
 #include "data/nrmse.hpp"
 #include "data/rank_sum.hpp"
@@ -187,8 +187,8 @@ io::Table resampled(const io::Table& t, const std::string& time, const std::stri
     throw std::invalid_argument(fmt::format(
         "--resample-ms: expected a step below the {:g} ms of {}, found {}", span, t.path, step_ms));
   }
-  io::Table out{t.path, {time, column}, {grid, data::interpolate_all(x, t.column(column), grid)},
-                {}};
+  io::Table out{
+      t.path, {time, column}, {grid, data::interpolate_all(x, t.column(column), grid)}, {}};
   return out;
 }
 
@@ -197,8 +197,8 @@ int run_filter(const FilterArgs& a) {
     throw std::invalid_argument(
         "filter: expected either --cfc CLASS or --butterworth ORDER with --cutoff-hz F");
   }
-  io::Table t = io::read_table(a.file, {{a.time_column, a.column}, a.time_column, 2,
-                                        a.resample_ms.has_value()});
+  io::Table t = io::read_table(
+      a.file, {{a.time_column, a.column}, a.time_column, 2, a.resample_ms.has_value()});
   if (a.resample_ms) {
     t = resampled(t, a.time_column, a.column, *a.resample_ms);
   }

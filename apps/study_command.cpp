@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <sys/wait.h>
 #include <thread>
 
 #ifndef DERMADYN_SCRIPTS_DIR
@@ -108,8 +109,9 @@ int run_study(const StudyArgs& a) {
 
 int run_report(const ReportArgs& a) {
   const study::ReportFiles r = study::write_report(a.dir);
-  fmt::print("report: {} cases, {} thresholds found; wrote {}\n", r.cases, r.thresholds_found,
-             r.markdown.string());
+  fmt::print("report: {} cases; thresholds: {} bracketed, {} below the lowest velocity (it "
+             "failed at every one), {} above the highest (no failure); wrote {}\n",
+             r.cases, r.thresholds_found, r.below_min, r.above_max, r.markdown.string());
   if (a.no_plots) {
     return 0;
   }
@@ -118,10 +120,10 @@ int run_report(const ReportArgs& a) {
   const std::string command = fmt::format("'{}' '{}' '{}'", a.python, script, a.dir);
   if (const int status = std::system(command.c_str()); status != 0) {
     fmt::print(stderr,
-               "dermadyn: error: the plots failed ({} exited with status {}); the tables "
-               "and report.md are written. The script needs Debian's python3-matplotlib "
-               "(scripts/install-deps.sh)\n",
-               command, status);
+               "dermadyn: error: the plots failed ({} exited with status {}: its message is "
+               "above); the tables and report.md are written. The script needs Debian's "
+               "python3-matplotlib (scripts/install-deps.sh)\n",
+               command, WIFEXITED(status) ? WEXITSTATUS(status) : status);
     return 1;
   }
   return 0;

@@ -6,6 +6,7 @@
 # on any finding (the input is kept under out/fuzz/findings/TARGET/).
 #   bash scripts/fuzz.sh 30               # the CI run
 #   bash scripts/fuzz.sh 3600 case        # a long run of one target
+#   FUZZ_RUNS=1000000 bash scripts/fuzz.sh  # a given number of executions per target instead
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -47,7 +48,10 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings"
   seeds "$t" "$out/seeds/$t"
   log=$out/$t.log
-  if build/fuzz/fuzz/fuzz_"$t" "$corpus" "$out/seeds/$t" -max_total_time="$seconds" -timeout=1 \
+  limit=(-max_total_time="$seconds")
+  [ -z "${FUZZ_RUNS:-}" ] || limit=(-runs="$FUZZ_RUNS")
+  start=$(date +%s)
+  if build/fuzz/fuzz/fuzz_"$t" "$corpus" "$out/seeds/$t" "${limit[@]}" -timeout=1 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" > "$log" 2>&1; then
     result=ok
   else
@@ -56,7 +60,7 @@ for t in "${targets[@]}"; do
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  echo "fuzz $t: $result, $runs executions in $seconds s ($speed/s), corpus $(ls "$corpus" | wc -l) inputs"
+  echo "fuzz $t: $result, $runs executions in $(($(date +%s) - start)) s ($speed/s), corpus $(ls "$corpus" | wc -l) inputs"
   [ "$result" = ok ] || tail -40 "$log"
 done
 exit $status

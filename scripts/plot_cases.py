@@ -24,6 +24,13 @@ def summary(folder):
         return json.load(f)
 
 
+def case_label(folder, s):
+    """The folder's name with what tells the curves apart: elements and the measured rate."""
+    rate = s.get("gauge_rate_per_s")
+    rate_text = f", {rate:.3g} /s" if isinstance(rate, (int, float)) else ""
+    return f"{os.path.basename(os.path.normpath(folder))}: {s['elements']} elements{rate_text}"
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", required=True)
@@ -44,22 +51,26 @@ def main():
     for folder in a.single:
         c = columns(os.path.join(folder, "history.csv"), ["stretch", "true_stress_MPa"])
         s = summary(folder)
-        left.plot(c["stretch"], c["true_stress_MPa"], "--", label=os.path.basename(folder))
+        left.plot(c["stretch"], c["true_stress_MPa"], "--", label=case_label(folder, s))
         print(f"{os.path.basename(folder):<32} {s['failure_stretch'] or float('nan'):15.4f} "
               f"{s['peak_eng_stress_MPa']:13.2f} {s['hourglass_to_internal'] or 0:11.2e} "
               f"{s['cycles']:7d} {s['elements']:8d}")
+    rates = set()
     for folder in a.dogbone:
         c = columns(os.path.join(folder, "history.csv"), ["stretch", "eng_stress_MPa"])
         s = summary(folder)
-        right.plot(c["stretch"], c["eng_stress_MPa"], label=os.path.basename(folder))
+        if isinstance(s.get("gauge_rate_per_s"), (int, float)):
+            rates.add(f"{s['gauge_rate_per_s']:.3g}")
+        right.plot(c["stretch"], c["eng_stress_MPa"], label=case_label(folder, s))
         print(f"{os.path.basename(folder):<32} {s['failure_stretch'] or float('nan'):15.4f} "
               f"{s['peak_eng_stress_MPa']:13.2f} {s['hourglass_to_internal'] or 0:11.2e} "
               f"{s['cycles']:7d} {s['elements']:8d}")
     if right is not None:
         right.errorbar([1.59], [25.5], xerr=[0.09], yerr=[5.4], fmt="ko",
-                       label="experiment 180/s parallel (UTS, lam_UTS)")
+                       label="experiment at 180 /s, parallel (UTS, lam_UTS, mean +- SD)")
         right.set(xlabel="gauge stretch [-]", ylabel="engineering stress [MPa]",
-                  title="Dogbone at 180 /s")
+                  title="Dogbone" + (f" at {', '.join(sorted(rates))} /s (gauge rate)"
+                                     if rates else ""))
     if left is not None:
         left.set(xlabel="stretch [-]", ylabel="true stress [MPa]",
                  title="Single element (dashed) vs point driver (black)")

@@ -4,18 +4,20 @@
     thresholds.png            threshold velocity, energy density and momentum density against
                               sectional density per configuration, with the less-lethal
                               munitions of table 13 and the literature thresholds
-    damage_map.png            contours of max damage over velocity x sectional density (matrix)
+    damage_map.png            contours of max damage over velocity x sectional density (matrix
+                              mode only: a threshold search's cases are bisection points)
     floating_bars.png         velocity of damage initiation to failure per sectional density,
-                              and normalised to each configuration's maximum (matrix)
+                              and normalised to each configuration's maximum (matrix mode only)
     failure_displacement.png  skin displacement at failure against velocity, energy density and
                               momentum density
     injury_response.png       Weibull injury response per configuration with the experimental
-                              energy-density thresholds
+                              energy-density thresholds (the fits in matrix mode only)
 
     /usr/bin/python3 scripts/plot_study.py DIR
 
 Uses Debian's matplotlib (run with /usr/bin/python3)."""
 import csv
+import json
 import math
 import os
 import sys
@@ -24,6 +26,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 
 def read(directory, name):
@@ -48,36 +51,63 @@ def munition_points(ax, munitions, y_key):
     ax.scatter(xs, ys, marker="*", s=90, color="black", zorder=5, label="table 13 munitions")
 
 
+def legend_below(fig, axes, columns=3):
+    """One legend for the figure, under the panels, so that it hides no data."""
+    seen = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, handle)
+    if seen:
+        fig.legend(list(seen.values()), list(seen.keys()), loc="lower center", ncol=columns,
+                   fontsize=7, frameon=False)
+        rows = math.ceil(len(seen) / columns)
+        fig.tight_layout(rect=(0, min(0.45, 0.05 + 0.045 * rows), 1, 1))
+    else:
+        fig.tight_layout()
+
+
 def plot_thresholds(directory, thresholds, munitions, literature):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    panels = [("failure_m_s", "velocity_m_s", "threshold velocity (m/s)"),
-              ("energy_density_J_cm2", "energy_density_J_cm2", "energy density (J/cm$^2$)"),
+    panels = [("failure_m_s", "velocity_m_s", "threshold velocity (m/s)", "Threshold velocity"),
+              ("energy_density_J_cm2", "energy_density_J_cm2", "energy density (J/cm$^2$)",
+               "Threshold energy density"),
               ("momentum_density_Ns_cm2", "momentum_density_Ns_cm2",
-               "momentum density (N s/cm$^2$)")]
-    for ax, (key, munition_key, label) in zip(axes, panels):
+               "momentum density (N s/cm$^2$)", "Threshold momentum density")]
+    for ax, (key, munition_key, label, title) in zip(axes, panels):
+        ax.set_title(title)
         for name, rows in by_configuration(thresholds).items():
             found = [r for r in rows if r["status"] == "found"]
             ax.plot([number(r["sectional_density_g_cm2"]) for r in found],
                     [number(r[key]) for r in found], "o-", label=name)
         munition_points(ax, munitions, munition_key)
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on short ranges
         ax.set_xlabel("sectional density (g/cm$^2$)")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
+    bands = 0
     for lit in literature:
         lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
         sd, v = number(lit["sectional_density_g_cm2"]), number(lit["velocity_m_s"])
+        at = number(lit.get("projectile_sectional_density_g_cm2"))
+        label = f"{lit['source']}: {lit['what']}"
         if not math.isnan(sd):
             axes[1].scatter([sd], [lo], marker="s", color="grey", zorder=4)
             axes[1].annotate(lit["what"], (sd, lo), fontsize=7)
             axes[0].scatter([sd], [v], marker="s", color="grey", zorder=4)
+        elif not math.isnan(lo) and not math.isnan(at):
+            # A band measured with one projectile: drawn at its sectional density only.
+            # Bands of one projectile side by side (4 % apart on the log axis), each its colour.
+            axes[1].errorbar([at * 1.04 ** bands], [0.5 * (lo + hi)], yerr=[[0.5 * (hi - lo)]],
+                             fmt="none", capsize=5, lw=2, zorder=4,
+                             color=("tab:red", "tab:purple", "tab:brown")[bands % 3],
+                             label=f"{label} (at {at:.3g} g/cm$^2$)")
+            bands += 1
         elif not math.isnan(lo):
-            axes[1].axhspan(lo, hi, alpha=0.12, label=f"{lit['source']}: {lit['what']}")
+            axes[1].axhspan(lo, hi, alpha=0.12, label=f"{label} (projectile not given)")
         elif not math.isnan(v):
-            axes[0].axhline(v, color="grey", ls="--", label=f"{lit['source']}: {lit['what']}")
-    axes[0].legend(fontsize=7)
-    axes[1].legend(fontsize=6)
-    fig.tight_layout()
+            axes[0].axhline(v, color="grey", ls="--", label=f"{label} (projectile not given)")
+    legend_below(fig, axes)
     fig.savefig(os.path.join(directory, "thresholds.png"), dpi=120)
     plt.close(fig)
 
@@ -104,8 +134,7 @@ def plot_damage_map(directory, cases, munitions):
         ax.set_title(name)
         ax.set_xlabel("sectional density (g/cm$^2$)")
         ax.set_ylabel("velocity (m/s)")
-        ax.legend(fontsize=7)
-    fig.tight_layout()
+    legend_below(fig, axes[0])
     fig.savefig(os.path.join(directory, "damage_map.png"), dpi=120)
     plt.close(fig)
 
@@ -131,10 +160,11 @@ def plot_floating_bars(directory, thresholds):
         ax.set_xticklabels([f"{sd:.3g}" for sd in densities])
     axes[0].set_ylabel("velocity, damage initiation to failure (m/s)")
     axes[1].set_ylabel("normalised to each curve's maximum")
+    axes[0].set_title("Damage initiation to failure")
+    axes[1].set_title("Normalised to each configuration's maximum")
     for ax in axes:
         ax.set_xlabel("sectional density (g/cm$^2$)")
-        ax.legend(fontsize=7)
-    fig.tight_layout()
+    legend_below(fig, axes)
     fig.savefig(os.path.join(directory, "floating_bars.png"), dpi=120)
     plt.close(fig)
 
@@ -149,17 +179,17 @@ def plot_failure_displacement(directory, cases):
             ax.scatter([number(r[key]) for r in rows],
                        [number(r["max_skin_displacement_mm"]) for r in rows], s=10, label=name)
             ax.set_xlabel(label)
-    for ax in axes:
+    for ax, (key, label) in zip(axes, keys):
         ax.set_ylabel("skin displacement at failure (mm)")
+        ax.set_title("Failure displacement against " + label.split(" (")[0])
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
+    legend_below(fig, axes)
     fig.savefig(os.path.join(directory, "failure_displacement.png"), dpi=120)
     plt.close(fig)
 
 
-def plot_injury_response(directory, responses, points, literature):
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+def plot_injury_response(directory, responses, points, literature, mode):
+    fig, ax = plt.subplots(figsize=(7.5, 6))
     pts = by_configuration(points)
     # Log energy axis: the study's energies span four decades (0.005-190 J/cm^2) and the
     # curves rise within one of them, which a linear axis squeezes against zero.
@@ -181,16 +211,19 @@ def plot_injury_response(directory, responses, points, literature):
                     label=f"{name}: $\\lambda$ = {lam:.3g} J/cm$^2$, k = {k:.3g}")
     for lit in literature:
         lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
+        at = number(lit.get("projectile_sectional_density_g_cm2"))
         if math.isnan(number(lit["sectional_density_g_cm2"])) and not math.isnan(lo):
-            ax.axvspan(lo, hi, alpha=0.1, label=f"{lit['source']}: {lit['what']}")
+            where = f" ({at:.3g} g/cm$^2$)" if not math.isnan(at) else ""
+            ax.axvspan(lo, hi, alpha=0.1, label=f"{lit['source']}: {lit['what']}{where}")
     ax.set_xscale("log")
     ax.set_xlim(bottom, top * 1.5)
     ax.set_xlabel("impactor energy density (J/cm$^2$)")
     ax.set_ylabel("normalised damage / injury probability")
     ax.set_ylim(-0.02, 1.05)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
+    ax.set_title("Injury response" if mode == "matrix" else
+                 "Injury response: no fit in threshold mode (bisection points)")
+    legend_below(fig, [ax], columns=2)
     fig.savefig(os.path.join(directory, "injury_response.png"), dpi=120)
     plt.close(fig)
 
@@ -199,18 +232,27 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     directory = sys.argv[1]
+    with open(os.path.join(directory, "study.json")) as f:
+        mode = json.load(f)["mode"]
     cases = read(directory, "cases.csv")
     thresholds = read(directory, "thresholds.csv")
     munitions = read(directory, "munitions.csv")
     literature = read(directory, "literature.csv")
     plot_thresholds(directory, thresholds, munitions, literature)
-    plot_damage_map(directory, cases, munitions)
-    plot_floating_bars(directory, thresholds)
+    written = ["thresholds.png"]
+    if mode == "matrix":
+        plot_damage_map(directory, cases, munitions)
+        plot_floating_bars(directory, thresholds)
+        written += ["damage_map.png", "floating_bars.png"]
+    else:  # drawn from bisection points they would mislead; a stale one would too
+        for stale in ("damage_map.png", "floating_bars.png"):
+            if os.path.exists(os.path.join(directory, stale)):
+                os.remove(os.path.join(directory, stale))
     plot_failure_displacement(directory, cases)
     plot_injury_response(directory, read(directory, "injury_response.csv"),
-                         read(directory, "response_points.csv"), literature)
-    print(f"plot_study: wrote {directory}/thresholds.png, damage_map.png, floating_bars.png, "
-          "failure_displacement.png, injury_response.png")
+                         read(directory, "response_points.csv"), literature, mode)
+    written += ["failure_displacement.png", "injury_response.png"]
+    print(f"plot_study: wrote {directory}/" + ", ".join(written))
 
 
 if __name__ == "__main__":

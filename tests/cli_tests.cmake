@@ -317,3 +317,8 @@ foreach(doc README docs/user-guide)
   set_tests_properties(cli.guide_${doc_name}_all PROPERTIES LABELS slow TIMEOUT 21600
                        RESOURCE_LOCK repository_out)
 endforeach()
+# Threads not given: a model whose cycle is too little work for two threads runs on one, and
+# says why (issue 29: small runs were 10-80x slower on two threads of a shared machine).
+add_test(NAME cli.run_small_model_one_thread
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new indentation field_interval_ms=0 > ${OUT}/onethread.yaml && ${EXPECT} 0 'indentation: 1200 elements .0 selectively reduced., [0-9]+ nodes, about [0-9.]+ GiB; 1 thread.s. .a cycle of about 0.4 ms of work: more do not pay below 0.8 ms; --threads N sets them.' -- $<TARGET_FILE:dermadyn> run ${OUT}/onethread.yaml --out ${OUT}/onethread && grep -q '\"threads\": 1,' ${OUT}/onethread/summary.json")
+set_tests_properties(cli.run_small_model_one_thread PROPERTIES LABELS fast)

@@ -87,8 +87,11 @@ resume)
   grep -q "$((6 - before)) cases run, $before from the store" second.log
   test "$(rows killed)" -eq 6
   diff <(cases whole) <(cases killed)
-  # A third run does nothing.
-  "$dermadyn" study matrix.yaml --out killed | grep -q "0 cases run, 6 from the store"
+  # A third run does nothing, and counts the stored skin failures as the first did.
+  failures=$(grep -o "[0-9]* with skin failure" <("$dermadyn" study matrix.yaml --out whole))
+  "$dermadyn" study matrix.yaml --out killed | tee third.log | grep -q "0 cases run, 6 from the store"
+  grep -q "$failures" third.log
+  [ "${failures%% *}" -gt 0 ]
   # The same folder with another mesh is refused, naming the case and the key.
   sed 's/mesh_size_mm: 3/mesh_size_mm: 2.5/' matrix.yaml > changed.yaml
   ! "$dermadyn" study changed.yaml --out killed 2> changed.log
@@ -97,7 +100,7 @@ resume)
 report)
   "$dermadyn" study matrix.yaml --out r
   "$dermadyn" report r > report.log
-  grep -q "report: 6 cases" report.log
+  grep -Eq "report: 6 cases; thresholds: [0-9] bracketed, [0-9] below the lowest velocity .it failed at every one., [0-9] above the highest" report.log
   for f in report.md thresholds.png damage_map.png floating_bars.png failure_displacement.png injury_response.png thresholds.csv injury_response.csv munitions.csv; do
     test -s "r/$f" || { echo "missing r/$f"; exit 1; }
   done

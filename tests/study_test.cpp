@@ -419,6 +419,13 @@ TEST(StudyStore, ADamagedStoreIsRefusedOnOpen) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("the results store is damaged"), std::string::npos)
         << e.what();
+    // Which cases: some named (the torn page held a few of the 40), not all.
+    const std::string what = e.what();
+    const auto at = what.find("cases that do not read whole: ");
+    ASSERT_NE(at, std::string::npos) << what;
+    const std::string list = what.substr(at, what.find("; restore") - at);
+    EXPECT_NE(list.find("baseline/m1g/v"), std::string::npos) << what;
+    EXPECT_LT(std::count(list.begin(), list.end(), ','), 20) << what;
   }
   std::filesystem::remove(file);
 }

@@ -141,20 +141,27 @@ const char* end_reason_key(solver::RunEnd::Reason reason) {
 
 CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, int threads,
                      std::ostream& progress, const std::atomic<bool>* stop) {
-  if (threads > 0) {
-    omp_set_num_threads(threads);
-  }
+  static const int all_threads = omp_get_max_threads(); // before any run of this process set it
   RunFolder folder(out_dir);
   setups::SetupRun& run = loaded.run;
   const solver::RunEstimate estimate = solver::estimate_run(run.model);
   solver::check_memory(estimate, fmt::format("{} model", loaded.setup->name));
+  // Unless told, a model whose cycle is too little work for two threads runs on one.
+  const bool small = estimate.seconds_per_cycle(1) < kParallelMinCycleS;
+  omp_set_num_threads(threads > 0 ? threads : (small ? 1 : all_threads));
   solver::ExplicitSolver solver(run.model);
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   progress << fmt::format("{}: {} elements ({} selectively reduced), {} nodes, about {:.2g} GiB; "
-                          "{} thread(s), OpenMP waiting {}\n",
+                          "{} thread(s){}, OpenMP waiting {}\n",
                           loaded.setup->name, run.model.mesh.element_count(),
                           estimate.selective_elements, run.model.mesh.node_count(),
                           estimate.memory_bytes / (1024.0 * 1024.0 * 1024.0), omp_get_max_threads(),
+                          threads <= 0 && small && all_threads > 1
+                              ? fmt::format(" (a cycle of about {:.2g} ms of work: more do not "
+                                            "pay below {:g} ms; --threads N sets them)",
+                                            1e3 * estimate.seconds_per_cycle(1),
+                                            1e3 * kParallelMinCycleS)
+                              : std::string(),
                           wait_policy != nullptr ? wait_policy : "as the runtime's default")
            << std::flush;
 

@@ -27,6 +27,13 @@ struct CaseOutcome {
 /// the energies means the run does not conserve what it should.
 inline constexpr double kHourglassWarning = 0.1;
 inline constexpr double kEnergyBalanceWarning = 0.1;
+/// Below this much estimated work per cycle on one thread (solver::RunEstimate), a run whose
+/// threads are not given runs on one: on the 2-core dev machine (2026-12-18, OMP_WAIT_POLICY
+/// passive, 1 against 2 threads, two runs each) the 1,200-element indentation (0.40 ms per
+/// cycle) and the 896-element dogbone (0.30 ms) ran 0.92x and 0.79x as fast on two, the
+/// 3,366-element indentation (1.1 ms) 1.13x, the 4,416-element dogbone (1.5 ms) 1.4x and the
+/// 1,080-element selective impact 1.4x (docs/performance.md).
+inline constexpr double kParallelMinCycleS = 0.8e-3;
 /// A run whose start-of-run estimate passes this many seconds says so before it goes on.
 inline constexpr double kLongRunWarningS = 600.0;
 
@@ -43,7 +50,8 @@ inline constexpr double kLongRunWarningS = 600.0;
 [[nodiscard]] const char* end_reason_key(solver::RunEnd::Reason reason);
 
 /// Runs a case into `out_dir` (a RunFolder: locked against a second run, an earlier run's
-/// outputs cleared). `threads` > 0 sets the OpenMP thread count. The first progress line gives
+/// outputs cleared). `threads` > 0 sets the OpenMP thread count; 0 takes one below
+/// kParallelMinCycleS of work per cycle, else the process's default. The first progress line gives
 /// the model's size and threads; later ones come once the run has taken more than 2 s. A set
 /// `stop` (a signal handler's flag) ends the run after the current cycle with the summary and
 /// tables written (end "interrupted"). A write that fails throws OutputError naming the file;

@@ -211,13 +211,21 @@ std::vector<LiteratureThreshold> literature_thresholds() {
     return LiteratureThreshold{
         "DiMaio et al. 1982", what, e, e, sectional_density_g_cm2(m, 0.5 * diameter_mm), v};
   };
-  return {
-      {"Bir et al. 2005", "skin penetration, 12-gauge rubber round (PMHS)", 33.14, 55.9, NAN, NAN},
-      {"Bir et al. 2005", "50% risk, anterior to posterior rib", 23.99, 52.74, NAN, NAN},
-      dimaio(".177 pellet 8.25 gr", 4.5, 8.25, 101),
-      dimaio(".22 pellet 16.5 gr", 5.59, 16.5, 75),
-      dimaio(".38 round-nose lead 113 gr", 9.07, 113, 58),
-      {"Jussila et al. 2005", "threshold velocity 94 +- 4 m/s", NAN, NAN, NAN, 94}};
+  // Bir et al.'s 12-gauge rubber round is table 13's "12-gauge fin stabilized round".
+  double twelve_gauge = NAN;
+  for (const Munition& m : less_lethal_munitions()) {
+    if (m.name.starts_with("12-gauge")) {
+      twelve_gauge = sectional_density_g_cm2(m.mass_g, m.radius_mm);
+    }
+  }
+  return {{"Bir et al. 2005", "skin penetration, 12-gauge rubber round (PMHS)", 33.14, 55.9, NAN,
+           NAN, twelve_gauge},
+          {"Bir et al. 2005", "50% risk, anterior to posterior rib", 23.99, 52.74, NAN, NAN,
+           twelve_gauge},
+          dimaio(".177 pellet 8.25 gr", 4.5, 8.25, 101),
+          dimaio(".22 pellet 16.5 gr", 5.59, 16.5, 75),
+          dimaio(".38 round-nose lead 113 gr", 9.07, 113, 58),
+          {"Jussila et al. 2005", "threshold velocity 94 +- 4 m/s", NAN, NAN, NAN, 94}};
 }
 
 } // namespace dermadyn::study

@@ -9,6 +9,7 @@
 #include "fit/weibull_fit.hpp"
 #include "study/study.hpp"
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -103,6 +104,9 @@ struct LiteratureThreshold {
   double energy_density_hi_J_cm2;
   double sectional_density_g_cm2; ///< NaN: not given (a band across all)
   double velocity_m_s;            ///< NaN: not given
+  /// Where a band without its own sectional density belongs: the projectile it was measured
+  /// with, from table 13 (Bir et al.'s 12-gauge rubber round, 9.25 mm, 5.8 g); NaN: unknown.
+  double projectile_sectional_density_g_cm2 = NAN;
 };
 [[nodiscard]] std::vector<LiteratureThreshold> literature_thresholds();
 

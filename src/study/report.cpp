@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace dermadyn::study {
 namespace report_detail {
@@ -80,7 +81,8 @@ void write_thresholds(const std::filesystem::path& dir, const StudyAnalysis& a) 
     t << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", name(x.configuration), x.mass_g,
                      num(x.sectional_density_g_cm2), status_key(x.status), num(x.lo_m_s),
                      num(x.hi_m_s), num(x.energy_density_J_cm2), num(x.momentum_density_Ns_cm2),
-                     num(x.failure_displacement_mm), num(x.initiation_m_s), x.cases);
+                     num(x.failure_displacement_mm),
+                     a.study.mode == Mode::matrix ? num(x.initiation_m_s) : std::string(), x.cases);
   }
   t.commit();
 }
@@ -130,11 +132,12 @@ void write_references(const std::filesystem::path& dir, const StudyAnalysis& a) 
   }
   io::OutputFile lit = open(dir / "literature.csv");
   lit << "source,what,energy_density_lo_J_cm2,energy_density_hi_J_cm2,sectional_density_g_cm2,"
-         "velocity_m_s\n";
+         "velocity_m_s,projectile_sectional_density_g_cm2\n";
   for (const LiteratureThreshold& l : literature_thresholds()) {
-    lit << fmt::format("{},{},{},{},{},{}\n", field(l.source), field(l.what),
+    lit << fmt::format("{},{},{},{},{},{},{}\n", field(l.source), field(l.what),
                        num(l.energy_density_lo_J_cm2), num(l.energy_density_hi_J_cm2),
-                       num(l.sectional_density_g_cm2), num(l.velocity_m_s));
+                       num(l.sectional_density_g_cm2), num(l.velocity_m_s),
+                       num(l.projectile_sectional_density_g_cm2));
   }
   mu.commit();
   lit.commit();
@@ -157,15 +160,32 @@ ReportFiles write_report(const std::filesystem::path& dir) {
   a.rows = study_rows(a.study, results);
   a.thresholds = thresholds(a.study, a.rows);
   a.responses = injury_responses(a.study, a.rows);
+  if (a.study.mode == Mode::threshold) {
+    // A threshold search's cases sit where its bisection put them, crowded about each
+    // threshold: no sample of the energy range for a response curve (issue 29).
+    for (InjuryResponse& r : a.responses) {
+      r.fit.reset();
+      r.note = "threshold mode: the cases are bisection points, not a sample of the energies; "
+               "fit a matrix study";
+    }
+  }
   write_cases(dir, a);
   write_thresholds(dir, a);
   write_responses(dir, a);
   write_references(dir, a);
   write_markdown(dir, a);
-  const auto found =
-      std::count_if(a.thresholds.begin(), a.thresholds.end(),
-                    [](const Threshold& t) { return t.status == ThresholdStatus::found; });
-  return {int(a.rows.size()), int(found), dir / "report.md"};
+  // What the plots need to know of the study.
+  io::write_file(dir / "study.json",
+                 nlohmann::json{{"source", a.study.source},
+                                {"mode", a.study.mode == Mode::matrix ? "matrix" : "threshold"}}
+                         .dump(2) +
+                     "\n");
+  const auto count = [&](ThresholdStatus status) {
+    return int(std::count_if(a.thresholds.begin(), a.thresholds.end(),
+                             [&](const Threshold& t) { return t.status == status; }));
+  };
+  return {int(a.rows.size()), count(ThresholdStatus::found), count(ThresholdStatus::below_min),
+          count(ThresholdStatus::above_max), dir / "report.md"};
 }
 
 } // namespace dermadyn::study

@@ -14,7 +14,9 @@ namespace dermadyn::study {
 
 struct ReportFiles {
   int cases;
-  int thresholds_found;
+  int thresholds_found; ///< bracketed: fails at the upper velocity, not at the lower
+  int below_min;        ///< fails at every velocity run: the threshold is below the range
+  int above_max;        ///< fails at none: above the range
   std::filesystem::path markdown;
 };
 

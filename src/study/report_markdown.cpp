@@ -66,7 +66,13 @@ void threshold_section(std::ostream& md, const StudyAnalysis& a) {
                       x.mass_g, num(x.sectional_density_g_cm2, "{:.3g}"), bracket,
                       num(x.hi_m_s, "{:.4g}"), num(x.energy_density_J_cm2, "{:.3g}"),
                       num(x.momentum_density_Ns_cm2, "{:.3g}"),
-                      num(x.failure_displacement_mm, "{:.3g}"), num(x.initiation_m_s, "{:.4g}"));
+                      num(x.failure_displacement_mm, "{:.3g}"),
+                      s.mode == Mode::matrix ? num(x.initiation_m_s, "{:.4g}") : "-");
+  }
+  if (s.mode == Mode::threshold) {
+    md << "\nIn threshold mode the cases lie where the bisection put them, so the velocity of "
+          "damage initiation, the damage map, the floating bars and the injury-response fit "
+          "are not drawn from them: run the study in matrix mode for those.\n";
   }
   md << "\n![Thresholds against sectional density](thresholds.png)\n\n";
   if (s.mode == Mode::matrix) {

@@ -139,6 +139,50 @@ ResultsStore::ResultsStore(const std::filesystem::path& file) : file_(file) {
   }
 }
 
+/// The cases of a damaged store that cannot be read whole: each id the primary key's index
+/// still lists, read row by row (a torn page shows as an error or a missing row); "(N rows
+/// the index lost)" when the table holds rows the index no longer names.
+std::vector<std::string> unreadable_cases(sqlite3* db) {
+  // The index holds each id with its row's number: a seek by number then reads only the pages
+  // on that row's path, so a torn page names the rows it held, not every row after it.
+  std::vector<std::pair<std::string, sqlite3_int64>> ids;
+  sqlite3_stmt* q = nullptr;
+  if (sqlite3_prepare_v2(db, "SELECT id, rowid FROM cases ORDER BY id", -1, &q, nullptr) ==
+      SQLITE_OK) {
+    while (sqlite3_step(q) == SQLITE_ROW) {
+      const auto* t = sqlite3_column_text(q, 0);
+      ids.emplace_back(t ? reinterpret_cast<const char*>(t) : "", sqlite3_column_int64(q, 1));
+    }
+  }
+  sqlite3_finalize(q);
+  std::vector<std::string> bad;
+  for (const auto& [id, rowid] : ids) {
+    sqlite3_stmt* row = nullptr;
+    bool whole = false;
+    if (sqlite3_prepare_v2(db, "SELECT * FROM cases WHERE rowid = ?", -1, &row, nullptr) ==
+        SQLITE_OK) {
+      sqlite3_bind_int64(row, 1, rowid);
+      whole = sqlite3_step(row) == SQLITE_ROW;
+    }
+    sqlite3_finalize(row);
+    if (!whole) {
+      bad.push_back(id);
+    }
+  }
+  sqlite3_stmt* count = nullptr;
+  long rows = -1;
+  if (sqlite3_prepare_v2(db, "SELECT count(*) FROM cases NOT INDEXED", -1, &count, nullptr) ==
+          SQLITE_OK &&
+      sqlite3_step(count) == SQLITE_ROW) {
+    rows = sqlite3_column_int64(count, 0);
+  }
+  sqlite3_finalize(count);
+  if (rows > long(ids.size())) {
+    bad.push_back(fmt::format("({} rows the index lost)", rows - long(ids.size())));
+  }
+  return bad;
+}
+
 void ResultsStore::prepare() {
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA journal_mode=WAL");
@@ -154,11 +198,20 @@ void ResultsStore::prepare() {
   }
   if (problems.empty() || problems.front() != "ok") {
     problems.resize(std::min<std::size_t>(problems.size(), 3)); // the first few say enough
+    std::vector<std::string> bad = unreadable_cases(db_);
+    const std::size_t named = bad.size();
+    if (bad.size() > 10) {
+      bad.resize(10);
+      bad.push_back(fmt::format("and {} more", named - 10));
+    }
     throw std::runtime_error(fmt::format(
-        "{}: the results store is damaged (SQLite integrity check: {}); restore it from a copy, "
-        "or run the study into a new folder",
+        "{}: the results store is damaged (SQLite integrity check: {}); {}; restore it from a "
+        "copy, or run the study into a new folder (each case's own folder under cases/ keeps "
+        "its summary.json)",
         file_.string(),
-        problems.empty() ? "no answer" : fmt::format("{}", fmt::join(problems, "; "))));
+        problems.empty() ? "no answer" : fmt::format("{}", fmt::join(problems, "; ")),
+        named == 0 ? std::string("every case still reads whole")
+                   : fmt::format("cases that do not read whole: {}", fmt::join(bad, ", "))));
   }
 }
 

@@ -123,7 +123,11 @@ Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std:
     }
   }
   scheduler_.emplace(study, std::move(known));
-  from_store_ = int(study_rows(study, scheduler_->results()).size());
+  const std::vector<CaseRow> stored = study_rows(study, scheduler_->results());
+  from_store_ = int(stored.size());
+  failures_ = int(std::count_if(stored.begin(), stored.end(), [](const CaseRow& row) {
+    return row.result.ok && row.result.failed;
+  }));
 }
 
 std::optional<Task> Coordinator::take() {

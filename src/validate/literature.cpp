@@ -9,20 +9,6 @@
 #include <stdexcept>
 
 namespace dermadyn::validate {
-namespace {
-
-/// Bir et al.'s 12-gauge rubber round is the table-13 "12-gauge fin stabilized round"
-/// (9.25 mm radius, 5.8 g): its sectional density places the bands on the model's curve.
-double bir_sectional_density() {
-  for (const study::Munition& m : study::less_lethal_munitions()) {
-    if (m.name.starts_with("12-gauge")) {
-      return study::sectional_density_g_cm2(m.mass_g, m.radius_mm);
-    }
-  }
-  return NAN;
-}
-
-} // namespace
 
 std::vector<Row> literature_rows(const std::filesystem::path& study_dir) {
   const std::filesystem::path db = study_dir / "results.sqlite";
@@ -60,7 +46,7 @@ std::vector<Row> literature_rows(const std::filesystem::path& study_dir) {
                      ? fmt::format("ratio {:.3g}", r.value / l.energy_density_lo_J_cm2)
                      : "sectional density outside the study's masses";
       } else if (std::isfinite(l.energy_density_lo_J_cm2)) {
-        const double sd = bir_sectional_density();
+        const double sd = l.projectile_sectional_density_g_cm2;
         r.quantity = "energy_density_J_cm2 at the 12-gauge round's sectional density";
         r.experiment_mean = 0.5 * (l.energy_density_lo_J_cm2 + l.energy_density_hi_J_cm2);
         r.experiment_sd = 0.5 * (l.energy_density_hi_J_cm2 - l.energy_density_lo_J_cm2);
