@@ -19,6 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 COLUMNS = [
     ("setup", "set-up", "{}"),
     ("peak_force_N", "peak force (N)", "{:.4g}"),
+    ("peak_force_time_ms", "at (ms)", "{:.3g}"),
     ("peak_contact_force_N", "peak contact force (N)", "{:.4g}"),
     ("max_impactor_displacement_mm", "impactor travel (mm)", "{:.3g}"),
     ("max_skin_displacement_mm", "max skin displacement (mm)", "{:.3g}"),

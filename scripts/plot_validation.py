@@ -80,7 +80,13 @@ def subsystem(ax, d):
                                  ("impact-rectus-abdominis-5", "impactor_force", "abdomen 5 m/s")):
         c = columns_if(os.path.join(d, folder, table + ".csv"), ["time_ms", "filtered_N"])
         if c:
-            ax.plot(c["time_ms"], c["filtered_N"], label=label)
+            line, = ax.plot(c["time_ms"], c["filtered_N"], label=label)
+            # Where the peak is: a flat face's can be the slap at contact, not the push later.
+            i = max(range(len(c["filtered_N"])), key=c["filtered_N"].__getitem__)
+            ax.plot([c["time_ms"][i]], [c["filtered_N"][i]], "v", color=line.get_color())
+            ax.annotate(f"peak {c['filtered_N'][i]:.0f} N at {c['time_ms'][i]:.2g} ms",
+                        (c["time_ms"][i], c["filtered_N"][i]), xytext=(6, 5),
+                        textcoords="offset points", fontsize=7, color=line.get_color())
     ax.axhline(500.0, color="0.5", ls="--", lw=0.8, label="tube test ~500 N")
     ax.set_xlabel("time (ms)")
     ax.set_ylabel("force, filtered (N)")

@@ -90,6 +90,10 @@ TEST(CaseFile, SelectiveSkinAndAdiposeCarryNoHourglassEnergyInAnImpact) {
   EXPECT_GT(blocks["muscle"]["hourglass"].get<double>(), 0.0);
   EXPECT_GT(blocks["skin"]["stress_work"].get<double>(), 0.0);
   EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.01);
+  // When the peak came (a flat face's can be the slap at contact): within the run.
+  EXPECT_GE(s["peak_force_time_ms"].get<double>(), 0.0);
+  EXPECT_LE(s["peak_force_time_ms"].get<double>(), s["time_ms"].get<double>());
+  EXPECT_GT(s["peak_force_N"].get<double>(), 0.0);
 }
 
 struct BadCase {

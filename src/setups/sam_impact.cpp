@@ -190,8 +190,12 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                     const std::vector<std::vector<double>>& rows) {
     const sam::FilteredForce f = force(times, rows);
     double peak_filtered = 0.0;
-    for (const double x : f.filtered_N) {
-      peak_filtered = std::max(peak_filtered, x);
+    double peak_time = NAN; // a flat face's peak can be the slap at contact, t near 0
+    for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
+      if (f.filtered_N[i] > peak_filtered) {
+        peak_filtered = f.filtered_N[i];
+        peak_time = f.times_ms[i];
+      }
     }
     double peak_contact = 0.0;
     double deepest = 0.0;
@@ -225,6 +229,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                           {"edge_max_stretch_all_layers", edge_stretch},
                           {"impactor_rebound_m_s", rebound},
                           {"peak_force_N", peak_filtered},
+                          {"peak_force_time_ms", peak_time},
                           {"peak_contact_force_N", peak_contact},
                           {"max_impactor_displacement_mm", max_travel},
                           {"impactor_stop_time_ms", stop_time}};
