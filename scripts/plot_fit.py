@@ -22,6 +22,25 @@ from csv_columns import read_columns  # noqa: E402
 COLUMNS = ["time_ms", "stretch", "true_stress_MPa", "model_true_stress_MPa"]
 
 
+def title(folder, path):
+    """"fitted-skin.yaml fit to data/tension.csv, N-RMSE 0.028": the material file the fit
+    wrote (the folder without .curves) and its provenance's N-RMSE of this curve, if there."""
+    material = os.path.normpath(folder)
+    material = material[:-len(".curves")] if material.endswith(".curves") else material
+    curve = os.path.basename(path)
+    nrmse = ""
+    try:
+        with open(material) as f:
+            for line in f:
+                if "nrmse:" in line and f"{curve}\"" in line:
+                    nrmse = ", N-RMSE " + line.split("nrmse:")[1].split(",")[0].strip()
+                    where = line.split("file:")[1].split(",")[0].strip().strip('"')
+                    curve = where
+    except OSError:
+        pass
+    return f"{os.path.basename(material)} fit to {curve}{nrmse}"
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", required=True, help="PNG file")
@@ -48,8 +67,7 @@ def main():
             ax.set_xscale("symlog", linthresh=100.0)
         ax.set_xlabel("time (ms)" if holds else "stretch")
         ax.set_ylabel("true stress (MPa)")
-        ax.set_title(f"{os.path.basename(os.path.normpath(folder))}: "
-                     f"{os.path.basename(path)}", fontsize=9)
+        ax.set_title(title(folder, path), fontsize=9)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     for ax in list(axes.flat)[len(files):]:

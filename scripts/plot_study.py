@@ -152,9 +152,14 @@ def plot_floating_bars(directory, thresholds):
         x = [slot[number(r["sectional_density_g_cm2"])] + (k - (len(groups) - 1) / 2) * width
              for r in rows]
         top = max(hi) if hi else 1.0
-        axes[0].bar(x, [h - l for h, l in zip(hi, lo)], width, bottom=lo, label=name)
+        bars = axes[0].bar(x, [h - l for h, l in zip(hi, lo)], width, bottom=lo, label=name)
         axes[1].bar(x, [(h - l) / top for h, l in zip(hi, lo)], width,
                     bottom=[l / top for l in lo], label=name)
+        # Both ends marked: damage that starts at the failing velocity is a bar of no height.
+        colour = bars.patches[0].get_facecolor() if bars.patches else None
+        for ax, scale in ((axes[0], 1.0), (axes[1], top)):
+            ax.scatter(x + x, [v / scale for v in lo + hi], marker="_", s=400 * width,
+                       color=colour, zorder=3)
     for ax in axes:
         ax.set_xticks(range(len(densities)))
         ax.set_xticklabels([f"{sd:.3g}" for sd in densities])
@@ -223,7 +228,7 @@ def plot_injury_response(directory, responses, points, literature, mode):
     ax.grid(True, alpha=0.3)
     ax.set_title("Injury response" if mode == "matrix" else
                  "Injury response: no fit in threshold mode (bisection points)")
-    legend_below(fig, [ax], columns=2)
+    legend_below(fig, [ax], columns=1)
     fig.savefig(os.path.join(directory, "injury_response.png"), dpi=120)
     plt.close(fig)
 
