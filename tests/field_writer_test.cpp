@@ -3,6 +3,8 @@
 // surface where the body is, and the script that reflects a quarter model.
 #include "io/case_file.hpp"
 #include "io/case_runner.hpp"
+#include "io/erosion_watch.hpp"
+#include "material/qlv_ogden_damage.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -129,6 +131,43 @@ TEST(FieldWriter, BodiesSurfacesFollowTheBodyAndTheScriptReflectsTheQuarter) {
   // The sphere's lowest point starts on the skin (z = 0) and moves down by less than the travel.
   EXPECT_LT(lowest, -0.5);
   EXPECT_GT(lowest, -travel - 0.5);
+}
+
+} // namespace
+} // namespace dermadyn::io
+
+namespace dermadyn::io {
+namespace {
+
+TEST(ErosionWatch, SaysHowFarTheErodingSkinIsFromItsFailureStretch) {
+  const auto dir = std::filesystem::temp_directory_path() / "dermadyn_erosion_watch";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "case.yaml") << case_yaml(setups::find_setup("single-element"), {});
+  LoadedCase loaded = load_case((dir / "case.yaml").string());
+  const ErosionWatch w = erosion_watch(loaded.run.model);
+  EXPECT_NEAR(w.failure_stretch, 1.61, 0.005); // skin-average's lam_f
+  ASSERT_EQ(w.ranges.size(), 1u);
+  EXPECT_EQ(w.ranges[0], (std::pair<std::size_t, std::size_t>{0, 1}));
+  solver::Model model = loaded.run.model;
+  model.controls.end_time_ms = 0.5 * model.controls.end_time_ms; // halfway to the end stretch
+  model.controls.end_at_first_erosion = true;
+  solver::ExplicitSolver solver(model);
+  (void)solver.run([](const solver::HistoryRow&) {});
+  const std::string line = erosion_progress(w, solver, true);
+  const double reached = solver.max_stretch()[0];
+  EXPECT_GT(reached, 1.1);
+  EXPECT_LT(reached, 1.61);
+  EXPECT_EQ(line,
+            fmt::format(" (or sooner: largest stretch {:.3f} of the 1.61 that erodes)", reached));
+  EXPECT_EQ(erosion_progress(w, solver, false), ""); // a run that goes on past erosions
+  // A law without erosion: nothing to watch.
+  std::get<material::QlvOgdenDamage>(model.materials[0]) = material::QlvOgdenDamage([&] {
+    material::QlvOgdenDamageParameters p =
+        std::get<material::QlvOgdenDamage>(model.materials[0]).parameters();
+    p.switches.erosion = false;
+    return p;
+  }());
+  EXPECT_TRUE(erosion_watch(model).ranges.empty());
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "io/case_runner.hpp"
 
+#include "io/erosion_watch.hpp"
 #include "io/field_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/run_folder.hpp"
@@ -211,6 +212,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   auto next_progress = start + std::chrono::seconds(2);
   const double end_ms = run.model.controls.end_time_ms;
 
+  const ErosionWatch erosion = erosion_watch(run.model);
   double estimated_cycles = NAN;
   double estimated_wall = NAN;
   const solver::RunEnd end = solver.run(
@@ -282,8 +284,11 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
                                 hourglass_ratio, kHourglassWarning)
                   : std::string();
           progress << fmt::format(
-                          "t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s{}\n",
-                          row.time_ms, end_ms, row.cycle, row.time_step_ms, eta, hourglass)
+                          "t = {:.4g} / {:.4g} ms, cycle {}, dt = {:.3g} ms, ETA {:.0f} s{}{}\n",
+                          row.time_ms, end_ms, row.cycle, row.time_step_ms, eta,
+                          erosion_progress(erosion, solver,
+                                           run.model.controls.end_at_first_erosion),
+                          hourglass)
                    << std::flush; // a log file is read while it grows
           next_progress = now + std::chrono::seconds(2);
         }

@@ -1,0 +1,41 @@
+#include "io/erosion_watch.hpp"
+
+#include "material/qlv_ogden_damage.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace dermadyn::io {
+
+ErosionWatch erosion_watch(const solver::Model& model) {
+  ErosionWatch w;
+  std::size_t first = 0;
+  for (const mesh::ElementBlock& b : model.mesh.blocks) {
+    const std::size_t last = first + b.elements.size();
+    const auto* law = std::get_if<material::QlvOgdenDamage>(
+        &model.materials[static_cast<std::size_t>(b.material)]);
+    if (law != nullptr && law->parameters().switches.erosion) {
+      w.failure_stretch = std::min(w.failure_stretch, law->parameters().damage.failure_stretch);
+      w.ranges.emplace_back(first, last);
+    }
+    first = last;
+  }
+  return w;
+}
+
+std::string erosion_progress(const ErosionWatch& w, const solver::ExplicitSolver& solver,
+                             bool ends_at_erosion) {
+  if (!ends_at_erosion || w.ranges.empty()) {
+    return {};
+  }
+  double largest = 1.0;
+  for (const auto& [first, last] : w.ranges) {
+    for (std::size_t e = first; e < last; ++e) {
+      largest = std::max(largest, solver.max_stretch()[e]);
+    }
+  }
+  return fmt::format(" (or sooner: largest stretch {:.3f} of the {:.3g} that erodes)", largest,
+                     w.failure_stretch);
+}
+
+} // namespace dermadyn::io
