@@ -12,10 +12,6 @@
 namespace dermadyn::validate {
 namespace {
 
-double number(const nlohmann::json& j, const char* key) {
-  return io::summary_number(j, key);
-}
-
 Row base_row(const FeOptions& o, std::string experiment, std::string quantity) {
   Row r;
   r.material = o.label;
@@ -53,11 +49,11 @@ std::vector<Row> indentation(const FeOptions& o, const std::string& variant) {
   if (!run.ok) {
     return {failed(force, run), failed(disp, run), failed(box, run)};
   }
-  if (number(run.summary, "failed") != 1.0) {
+  if (io::summary_number(run.summary, "failed") != 1.0) {
     force.note = disp.note = "the skin did not fail";
   }
-  force.value = number(run.summary, "failure_force_per_thickness_N_mm");
-  disp.value = number(run.summary, "failure_displacement_mm");
+  force.value = io::summary_number(run.summary, "failure_force_per_thickness_N_mm");
+  disp.value = io::summary_number(run.summary, "failure_displacement_mm");
   force = banded(force);
   disp = banded(disp);
   const bool inside = force.verdict == Verdict::inside && disp.verdict == Verdict::inside;
@@ -99,17 +95,17 @@ std::vector<Row> tube(const FeOptions& o) {
     return {failed(peak, run), failed(relaxed, run), failed(hourglass, run),
             failed(base_row(o, experiment, "skin_failed"), run)};
   }
-  peak.value = number(run.summary, "peak_force_N");
-  relaxed.value = number(run.summary, "relaxed_fraction");
-  hourglass.value = number(run.summary, "hourglass_to_internal");
+  peak.value = io::summary_number(run.summary, "peak_force_N");
+  relaxed.value = io::summary_number(run.summary, "relaxed_fraction");
+  hourglass.value = io::summary_number(run.summary, "hourglass_to_internal");
   Row skin = base_row(o, experiment, "skin_failed");
   skin.experiment_text = "no tear reported";
-  skin.value = number(run.summary, "skin_failed");
+  skin.value = io::summary_number(run.summary, "skin_failed");
   peak = banded(peak);
   if (skin.value == 1.0) {
     const std::string at = fmt::format("skin eroded at {:.3f} ms (ramp ends at {:.3f} ms)",
-                                       number(run.summary, "skin_failure_time_ms"),
-                                       number(run.summary, "ramp_time_ms"));
+                                       io::summary_number(run.summary, "skin_failure_time_ms"),
+                                       io::summary_number(run.summary, "ramp_time_ms"));
     skin.note = at;
     peak.note += "; peak of the intact block, before the skin eroded";
     relaxed.note = "the hold did not run intact: " + at;
@@ -173,17 +169,17 @@ std::vector<Row> impact(const FeOptions& o, const std::string& region, const std
     return {failed(peak, run), failed(travel, run), failed(edge, run), failed(size_force, run),
             failed(size_travel, run)};
   }
-  peak.value = number(run.summary, "peak_force_N");
-  travel.value = number(run.summary, "max_impactor_displacement_mm");
-  edge.value = number(run.summary, "edge_max_stretch");
+  peak.value = io::summary_number(run.summary, "peak_force_N");
+  travel.value = io::summary_number(run.summary, "max_impactor_displacement_mm");
+  edge.value = io::summary_number(run.summary, "edge_max_stretch");
   rows = {peak, travel, banded(edge)};
   if (!big.ok) {
     rows.push_back(failed(size_force, big));
     rows.push_back(failed(size_travel, big));
     return rows;
   }
-  const double big_peak = number(big.summary, "peak_force_N");
-  const double big_travel = number(big.summary, "max_impactor_displacement_mm");
+  const double big_peak = io::summary_number(big.summary, "peak_force_N");
+  const double big_travel = io::summary_number(big.summary, "max_impactor_displacement_mm");
   size_force.value = peak.value / big_peak - 1.0;
   size_force.note = fmt::format("{:.4g} N at 120 mm", big_peak);
   size_travel.value = travel.value / big_travel - 1.0;
