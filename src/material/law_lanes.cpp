@@ -326,17 +326,13 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
                    state_new, total);
   track_max_stretch(k, state_old, state_new, law.max_stretch_offset(), out.max_stretch);
-  const StretchDamageParameters& dp = law.damage_law().parameters();
+  const StretchDamage damage_law = law.damage_law(); // a copy: four doubles, no aliasing
   const bool damage = p.switches.damage;
-  const double initiation = dp.initiation_stretch;
-  const double d1 = dp.d1;
-  const double d2 = dp.d2;
   const double density = p.density_g_per_mm3;
   Lanes kept;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-    const double x = out.max_stretch[l] - initiation;
-    const double d = damage && x > 0.0 ? std::clamp(d1 * x + d2 * x * x, 0.0, 1.0) : 0.0;
+    const double d = damage ? damage_law.damage(out.max_stretch[l]) : 0.0; // the scalar law's
     out.damage[l] = d;
     kept[l] = 1.0 - d;
     out.wave_speed_mm_per_ms[l] = std::sqrt(modulus[l] / density);
@@ -344,7 +340,7 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   }
   rotate_to_current(k.R, kept, total, out.cauchy_MPa);
   for (std::size_t l = 0; l < kLanes; ++l) {
-    out.failed[l] = out.max_stretch[l] >= dp.failure_stretch;
+    out.failed[l] = damage_law.failed(out.max_stretch[l]);
   }
   return true;
 }

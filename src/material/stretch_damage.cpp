@@ -17,12 +17,4 @@ StretchDamage::StretchDamage(StretchDamageParameters parameters) : p_(parameters
   }
 }
 
-double StretchDamage::damage(double max_stretch) const {
-  const double x = max_stretch - p_.initiation_stretch;
-  if (x <= 0.0) {
-    return 0.0;
-  }
-  return std::clamp(p_.d1 * x + p_.d2 * x * x, 0.0, 1.0);
-}
-
 } // namespace dermadyn::material

@@ -6,6 +6,7 @@
 
 #include "material/parameter.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace dermadyn::material {
@@ -45,8 +46,12 @@ public:
   /// Throws InvalidParameter for values out of range or lam_f <= lam*.
   explicit StretchDamage(StretchDamageParameters parameters);
   [[nodiscard]] const StretchDamageParameters& parameters() const { return p_; }
-  /// D at a largest-stretch-so-far `max_stretch`.
-  [[nodiscard]] double damage(double max_stretch) const;
+  /// D at a largest-stretch-so-far `max_stretch`. Inline: the packed law (law_lanes.cpp) calls
+  /// it per lane, so both paths evaluate this one expression.
+  [[nodiscard]] double damage(double max_stretch) const {
+    const double x = max_stretch - p_.initiation_stretch;
+    return x > 0.0 ? std::clamp(p_.d1 * x + p_.d2 * x * x, 0.0, 1.0) : 0.0;
+  }
   [[nodiscard]] bool failed(double max_stretch) const { return max_stretch >= p_.failure_stretch; }
 
 private:
