@@ -179,13 +179,13 @@ io::Table resampled(const io::Table& t, const std::string& time, const std::stri
         span, t.path, step_ms));
   }
   const auto count = static_cast<std::size_t>(std::floor(span / step_ms * (1.0 + 1e-12))) + 1;
-  std::vector<double> grid(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    grid[i] = x.front() + double(i) * step_ms;
-  }
   if (count < 2) {
     throw std::invalid_argument(fmt::format(
         "--resample-ms: expected a step below the {:g} ms of {}, found {}", span, t.path, step_ms));
+  }
+  std::vector<double> grid(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    grid[i] = x.front() + double(i) * step_ms;
   }
   io::Table out{
       t.path, {time, column}, {grid, data::interpolate_all(x, t.column(column), grid)}, {}};

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (memory_limit_gib > 0.0) {
-    dermadyn::mesh::set_memory_limit_bytes(memory_limit_gib * 1024.0 * 1024.0 * 1024.0);
+    dermadyn::mesh::set_memory_limit_bytes(memory_limit_gib * dermadyn::mesh::kGiB);
   }
   if (allow_large) {
     dermadyn::mesh::set_memory_limit_bytes(0.0);

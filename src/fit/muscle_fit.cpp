@@ -2,6 +2,7 @@
 
 #include "io/case_runner.hpp"
 #include "io/material_file.hpp"
+#include "mesh/size_limit.hpp"
 #include "point/driver.hpp"
 #include "solver/run_estimate.hpp"
 
@@ -30,12 +31,12 @@ std::string cost_line(const MuscleFitSpec& spec, const solver::Model& model) {
   const solver::RunEstimate e = solver::estimate_run(model);
   const int threads = spec.threads > 0 ? spec.threads : omp_get_max_threads();
   const double step = solver::first_step_ms(model);
-  const double cycles = std::ceil(model.controls.end_time_ms / step);
+  const double cycles = solver::RunEstimate::cycles(model.controls.end_time_ms, step);
   const double run_s = cycles * e.seconds_per_cycle(threads);
   return fmt::format("fit muscle: each FE run {:.0f} elements, about {:.2g} GiB, first step "
                      "{:.3g} ms: about {:.0f} cycles to t = {:g} ms, about {} on {} thread(s); "
                      "at most {} runs: about {}\n",
-                     e.elements, e.memory_bytes / (1024.0 * 1024.0 * 1024.0), step, cycles,
+                     e.elements, e.memory_bytes / mesh::kGiB, step, cycles,
                      model.controls.end_time_ms, solver::readable_duration(run_s), threads,
                      spec.max_runs, solver::readable_duration(run_s * spec.max_runs));
 }

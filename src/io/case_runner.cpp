@@ -4,6 +4,7 @@
 #include "io/field_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/run_folder.hpp"
+#include "mesh/size_limit.hpp"
 #include "solver/run_estimate.hpp"
 
 #include <chrono>
@@ -145,8 +146,8 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   static const int all_threads = omp_get_max_threads(); // before any run of this process set it
   RunFolder folder(out_dir);
   setups::SetupRun& run = loaded.run;
+  // The memory was checked when the case was loaded (load_case, at its mesh_size_mm line).
   const solver::RunEstimate estimate = solver::estimate_run(run.model);
-  solver::check_memory(estimate, fmt::format("{} model", loaded.setup->name));
   // Unless told, a model whose cycle is too little work for two threads runs on one.
   const bool small = estimate.seconds_per_cycle(1) < kParallelMinCycleS;
   omp_set_num_threads(threads > 0 ? threads : (small ? 1 : all_threads));
@@ -156,7 +157,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
                           "{} thread(s){}, OpenMP waiting {}\n",
                           loaded.setup->name, run.model.mesh.element_count(),
                           estimate.selective_elements, run.model.mesh.node_count(),
-                          estimate.memory_bytes / (1024.0 * 1024.0 * 1024.0), omp_get_max_threads(),
+                          estimate.memory_bytes / mesh::kGiB, omp_get_max_threads(),
                           threads <= 0 && small && all_threads > 1
                               ? fmt::format(" (a cycle of about {:.2g} ms of work: more do not "
                                             "pay below {:g} ms; --threads N sets them)",
@@ -218,7 +219,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   const solver::RunEnd end = solver.run(
       [&](const solver::HistoryRow& row) {
         if (row.cycle == 0) {
-          estimated_cycles = std::ceil(end_ms / row.time_step_ms);
+          estimated_cycles = solver::RunEstimate::cycles(end_ms, row.time_step_ms);
           estimated_wall = estimated_cycles * estimate.seconds_per_cycle(omp_get_max_threads());
           progress << cost_line(loaded.setup->name, end_ms, row.time_step_ms, estimated_cycles,
                                 estimated_wall, omp_get_max_threads())

@@ -8,11 +8,15 @@
 namespace dermadyn::mesh {
 namespace {
 
-constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 constexpr double kDefaultShare = 0.75;
 
 /// Negative: not set yet (the default is read from the machine on first use).
 std::atomic<double> limit_bytes{-1.0};
+
+std::string describe(double elements, double bytes, bool at_least) {
+  return fmt::format("{:.4g} elements, {} {:.3g} GiB", elements, at_least ? "at least" : "about",
+                     bytes / kGiB);
+}
 
 } // namespace
 
@@ -44,19 +48,20 @@ std::string TooLarge::expected() {
 }
 
 std::string TooLarge::found() const {
-  return fmt::format("{:.4g} elements, {} {:.3g} GiB", elements_, at_least_ ? "at least" : "about",
-                     bytes_ / kGiB);
+  return describe(elements_, bytes_, at_least_);
 }
 
-void check_size(std::string_view what, double elements, double bytes_per_element, bool at_least) {
+void check_bytes(std::string_view what, double elements, double bytes, bool at_least) {
   const double limit = memory_limit_bytes();
-  const double bytes = kBaseBytes + elements * bytes_per_element;
   if (limit > 0.0 && !(bytes <= limit)) {
-    const TooLarge counted("", elements, bytes, at_least);
-    throw TooLarge(
-        fmt::format("{}: expected {}, found {}", what, TooLarge::expected(), counted.found()),
-        elements, bytes, at_least);
+    throw TooLarge(fmt::format("{}: expected {}, found {}", what, TooLarge::expected(),
+                               describe(elements, bytes, at_least)),
+                   elements, bytes, at_least);
   }
+}
+
+void check_size(std::string_view what, double elements, double bytes_per_element) {
+  check_bytes(what, elements, kBaseBytes + elements * bytes_per_element, true);
 }
 
 } // namespace dermadyn::mesh

@@ -21,6 +21,7 @@ inline constexpr double kOnePointElementBytes = 1900.0;
 inline constexpr double kSelectiveElementBytes = 9500.0;
 /// The process, its libraries and a run's tables: the resident size of a one-element run.
 inline constexpr double kBaseBytes = 20.0e6;
+inline constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 
 /// The machine's physical memory, bytes (sysconf; 0 if it cannot be read).
 [[nodiscard]] double machine_memory_bytes();
@@ -48,11 +49,12 @@ private:
   bool at_least_;
 };
 
-/// Throws TooLarge when `elements` of `bytes_per_element` need more than the limit; `what`
-/// names the mesh ("structured grid"). Counts are doubles so that a product of divisions
-/// cannot overflow before it is checked. `at_least`: the generators' check, at the one-point
-/// element's bytes, a lower bound of what the run will need.
-void check_size(std::string_view what, double elements, double bytes_per_element,
-                bool at_least = true);
+/// Throws TooLarge when `bytes` (for `elements`) pass the limit; `what` names the model in the
+/// message. `at_least`: the bytes are a lower bound of what the run will need.
+void check_bytes(std::string_view what, double elements, double bytes, bool at_least);
+/// The generators' check: `elements` of `bytes_per_element` and the process's kBaseBytes, a
+/// lower bound (check_bytes). Counts are doubles so that a product of divisions cannot
+/// overflow before it is checked; `what` names the mesh ("structured grid").
+void check_size(std::string_view what, double elements, double bytes_per_element);
 
 } // namespace dermadyn::mesh

@@ -58,10 +58,7 @@ double first_step_ms(const Model& model) {
 }
 
 void check_memory(const RunEstimate& estimate, std::string_view what) {
-  const double per_element = estimate.elements > 0.0
-                                 ? (estimate.memory_bytes - mesh::kBaseBytes) / estimate.elements
-                                 : 0.0;
-  mesh::check_size(what, estimate.elements, per_element, false);
+  mesh::check_bytes(what, estimate.elements, estimate.memory_bytes, false);
 }
 
 std::string readable_duration(double seconds) {

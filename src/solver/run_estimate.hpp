@@ -7,6 +7,7 @@
 
 #include "solver/model.hpp"
 
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -27,6 +28,10 @@ struct RunEstimate {
   double memory_bytes = 0.0;
   /// Wall time of one cycle on `threads` threads, s.
   [[nodiscard]] double seconds_per_cycle(int threads) const;
+  /// Cycles to `end_ms` at a constant step `step_ms` (the first step: an estimate).
+  [[nodiscard]] static double cycles(double end_ms, double step_ms) {
+    return std::ceil(end_ms / step_ms);
+  }
 };
 
 [[nodiscard]] RunEstimate estimate_run(const Model& model);

@@ -191,7 +191,7 @@ void check_store(const StudyDefinition& study, const ResultsStore& store) {
 }
 
 double ConfigurationCost::case_to_end_s() const {
-  return std::ceil(end_time_ms / first_step_ms) * estimate.seconds_per_cycle(1);
+  return solver::RunEstimate::cycles(end_time_ms, first_step_ms) * estimate.seconds_per_cycle(1);
 }
 
 std::vector<ConfigurationCost> check_configurations(const StudyDefinition& study) {
@@ -228,12 +228,11 @@ void check_workers_memory(const std::vector<ConfigurationCost>& costs, int worke
       largest = c.estimate;
     }
   }
-  largest.elements *= workers;
-  largest.selective_elements *= workers;
-  largest.memory_bytes = mesh::kBaseBytes + workers * (largest.memory_bytes - mesh::kBaseBytes);
-  solver::check_memory(largest, fmt::format("{} worker(s), each with the largest configuration's "
-                                            "model (--workers)",
-                                            workers));
+  // One process: its base once, a model per worker.
+  mesh::check_bytes(
+      fmt::format("{} worker(s), each with the largest configuration's model (--workers)", workers),
+      workers * largest.elements,
+      mesh::kBaseBytes + workers * (largest.memory_bytes - mesh::kBaseBytes), false);
 }
 
 std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases, int workers) {
@@ -244,7 +243,7 @@ std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases, i
                         "first step {:.3g} ms: about {} of wall time per simulated ms on one "
                         "thread, {} for a case that runs to t = {:g} ms\n",
                         c.name, c.estimate.elements, c.estimate.selective_elements,
-                        c.estimate.memory_bytes / (1024.0 * 1024.0 * 1024.0), c.first_step_ms,
+                        c.estimate.memory_bytes / mesh::kGiB, c.first_step_ms,
                         solver::readable_duration(c.case_to_end_s() / c.end_time_ms),
                         solver::readable_duration(c.case_to_end_s()), c.end_time_ms);
     slowest = std::max(slowest, c.case_to_end_s());
