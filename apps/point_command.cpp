@@ -29,6 +29,7 @@ struct PointArgs {
   std::optional<double> poisson;
   int steps = 1000;
   int cycles = 1;
+  std::string direction = "in-plane";
   std::string out;
 };
 
@@ -57,6 +58,7 @@ int run_point(const PointArgs& a) {
   options.hold_ms = a.hold_ms.value_or(options.kind == point::PathKind::relaxation ? 60000.0 : 0.0);
   options.steps = a.steps;
   options.cycles = a.cycles;
+  options.direction = point::parse_direction(a.direction);
   point::validate(options);
 
   const point::PointRun run = point::run(m, options);
@@ -83,7 +85,7 @@ void add_point_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "point", "Drive a material point through a loading path and write time_ms,stretch,... CSV");
   cmd->add_option("--material", args->material,
-                  "built-in set (skin-average, skin-upper, skin-lower, ...-c) or FILE.yaml")
+                  "built-in set (skin-average, skin-upper, skin-lower, ...-c, ...-ti) or FILE.yaml")
       ->capture_default_str();
   cmd->add_option("--path", args->path,
                   "uniaxial | uniaxial-strain | equibiaxial | relaxation | load-unload")
@@ -100,6 +102,10 @@ void add_point_command(CLI::App& app, Action& action) {
   cmd->add_option("--steps", args->steps, "increments per ramp and per hold")
       ->capture_default_str();
   cmd->add_option("--cycles", args->cycles, "repeats of the level list (load-unload)")
+      ->capture_default_str();
+  cmd->add_option("--direction", args->direction,
+                  "in-plane | through-thickness: loading axis against the skin's normal (a "
+                  "transversely isotropic set, ...-ti; the others respond alike)")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output CSV file")->required();
   cmd->callback([args, &action] { action = [args] { return run_point(*args); }; });

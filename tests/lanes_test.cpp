@@ -176,11 +176,20 @@ void compare_with_point_law(const Material& m, unsigned seed) {
   const StateLayout& layout = state_layout(m);
   const std::size_t size = layout.size();
   std::vector<double> old_lanes(kLanes * size);
+  std::vector<std::vector<double>> old_point(kLanes, layout.initial_state());
+  if (const std::size_t at = normal_offset(m); at != kNoNormal) {
+    // A different normal per lane, mostly across the z stretching (so it is compressed).
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double angle = 0.4 * static_cast<double>(l);
+      const tensor::Vec3 n =
+          tensor::Vec3(std::cos(angle), std::sin(angle), 0.3 * std::sin(3.0 * angle)).normalized();
+      std::copy_n(n.data(), 3, old_point[l].begin() + static_cast<std::ptrdiff_t>(at));
+    }
+  }
   for (std::size_t l = 0; l < kLanes; ++l) {
-    lane_state_set(old_lanes.data(), l, layout.initial_state());
+    lane_state_set(old_lanes.data(), l, old_point[l]);
   }
   std::vector<double> new_lanes(old_lanes.size());
-  std::vector<std::vector<double>> old_point(kLanes, layout.initial_state());
   std::vector<double> new_point(size);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -244,7 +253,8 @@ void compare_with_point_law(const Material& m, unsigned seed) {
 }
 
 TEST(Lanes, PackedSkinLawFollowsThePointLaw) {
-  for (const char* set : {"skin-average", "skin-upper", "skin-lower", "skin-average-c"}) {
+  for (const char* set : {"skin-average", "skin-upper", "skin-lower", "skin-average-c",
+                          "skin-average-ti", "skin-upper-ti", "skin-lower-ti"}) {
     SCOPED_TRACE(set);
     compare_with_point_law(builtin(set), 21);
   }

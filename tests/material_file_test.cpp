@@ -105,6 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_rate.yaml", 12, "prony.beta_per_s[2]", "found -10"},
         BadFile{"bad_law.yaml", 2, "law", "qlv-ogden-damage"},
         BadFile{"bad_duplicate_key.yaml", 10, "ogden.mu_MPa", "again (first at line 8)"},
+        BadFile{"bad_ti_missing_term.yaml", 1, "through_thickness", "this key to be present"},
+        BadFile{"bad_ti_alpha.yaml", 24, "through_thickness.alpha", "nonzero, found 0"},
         // fuzz/fuzz_material's first finding: yaml-cpp's LoadAll looped on the leading ','.
         BadFile{"fuzz_material_leading_comma.yaml", 1, "", "a mapping of keys to values"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {

@@ -100,7 +100,11 @@ TEST(Material, PoissonOverrideAppliesToOgdenLawsOnly) {
   EXPECT_THROW((void)with_poisson_ratio(Material(lve(1.0, 0.5)), 0.3), InvalidParameter);
   EXPECT_EQ(law_key(Material(tissue())), "ogden-prony");
   EXPECT_THROW((void)builtin("skin-medium"), std::out_of_range);
-  EXPECT_EQ(builtin_names().size(), 8u);
+  EXPECT_EQ(builtin_names().size(), 11u); // 3 skin sets x 3 forms, adipose, muscle
+  // The transversely isotropic skin keeps its Poisson override and its through-thickness term.
+  const Material ti = with_poisson_ratio(builtin("skin-average-ti"), 0.3);
+  EXPECT_EQ(law_key(ti), "qlv-ogden-ti-damage");
+  EXPECT_EQ(std::get<QlvOgdenDamage>(ti).parameters().ogden.poisson_ratio, 0.3);
 }
 
 } // namespace

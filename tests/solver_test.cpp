@@ -41,6 +41,18 @@ double driver_stress(const std::vector<point::PointRow>& rows, double stretch) {
   return rows.back().true_stress_MPa;
 }
 
+/// The same along a compression path (the stretch falls row by row).
+double driver_stress_down(const std::vector<point::PointRow>& rows, double stretch) {
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].stretch <= stretch) {
+      const double s = (stretch - rows[i - 1].stretch) / (rows[i].stretch - rows[i - 1].stretch);
+      return rows[i - 1].true_stress_MPa +
+             s * (rows[i].true_stress_MPa - rows[i - 1].true_stress_MPa);
+    }
+  }
+  return rows.back().true_stress_MPa;
+}
+
 void single_element_follows_the_point_driver(ElementFormulation formulation) {
   const material::Material law = material::builtin("skin-average");
   point::PathOptions path;
@@ -568,6 +580,61 @@ TEST(ExplicitSolver, RefusesUnknownNodeSetsAndMaterials) {
   unknown_block.controls.element_formulation = ElementFormulation::selective_reduced;
   unknown_block.controls.formulation_blocks = {"fat"};
   EXPECT_THROW(ExplicitSolver{unknown_block}, std::invalid_argument);
+}
+
+} // namespace
+} // namespace dermadyn::solver
+
+namespace dermadyn::solver {
+namespace {
+
+/// Axial stress of a single element compressed along z at 180 /s to stretch 0.7, every row.
+std::vector<std::pair<double, double>> compressed_element(const Model& model) {
+  ExplicitSolver solver(model);
+  std::vector<std::pair<double, double>> out;
+  (void)solver.run([&](const HistoryRow&) {
+    out.emplace_back(1.0 + solver.displacement_mm()[7](2), solver.cauchy_MPa()[0](2, 2));
+  });
+  return out;
+}
+
+TEST(ExplicitSolver, TransverselyIsotropicSkinTakesItsNormalFromTheMesh) {
+  const material::Material law = material::builtin("skin-average-ti");
+  Model m = single_element(law, 180.0, 0.3 / 0.18);
+  m.velocities = {{"z_max", 2, Curve({{0.0, -0.18}})}};
+  for (const point::Direction direction :
+       {point::Direction::through_thickness, point::Direction::in_plane}) {
+    // The layer normal of the block is z; a normal along x makes the same load in-plane.
+    m.material_normals = direction == point::Direction::in_plane
+                             ? std::vector<tensor::Vec3>{tensor::Vec3(1, 0, 0)}
+                             : std::vector<tensor::Vec3>{};
+    point::PathOptions path;
+    path.stretches = {0.7};
+    path.steps = 4000;
+    path.direction = direction;
+    const point::PointRun reference = point::run(law, path);
+    ASSERT_TRUE(reference.error.empty()) << reference.error;
+    test::Worst worst(std::string("single -ti element sigma_zz vs point driver, ") +
+                      std::string(point::direction_key(direction)));
+    for (const auto& [stretch, stress] : compressed_element(m)) {
+      if (stretch <= 0.95) {
+        const double expected = driver_stress_down(reference.rows, stretch);
+        EXPECT_NEAR(stress, expected, 0.005 * std::abs(expected)) << "stretch " << stretch;
+        worst.relative(stress, expected);
+      }
+    }
+  }
+}
+
+TEST(ExplicitSolver, RefusesMaterialNormalsThatDoNotFitTheMesh) {
+  Model m = single_element(material::builtin("skin-average-ti"), 180.0, 0.1);
+  m.material_normals = {tensor::Vec3(0, 0, 1), tensor::Vec3(0, 0, 1)};
+  EXPECT_THROW(ExplicitSolver{m}, std::invalid_argument);
+  m.material_normals = {tensor::Vec3::Zero()};
+  EXPECT_THROW(ExplicitSolver{m}, std::invalid_argument);
+  // A law without a normal ignores them.
+  m.materials = {material::builtin("skin-average")};
+  EXPECT_NO_THROW(ExplicitSolver{m});
 }
 
 } // namespace

@@ -155,6 +155,14 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
   grid->GetCellData()->AddArray(damage);
   grid->GetCellData()->AddArray(eroded);
   grid->GetCellData()->AddArray(ghost);
+  if (const auto& normals = solver.material_normals(); !normals.empty()) {
+    auto normal = array("material_normal", 3, elements); // the skin's N, reference frame
+    for (vtkIdType e = 0; e < elements; ++e) {
+      const tensor::Vec3& n = normals[static_cast<std::size_t>(e)];
+      normal->SetTuple3(e, n(0), n(1), n(2));
+    }
+    grid->GetCellData()->AddArray(normal);
+  }
 
   const std::string name = fmt::format("fields/frame_{:05d}.vtu", frames_.size());
   vtkNew<vtkXMLUnstructuredGridWriter> writer;

@@ -19,7 +19,8 @@ public:
   /// Writes the current state: point data node_id (1-based), displacement_mm,
   /// velocity_mm_per_ms; cell data block_id and element_id (1-based, block order),
   /// cauchy_stress_MPa (9 components), von_mises_MPa, pressure_MPa (-tr sigma / 3),
-  /// max_principal_stretch, damage, eroded, and vtkGhostType marking eroded cells hidden. The
+  /// max_principal_stretch, damage, eroded, vtkGhostType marking eroded cells hidden, and
+  /// material_normal (3, the skin's N) when a law has one. The
   /// rigid bodies' surfaces go to DIR/fields/bodies_NNNNN.vtp and DIR/bodies.pvd; the first
   /// frame also writes DIR/fields.py, a ParaView script that opens both reflected about the
   /// model's symmetry planes. Throws OutputError naming the file when it cannot be written.

@@ -57,9 +57,16 @@ void check_provenance(const YamlMap& root) {
   }
 }
 
-Material read_skin(const YamlMap& root) {
-  root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden", "prony",
-                   "damage", "switches", "provenance"});
+/// The skin law; `transversely_isotropic` (law qlv-ogden-ti-damage) requires the
+/// through_thickness map, the isotropic law refuses it.
+Material read_skin(const YamlMap& root, bool transversely_isotropic) {
+  if (transversely_isotropic) {
+    root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden",
+                     "prony", "damage", "switches", "through_thickness", "provenance"});
+  } else {
+    root.allow_only({"law", "name", "source", "density_g_per_mm3", "poisson_ratio", "ogden",
+                     "prony", "damage", "switches", "provenance"});
+  }
   check_provenance(root);
   const YamlMap damage = root.map("damage");
   damage.allow_only({damage_spec::d1.leaf(), damage_spec::d2.leaf(), damage_spec::initiation.leaf(),
@@ -77,6 +84,13 @@ Material read_skin(const YamlMap& root) {
               damage.number(damage_spec::failure.leaf())};
   p.switches = {switches.boolean("viscoelastic"), switches.boolean("damage"),
                 switches.boolean("erosion")};
+  if (transversely_isotropic) {
+    const YamlMap normal = root.map("through_thickness");
+    normal.allow_only({through_thickness_spec::mu.leaf(), through_thickness_spec::alpha.leaf()});
+    p.through_thickness =
+        ThroughThicknessParameters{normal.number(through_thickness_spec::mu.leaf()),
+                                   normal.number(through_thickness_spec::alpha.leaf())};
+  }
   return QlvOgdenDamage(std::move(p));
 }
 
@@ -178,8 +192,8 @@ Material read_material_file(const std::string& path) {
   const YamlMap root = file.root();
   try {
     const std::string law = root.text("law");
-    if (law == "qlv-ogden-damage") {
-      return read_skin(root);
+    if (law == "qlv-ogden-damage" || law == "qlv-ogden-ti-damage") {
+      return read_skin(root, law == "qlv-ogden-ti-damage");
     }
     if (law == "ogden-prony") {
       return read_ogden_prony(root);
@@ -188,7 +202,8 @@ Material read_material_file(const std::string& path) {
       return read_linear_viscoelastic(root);
     }
     throw InputError(path, file.line_of("law"), "law",
-                     "qlv-ogden-damage, ogden-prony or linear-viscoelastic", "'" + law + "'");
+                     "qlv-ogden-damage, qlv-ogden-ti-damage, ogden-prony or linear-viscoelastic",
+                     "'" + law + "'");
   } catch (const InvalidParameter& e) {
     throw InputError(path, file.line_of(e.key()), e.key(), e.expected(), e.found());
   }
@@ -231,6 +246,16 @@ std::string material_yaml(const Material& m) {
         << "  viscoelastic: " << (p.switches.viscoelastic ? "true" : "false") << "\n"
         << "  damage: " << (p.switches.damage ? "true" : "false") << "\n"
         << "  erosion: " << (p.switches.erosion ? "true" : "false") << "\n";
+    if (p.through_thickness) {
+      out << "through_thickness:  # W_N = mu/a (lam_N^a - 1) - mu ln lam_N for lam_N = |F N| < 1 "
+             "(N: the skin's normal, set by the set-up)\n"
+          << "  " << through_thickness_spec::mu.leaf() << ": "
+          << format_number(p.through_thickness->mu_MPa) << comment(through_thickness_spec::mu)
+          << "\n"
+          << "  " << through_thickness_spec::alpha.leaf() << ": "
+          << format_number(p.through_thickness->alpha) << comment(through_thickness_spec::alpha)
+          << "\n";
+    }
   } else if (const auto* sub = std::get_if<OgdenProny>(&m)) {
     const OgdenPronyParameters& p = sub->parameters();
     write_header(out, m, p.source, p.density_g_per_mm3);

@@ -1,9 +1,11 @@
 /// Built-in parameter sets: the three skin sets of the reference data (ch. 5, table 9) with
 /// nu = 0.435 (ch. 6) and failure stretch = lam_UTS, and the same with the compression Ogden
-/// pair of ch. 6, table 10 (suffix -c). Published Prony rates are in 1/s and are converted to
-/// the program's 1/ms here, once (x 1e-3). The sub-tissues under the skin (ch. 7): `adipose`
-/// (provisional, from the literature survey docs/notes/tissue-parameters.md) and `muscle` (the
-/// inverse-FE calibration of `dermadyn fit muscle`, examples/sam/calibrate-muscle.sh).
+/// pair of ch. 6, table 10 (suffix -c), and transversely isotropic with that pair's compression
+/// term acting on the stretch along the skin's normal alone (suffix -ti, docs/theory.md). Published
+/// Prony rates are in 1/s and are converted to the program's 1/ms here, once (x 1e-3). The
+/// sub-tissues under the skin (ch. 7): `adipose` (provisional, from the literature survey
+/// docs/notes/tissue-parameters.md) and `muscle` (the inverse-FE calibration of `dermadyn fit
+/// muscle`, examples/sam/calibrate-muscle.sh).
 
 #include "material/material.hpp"
 
@@ -26,6 +28,12 @@ struct SkinRow {
   std::array<double, 5> g;
   StretchDamageParameters damage;
   OgdenTerm compression;
+  /// The -ti sets' through-thickness term (mu_MPa, alpha): fitted by
+  /// scripts/fit_through_thickness.py so that compression along N (1 /s, to 0.5) follows this
+  /// row's -c set (table 10's compression response) and in-plane tension at 180 /s its table-9
+  /// law; N-RMSE 0.82 / 1.81 / 0.24 % in compression and 6.06 / 8.06 / 4.60 % in tension
+  /// (average / upper / lower, 2026-12-18).
+  OgdenTerm through_thickness;
 };
 
 // ch. 5 table 9 (Ogden, Prony, damage) and ch. 6 table 10 (compression pair).
@@ -34,31 +42,57 @@ constexpr std::array<SkinRow, 3> kSkin{{
      {0.431, 10.700},
      {0.043, 0.314, 0.240, 0.277, 0.000},
      {3.189, 0.001, 1.47, 1.61},
-     {-1.089, 1.872}},
+     {-1.089, 1.872},
+     -3.78906,
+     0.775391},
     {"upper",
      {0.699, 11.073},
      {0.028, 0.295, 0.334, 0.000, 0.211},
      {2.719, 2.482, 1.41, 1.57},
-     {-1.431, 2.913}},
+     {-1.431, 2.913},
+     -7.27344,
+     0.796875},
     {"lower",
      {0.362, 10.447},
      {0.046, 0.033, 0.000, 0.489, 0.401},
      {3.389, 9.198e-4, 1.52, 1.66},
-     {-0.995, 1.685}},
+     {-0.995, 1.685},
+     -4.57031,
+     0.5},
 }};
 
-QlvOgdenDamageParameters skin_parameters(const SkinRow& row, bool compression) {
+/// The three skin forms of each set: table 9 alone, with table 10's pair as a second isotropic
+/// Ogden term (-c), with it as the through-thickness term on lam_N (-ti).
+enum class SkinForm { isotropic, compression_pair, transversely_isotropic };
+constexpr std::array<SkinForm, 3> kSkinForms{SkinForm::isotropic, SkinForm::compression_pair,
+                                             SkinForm::transversely_isotropic};
+
+QlvOgdenDamageParameters skin_parameters(const SkinRow& row, SkinForm form) {
   QlvOgdenDamageParameters p;
-  p.name = fmt::format("skin-{}{}", row.bound, compression ? "-c" : "");
+  const std::string_view suffix = form == SkinForm::compression_pair         ? "-c"
+                                  : form == SkinForm::transversely_isotropic ? "-ti"
+                                                                             : "";
+  const std::string_view added =
+      form == SkinForm::compression_pair ? " + ch. 6 table 10 (compression term)"
+      : form == SkinForm::transversely_isotropic
+          ? " + a compression term on the through-thickness stretch lam_N only, fitted to the "
+            "table-10 set's compression along N (transversely isotropic, "
+            "scripts/fit_through_thickness.py, docs/theory.md 4a)"
+          : "";
+  p.name = fmt::format("skin-{}{}", row.bound, suffix);
   p.source = fmt::format("human skin, {} set: dissertation ch. 5 table 9 (Ogden, Prony, damage){}; "
                          "nu = 0.435 (ch. 6); failure stretch = lam_UTS; density 1.1 g/cm^3 "
                          "(IT'IS database, not in the source)",
-                         row.bound, compression ? " + ch. 6 table 10 (compression term)" : "");
+                         row.bound, added);
   p.density_g_per_mm3 = kSkinDensity_g_per_mm3;
   p.ogden.poisson_ratio = kSkinPoisson;
   p.ogden.terms.push_back(row.tension);
-  if (compression) {
+  if (form == SkinForm::compression_pair) {
     p.ogden.terms.push_back(row.compression);
+  }
+  if (form == SkinForm::transversely_isotropic) {
+    p.through_thickness =
+        ThroughThicknessParameters{row.through_thickness.mu_MPa, row.through_thickness.alpha};
   }
   for (std::size_t i = 0; i < kBeta_per_s.size(); ++i) {
     p.prony.terms.push_back({row.g[i], kBeta_per_s[i] * kPerSecondToPerMs});
@@ -128,9 +162,9 @@ OgdenPronyParameters tissue_parameters(const TissueRow& row) {
 
 std::vector<std::string> builtin_names() {
   std::vector<std::string> names;
-  for (const bool compression : {false, true}) {
+  for (const SkinForm form : kSkinForms) {
     for (const SkinRow& row : kSkin) {
-      names.push_back(skin_parameters(row, compression).name);
+      names.push_back(skin_parameters(row, form).name);
     }
   }
   for (const TissueRow& row : kTissues) {
@@ -140,9 +174,9 @@ std::vector<std::string> builtin_names() {
 }
 
 Material builtin(std::string_view name) {
-  for (const bool compression : {false, true}) {
+  for (const SkinForm form : kSkinForms) {
     for (const SkinRow& row : kSkin) {
-      QlvOgdenDamageParameters p = skin_parameters(row, compression);
+      QlvOgdenDamageParameters p = skin_parameters(row, form);
       if (p.name == name) {
         return QlvOgdenDamage(std::move(p));
       }

@@ -217,9 +217,12 @@ std::array<Lanes, 3> cauchy_principal(const std::array<Lanes, 3>& kirchhoff, con
 /// with principal values `principal` (Cauchy): writes that stress and the hereditary terms
 /// into the new states and returns G_inf s + sum h_i (s itself with `viscoelastic` off). The
 /// states are point-major: read and written in plain loops, the arithmetic in packed ones.
+/// `extra`: the unrotated Cauchy stress of a further elastic term added to the principal one
+/// before the recurrence (the skin's through-thickness term; nullptr: none).
 void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> factors,
                       bool viscoelastic, const std::array<Lanes, 3>& principal, const LaneMatrix& N,
-                      const double* state_old, double* state_new, std::array<Lanes, 6>& total) {
+                      const double* state_old, double* state_new, std::array<Lanes, 6>& total,
+                      const std::array<Lanes, 6>* extra = nullptr) {
   const auto old = [state_old](std::size_t v, std::size_t l) {
     return state_old[lane_state_index(v, l)];
   };
@@ -236,6 +239,15 @@ void prony_recurrence(const PronySeries& prony, std::span<const PronyFactors> fa
     s[3][l] = p0 * n(3) * n(6) + p1 * n(4) * n(7) + p2 * n(5) * n(8);
     s[4][l] = p0 * n(0) * n(6) + p1 * n(1) * n(7) + p2 * n(2) * n(8);
     s[5][l] = p0 * n(0) * n(3) + p1 * n(1) * n(4) + p2 * n(2) * n(5);
+  }
+  if (extra != nullptr) {
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+#pragma GCC unroll 6
+      for (std::size_t v = 0; v < 6; ++v) {
+        s[v][l] += (*extra)[v][l];
+      }
+    }
   }
   const double g_inf = prony.g_infinity();
   std::array<Lanes, 6> increment;
@@ -311,6 +323,49 @@ void track_max_stretch(const Kinematics& k, const double* state_old, double* sta
 }
 
 /// QlvOgdenDamage::update: Ogden-Hill, Prony on the elastic stress, (1 - D(lambda_max)).
+/// ThroughThickness::stress per lane: U n = sum_k lam_k (N_k . n) N_k with the lane's reference
+/// normal n from the state (copied to state_new), the term's unrotated Cauchy stress in `s` and
+/// its stiffness along n in `stiffness` (both 0 where lam_N >= 1). The same expression as the
+/// point law's, so the two agree to rounding.
+void through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at,
+                             const Kinematics& k, const double* state_old, double* state_new,
+                             std::array<Lanes, 6>& s, Lanes& stiffness) {
+  const double mu = term.parameters().mu_MPa;
+  const double alpha = term.parameters().alpha;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    std::array<double, 3> n;
+    for (std::size_t i = 0; i < 3; ++i) {
+      n[i] = state_old[lane_state_index(normal_at + i, l)];
+      state_new[lane_state_index(normal_at + i, l)] = n[i];
+    }
+    std::array<double, 3> un{0.0, 0.0, 0.0};
+    for (std::size_t q = 0; q < 3; ++q) { // principal direction q: N[3 i + q] its component i
+      const double along = k.N[q][l] * n[0] + k.N[3 + q][l] * n[1] + k.N[6 + q][l] * n[2];
+      const double scaled = std::sqrt(k.c[q][l]) * along;
+      for (std::size_t i = 0; i < 3; ++i) {
+        un[i] += scaled * k.N[3 * i + q][l];
+      }
+    }
+    const double lam = std::sqrt(un[0] * un[0] + un[1] * un[1] + un[2] * un[2]);
+    if (!(lam < 1.0)) {
+      for (auto& v : s) {
+        v[l] = 0.0;
+      }
+      stiffness[l] = 0.0;
+      continue;
+    }
+    const double power = std::pow(lam, alpha);
+    const double c = mu * (power - 1.0) / (lam * lam * k.J[l]);
+    s[0][l] = c * un[0] * un[0];
+    s[1][l] = c * un[1] * un[1];
+    s[2][l] = c * un[2] * un[2];
+    s[3][l] = c * un[1] * un[2];
+    s[4][l] = c * un[0] * un[2];
+    s[5][l] = c * un[0] * un[1];
+    stiffness[l] = mu * alpha * power / k.J[l];
+  }
+}
+
 bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
                 const LaneMatrix& F, const double* state_old, double* state_new,
                 LaneResponse& out) {
@@ -322,9 +377,16 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   }
   const std::array<Lanes, 3> principal = cauchy_principal(tau, k.J);
   const QlvOgdenDamageParameters& p = law.parameters();
+  std::array<Lanes, 6> normal_term;
+  Lanes normal_stiffness{};
+  const ThroughThickness* term = law.through_thickness();
+  if (term != nullptr) {
+    through_thickness_lanes(*term, law.normal_offset(), k, state_old, state_new, normal_term,
+                            normal_stiffness);
+  }
   std::array<Lanes, 6> total;
   prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
-                   state_new, total);
+                   state_new, total, term != nullptr ? &normal_term : nullptr);
   track_max_stretch(k, state_old, state_new, law.max_stretch_offset(), out.max_stretch);
   const StretchDamage damage_law = law.damage_law(); // a copy: four doubles, no aliasing
   const bool damage = p.switches.damage;
@@ -335,7 +397,8 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
     const double d = damage ? damage_law.damage(out.max_stretch[l]) : 0.0; // the scalar law's
     out.damage[l] = d;
     kept[l] = 1.0 - d;
-    out.wave_speed_mm_per_ms[l] = std::sqrt(modulus[l] / density);
+    out.wave_speed_mm_per_ms[l] =
+        std::sqrt((modulus[l] + std::max(0.0, normal_stiffness[l])) / density);
     out.hourglass_wave_speed_mm_per_ms[l] = 0.0;
   }
   rotate_to_current(k.R, kept, total, out.cauchy_MPa);

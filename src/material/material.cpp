@@ -12,7 +12,10 @@ template <class... F> Overload(F...) -> Overload<F...>;
 } // namespace
 
 std::string_view law_key(const Material& m) {
-  return std::visit(Overload{[](const QlvOgdenDamage&) { return "qlv-ogden-damage"; },
+  return std::visit(Overload{[](const QlvOgdenDamage& skin) {
+                               return skin.through_thickness() != nullptr ? "qlv-ogden-ti-damage"
+                                                                          : "qlv-ogden-damage";
+                             },
                              [](const OgdenProny&) { return "ogden-prony"; },
                              [](const LinearViscoelastic&) { return "linear-viscoelastic"; }},
                     m);
@@ -77,5 +80,11 @@ namespace dermadyn::material {
 bool erodes(const Material& m) {
   const auto* skin = std::get_if<QlvOgdenDamage>(&m);
   return skin != nullptr && skin->parameters().switches.erosion;
+}
+
+std::size_t normal_offset(const Material& m) {
+  const auto* skin = std::get_if<QlvOgdenDamage>(&m);
+  return skin != nullptr && skin->through_thickness() != nullptr ? skin->normal_offset()
+                                                                 : kNoNormal;
 }
 } // namespace dermadyn::material

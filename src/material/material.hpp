@@ -49,4 +49,9 @@ struct StepFactors {
 namespace dermadyn::material {
 /// True when the law's erosion switch is on (only the skin law has one).
 [[nodiscard]] bool erodes(const Material& m);
+/// No material normal in the law's state.
+inline constexpr std::size_t kNoNormal = static_cast<std::size_t>(-1);
+/// Offset of the material normal N (3 doubles, reference frame) in the law's state, or
+/// kNoNormal: the transversely isotropic skin has one, the isotropic laws none.
+[[nodiscard]] std::size_t normal_offset(const Material& m);
 } // namespace dermadyn::material

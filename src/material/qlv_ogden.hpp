@@ -40,10 +40,23 @@ public:
   [[nodiscard]] QlvOgdenStress stress(const PrincipalKinematics& k,
                                       std::span<const double> state_old,
                                       std::span<double> state_new, FactorOf&& factor_of) const {
+    return stress(k, nullptr, state_old, state_new, factor_of);
+  }
+
+  /// The same with `extra` (unrotated Cauchy stress of a further elastic term, e.g. the skin's
+  /// through-thickness term; nullptr: none) added to the instantaneous elastic stress before
+  /// the Prony recurrence, so the QLV convolution acts on the whole elastic stress.
+  template <class FactorOf>
+  [[nodiscard]] QlvOgdenStress stress(const PrincipalKinematics& k, const Voigt* extra,
+                                      std::span<const double> state_old,
+                                      std::span<double> state_new, FactorOf&& factor_of) const {
     const OgdenPrincipal e = elastic_.principal(k.log_stretch, k.log_J);
     const tensor::Vec3 cauchy = e.kirchhoff_MPa / k.J;
     Voigt sigma_e;
     tensor::principal_to_voigt(cauchy, k.directions, std::span<double, 6>(sigma_e.data(), 6));
+    if (extra != nullptr) {
+      sigma_e += *extra;
+    }
     Eigen::Map<const Voigt> sigma_e_old(state_old.data());
     Eigen::Map<Voigt>(state_new.data()) = sigma_e;
     const auto h_old = state_old.subspan(6);

@@ -13,6 +13,13 @@ std::size_t StateLayout::add(std::string name, int components, double initial, b
   return at;
 }
 
+std::size_t StateLayout::add(std::string name, std::vector<double> initial, bool output) {
+  const int components = static_cast<int>(initial.size());
+  const std::size_t at = add(std::move(name), components, 0.0, output);
+  variables_.back().initial_components = std::move(initial);
+  return at;
+}
+
 std::size_t StateLayout::offset(const std::string& name) const {
   for (std::size_t i = 0; i < variables_.size(); ++i) {
     if (variables_[i].name == name) {
@@ -25,7 +32,12 @@ std::size_t StateLayout::offset(const std::string& name) const {
 void StateLayout::initialise(std::span<double> state) const {
   for (std::size_t i = 0; i < variables_.size(); ++i) {
     const auto first = state.begin() + static_cast<std::ptrdiff_t>(offsets_[i]);
-    std::fill(first, first + variables_[i].components, variables_[i].initial);
+    const StateVariable& v = variables_[i];
+    if (v.initial_components.empty()) {
+      std::fill(first, first + v.components, v.initial);
+    } else {
+      std::copy(v.initial_components.begin(), v.initial_components.end(), first);
+    }
   }
 }
 

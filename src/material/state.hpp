@@ -16,6 +16,7 @@ struct StateVariable {
   int components;
   double initial;
   bool output;
+  std::vector<double> initial_components = {}; ///< per component, when they differ (else empty)
 };
 
 /// The ordered internal variables of a law; a point's state is one contiguous array of
@@ -24,6 +25,8 @@ class StateLayout {
 public:
   /// Appends a variable; returns its offset in the state array.
   std::size_t add(std::string name, int components, double initial, bool output);
+  /// Appends a variable whose components start at different values (e.g. a direction).
+  std::size_t add(std::string name, std::vector<double> initial, bool output);
   [[nodiscard]] std::size_t size() const { return size_; }
   [[nodiscard]] const std::vector<StateVariable>& variables() const { return variables_; }
   /// Offset of a variable by name; throws std::out_of_range for an unknown name.

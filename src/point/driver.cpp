@@ -12,16 +12,24 @@ using material::Material;
 using material::Response;
 using tensor::Mat3;
 
-/// Deformation gradient of the path's lateral condition at axial stretch `a`, lateral `x`.
-Mat3 deformation(Lateral lateral, double a, double x) {
+/// Deformation gradient of the path's lateral condition at axial stretch `a`, lateral `x` and,
+/// for the uniaxial condition, the third stretch `z` (= x unless a material normal along z
+/// splits them).
+Mat3 deformation(Lateral lateral, double a, double x, double z) {
   switch (lateral) {
   case Lateral::fixed:
     return Eigen::Vector3d(a, 1.0, 1.0).asDiagonal();
   case Lateral::free_normal:
     return Eigen::Vector3d(a, a, x).asDiagonal();
   default:
-    return Eigen::Vector3d(a, x, x).asDiagonal();
+    return Eigen::Vector3d(a, x, z).asDiagonal();
   }
+}
+
+/// The skin's normal in the driver's frame (axial x; equibiaxial x and y): z in the plane, x
+/// through the thickness.
+tensor::Vec3 loading_normal(Direction direction) {
+  return direction == Direction::in_plane ? tensor::Vec3(0, 0, 1) : tensor::Vec3(1, 0, 0);
 }
 
 double lateral_stress(Lateral lateral, const Response& r) {
@@ -32,12 +40,15 @@ double lateral_stress(Lateral lateral, const Response& r) {
 /// bracketing fallback) and leaves the law's state at the end of the step in `state_new`.
 class Increment {
 public:
+  /// `z`: the stretch along z when a material normal there splits the uniaxial lateral
+  /// stretches (nullptr: z = the lateral stretch).
   Increment(const Material& m, Lateral lateral, std::span<const double> state_old,
-            std::span<double> state_new)
-      : m_(m), lateral_(lateral), old_(state_old), new_(state_new) {}
+            std::span<double> state_new, const double* z = nullptr)
+      : m_(m), lateral_(lateral), old_(state_old), new_(state_new), z_(z) {}
 
   Response at(double axial, double x, double dt) {
-    return material::update(m_, deformation(lateral_, axial, x), dt, old_, new_);
+    return material::update(m_, deformation(lateral_, axial, x, z_ != nullptr ? *z_ : x), dt, old_,
+                            new_);
   }
 
   /// Lateral stretch on the equilibrium branch through the previous lateral stretch `x0`,
@@ -116,10 +127,12 @@ private:
   Lateral lateral_;
   std::span<const double> old_;
   std::span<double> new_;
+  const double* z_;
 };
 
-PointRow make_row(Lateral lateral, double t, double axial, double x, const Response& r) {
-  const Mat3 F = deformation(lateral, axial, x);
+PointRow make_row(Lateral lateral, const tensor::Vec3& normal, double t, double axial, double x,
+                  double z, const Response& r) {
+  const Mat3 F = deformation(lateral, axial, x, z);
   const double J = F.determinant();
   return {t,
           axial,
@@ -132,7 +145,8 @@ PointRow make_row(Lateral lateral, double t, double axial, double x, const Respo
           J,
           r.drucker_stable,
           lateral == Lateral::fixed ? 0.0 : lateral_stress(lateral, r),
-          r.wave_speed_mm_per_ms};
+          r.wave_speed_mm_per_ms,
+          (F * normal).norm()};
 }
 
 void update_summary(TensionSummary& s, const PointRow& row) {
@@ -150,26 +164,38 @@ void update_summary(TensionSummary& s, const PointRow& row) {
 /// collects the rows; shared by the segment paths and the prescribed histories.
 class Stepper {
 public:
-  Stepper(const Material& material, Lateral lateral)
+  Stepper(const Material& material, Lateral lateral, Direction direction)
       : material_(material), lateral_(lateral), erodes_(material::erodes(material)),
-        state_(material::state_layout(material).initial_state()), next_(state_),
+        state_(material::state_layout(material).initial_state()),
+        normal_(loading_normal(direction)),
+        // In the plane the normal along z makes the two uniaxial lateral stretches differ.
+        split_(material::normal_offset(material) != material::kNoNormal &&
+               direction == Direction::in_plane && lateral == Lateral::free_uniaxial),
         // Incompressible start: l_2 = l^-1/2 (uniaxial), l_3 = l^-2 (equibiaxial).
-        lateral_exponent_(lateral == Lateral::free_normal ? 2.0 : 0.5) {
+        lateral_exponent_(lateral == Lateral::free_normal ? 2.0 : 0.5),
+        normal_exponent_(lateral_exponent_) {
+    if (const std::size_t at = material::normal_offset(material); at != material::kNoNormal) {
+      std::copy_n(normal_.data(), 3, state_.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+    next_ = state_;
     out_.summary = {0.0, 1.0, std::nullopt, std::nullopt};
-    Increment first(material_, lateral_, state_, next_);
-    out_.rows.push_back(make_row(lateral_, t_, axial_, x_, first.at(axial_, x_, 0.0)));
+    Increment first(material_, lateral_, state_, next_, split_ ? &z_ : nullptr);
+    out_.rows.push_back(
+        make_row(lateral_, normal_, t_, axial_, x_, z(), first.at(axial_, x_, 0.0)));
   }
 
   /// One increment to axial stretch `target` over dt; false when the run must stop (an error,
   /// recorded in the result, or erosion).
   bool step(double target, double dt) {
-    Increment inc(material_, lateral_, state_, next_);
+    const double z_old = z_;
+    Increment inc(material_, lateral_, state_, next_, split_ ? &z_ : nullptr);
     std::optional<double> lateral_stretch;
     // Predictor: the lateral stretch follows the axial one with the exponent of the last
     // increment (l_lat ~ l^-nu), so that J starts near its converged value.
     const double guess = x_ * std::pow(target / axial_, -lateral_exponent_);
     try {
-      lateral_stretch = inc.solve(target, x_, guess, dt);
+      lateral_stretch =
+          split_ ? solve_split(inc, target, guess, dt) : inc.solve(target, x_, guess, dt);
     } catch (const std::domain_error& e) {
       out_.error = fmt::format("t = {:.6g} ms, stretch {:.6g}: {}", t_ + dt, target, e.what());
       return false;
@@ -191,13 +217,14 @@ public:
     if (std::abs(std::log(target / axial_)) > 1.0e-12) {
       lateral_exponent_ =
           std::clamp(-std::log(*lateral_stretch / x_) / std::log(target / axial_), 0.0, 5.0);
+      normal_exponent_ = std::clamp(-std::log(z_ / z_old) / std::log(target / axial_), 0.0, 5.0);
     }
     x_ = *lateral_stretch;
     const Response r = inc.at(target, x_, dt); // leaves the converged state in `next_`
     t_ += dt;
     axial_ = target;
     state_.swap(next_);
-    out_.rows.push_back(make_row(lateral_, t_, axial_, x_, r));
+    out_.rows.push_back(make_row(lateral_, normal_, t_, axial_, x_, z(), r));
     update_summary(out_.summary, out_.rows.back());
     if (!r.drucker_stable && !out_.first_unstable_stretch) {
       out_.first_unstable_stretch = axial_;
@@ -213,12 +240,76 @@ public:
   [[nodiscard]] PointRun& result() { return out_; }
 
 private:
+  /// The stretch along z: its own unknown when split, else the lateral one.
+  [[nodiscard]] double z() const { return split_ ? z_ : x_; }
+
+  /// Both lateral stretches of an in-plane uniaxial step of a law with a normal along z: the
+  /// stretch along y zeroes sigma_yy for each trial z (Increment::solve), and z is found by
+  /// Newton (central-difference slope, steps of at most 10 %, halved until |sigma_zz|
+  /// decreases) so that sigma_zz vanishes too. Leaves z_ at the solution; nullopt when either
+  /// branch ends.
+  std::optional<double> solve_split(Increment& inc, double target, double guess, double dt) {
+    std::optional<double> y;
+    double y_guess = guess;
+    // sigma_zz at z with y solved, or nullopt.
+    const auto residual = [&](double z) -> std::optional<double> {
+      z_ = z;
+      y = inc.solve(target, x_, y_guess, dt);
+      if (!y) {
+        return std::nullopt;
+      }
+      return inc.at(target, *y, dt).cauchy_MPa(2, 2);
+    };
+    double z = z_ * std::pow(target / axial_, -normal_exponent_);
+    std::optional<double> f = residual(z);
+    if (!f) {
+      return std::nullopt;
+    }
+    const double scale = std::max(1.0, std::abs(inc.at(target, *y, dt).cauchy_MPa(0, 0)));
+    for (int it = 0; it < 100; ++it) {
+      if (std::abs(*f) <= 1.0e-12 * scale) {
+        break;
+      }
+      y_guess = *y;
+      const double h = 1.0e-7 * z;
+      const std::optional<double> up = residual(z + h);
+      const std::optional<double> down = residual(z - h);
+      if (!up || !down || !(*up - *down > 0.0)) {
+        return std::nullopt;
+      }
+      double step = std::clamp(-*f * 2.0 * h / (*up - *down), -0.1 * z, 0.1 * z);
+      std::optional<double> f_next = residual(z + step);
+      for (int halving = 0; halving < 60 && !(f_next && std::abs(*f_next) < std::abs(*f));
+           ++halving) {
+        step *= 0.5;
+        f_next = residual(z + step);
+      }
+      if (!(f_next && std::abs(*f_next) < std::abs(*f))) {
+        if (std::abs(*f) > 1.0e-8 * scale) {
+          return std::nullopt;
+        }
+        break; // converged to round-off
+      }
+      z += step;
+      f = f_next;
+      if (std::abs(step) <= 1.0e-14 * z) {
+        break;
+      }
+    }
+    const std::optional<double> solved = residual(z); // y and z_ at the accepted z
+    return solved ? y : std::nullopt;
+  }
+
   const Material& material_;
   Lateral lateral_;
   bool erodes_;
   std::vector<double> state_;
   std::vector<double> next_;
+  tensor::Vec3 normal_;
+  bool split_;
   double lateral_exponent_;
+  double normal_exponent_;
+  double z_ = 1.0;
   double t_ = 0.0;
   double axial_ = 1.0;
   double x_ = 1.0;
@@ -229,7 +320,7 @@ private:
 
 PointRun run(const Material& material, const PathOptions& options) {
   validate(options);
-  Stepper stepper(material, lateral_condition(options.kind));
+  Stepper stepper(material, lateral_condition(options.kind), options.direction);
   double last_dt = 0.0;
   for (const Segment& seg : segments(options)) {
     if (seg.duration_ms <= 0.0) {
@@ -264,7 +355,7 @@ PointRun run_history(const Material& material, Lateral lateral, const std::vecto
         time_ms.size(), time_ms.empty() ? NAN : time_ms.front(), stretch.size(),
         stretch.empty() ? NAN : stretch.front(), max_stretch_increment));
   }
-  Stepper stepper(material, lateral);
+  Stepper stepper(material, lateral, Direction::in_plane);
   std::vector<std::size_t> row_of_point{0};
   // One row per prescribed point reached (a run stopped inside a ramp drops its partial rows).
   const auto result = [&] {

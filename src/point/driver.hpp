@@ -27,6 +27,7 @@ struct PointRow {
   bool drucker_stable;
   double lateral_stress_MPa; ///< residual of the solved lateral condition (0 when fixed)
   double wave_speed_mm_per_ms;
+  double normal_stretch; ///< stretch along the skin's normal: lambda_3 in plane, axial through it
 };
 
 /// Engineering ultimate strength and failure of a tension path.
@@ -56,7 +57,8 @@ struct PointRun {
 [[nodiscard]] PointRun run(const material::Material& material, const PathOptions& options);
 
 /// Runs `material` through a prescribed history of the axial stretch (a lab curve's time_ms and
-/// stretch columns, from t = 0 at stretch 1) with the `lateral` condition: linear between the
+/// stretch columns, from t = 0 at stretch 1) with the `lateral` condition, in the skin's plane:
+/// linear between the
 /// points, each ramp split into increments of at most `max_stretch_increment`. Returns one row
 /// per point reached (fewer when the run stops: `error` or erosion, as for run(); the rows of
 /// a ramp it stopped inside are dropped). Throws

@@ -46,6 +46,20 @@ PathKind parse_path(std::string_view key) {
       key));
 }
 
+std::string_view direction_key(Direction direction) {
+  return direction == Direction::in_plane ? "in-plane" : "through-thickness";
+}
+
+Direction parse_direction(std::string_view key) {
+  for (const Direction d : {Direction::in_plane, Direction::through_thickness}) {
+    if (key == direction_key(d)) {
+      return d;
+    }
+  }
+  throw std::invalid_argument(
+      fmt::format("--direction: expected in-plane or through-thickness, found '{}'", key));
+}
+
 Lateral lateral_condition(PathKind kind) {
   switch (kind) {
   case PathKind::uniaxial_strain:
@@ -86,6 +100,11 @@ void validate(const PathOptions& o) {
   }
   if (o.kind == PathKind::relaxation && o.hold_ms == 0.0) {
     throw std::invalid_argument("--hold-ms: a relaxation path needs a hold time > 0 ms, found 0");
+  }
+  if (o.kind == PathKind::equibiaxial && o.direction == Direction::through_thickness) {
+    throw std::invalid_argument("--direction: expected in-plane for the equibiaxial path (its "
+                                "two stretched axes are the skin's plane), found "
+                                "through-thickness");
   }
   if (o.steps < 1) {
     throw std::invalid_argument(fmt::format("--steps: expected >= 1, found {}", o.steps));

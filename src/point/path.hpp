@@ -21,6 +21,16 @@ enum class PathKind {
 /// Which lateral condition a path imposes.
 enum class Lateral { free_uniaxial, fixed, free_normal };
 
+/// How a path loads a law with a material normal N (the transversely isotropic skin): the axial
+/// stretch in the skin's plane (N normal to it: the lateral stretches in the plane and along N
+/// are solved separately) or along N (through the thickness). A law without a normal responds
+/// the same either way.
+enum class Direction { in_plane, through_thickness };
+
+[[nodiscard]] std::string_view direction_key(Direction direction);
+/// Parses "in-plane" or "through-thickness"; throws std::invalid_argument naming both.
+[[nodiscard]] Direction parse_direction(std::string_view key);
+
 [[nodiscard]] std::string_view path_key(PathKind kind);
 /// Parses "uniaxial", "uniaxial-strain", ...; throws std::invalid_argument listing the keys.
 [[nodiscard]] PathKind parse_path(std::string_view key);
@@ -36,6 +46,7 @@ struct PathOptions {
   double hold_ms = 0.0;               ///< hold after each level (relaxation) or cycle
   int steps = 1000;                   ///< increments per ramp and per hold
   int cycles = 1;                     ///< repeats of the level list (load-unload)
+  Direction direction = Direction::in_plane;
 };
 
 /// One straight piece of the history: the axial stretch goes linearly to `stretch` over
@@ -52,7 +63,8 @@ struct Segment {
 inline constexpr double kMaxPathRows = 1.0e7;
 
 /// Throws std::invalid_argument for a non-positive rate or stretch, negative hold, fewer than
-/// one step, or a path whose level count does not fit its kind.
+/// one step, a path whose level count does not fit its kind, or an equibiaxial path through the
+/// thickness (its two stretched axes lie in the skin's plane).
 void validate(const PathOptions& options);
 /// The segments of a validated path, starting from stretch 1 at t = 0.
 [[nodiscard]] std::vector<Segment> segments(const PathOptions& options);

@@ -1,6 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include "material/law_lanes.hpp"
+#include "mesh/layer_normals.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -11,6 +12,40 @@
 #include <stdexcept>
 
 namespace dermadyn::solver {
+namespace {
+
+/// The model's material normals, or each element's layer normal when it gives none; checked.
+/// Empty when no law of the model has a normal.
+std::vector<tensor::Vec3> checked_material_normals(const Model& model) {
+  if (std::none_of(model.materials.begin(), model.materials.end(), [](const auto& m) {
+        return material::normal_offset(m) != material::kNoNormal;
+      })) {
+    return {};
+  }
+  if (model.material_normals.empty()) {
+    return mesh::layer_normals(model.mesh);
+  }
+  const auto ne = static_cast<std::size_t>(model.mesh.element_count());
+  if (model.material_normals.size() != ne) {
+    throw std::invalid_argument(fmt::format("material normals: expected one per element ({}), "
+                                            "found {}",
+                                            ne, model.material_normals.size()));
+  }
+  std::vector<tensor::Vec3> unit;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const tensor::Vec3& n = model.material_normals[e];
+    if (!(n.allFinite() && n.norm() > 0.0)) {
+      throw std::invalid_argument(fmt::format(
+          "material normal of element {}: expected a finite nonzero vector, found ({}, {}, {})",
+          e + 1, n(0), n(1), n(2)));
+    }
+    unit.push_back(n.normalized());
+  }
+  return unit;
+}
+
+} // namespace
+
 namespace {
 
 using tensor::Mat3;
@@ -251,11 +286,17 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       state_lane_[e] = kPointLanes;
     }
   }
+  normals_ = checked_material_normals(model_);
+  const std::vector<tensor::Vec3>& normals = normals_;
   for (std::size_t e = 0; e < ne; ++e) {
-    const auto& layout =
-        material::state_layout(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
+    const material::Material& law =
+        model_.materials[static_cast<std::size_t>(elements_[e].material)];
+    const auto& layout = material::state_layout(law);
     std::vector<double> initial(layout.size());
     layout.initialise(initial);
+    if (const std::size_t at = material::normal_offset(law); at != material::kNoNormal) {
+      std::copy_n(normals[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
+    }
     for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
       set_state(state_old_, e, p, initial);
     }

@@ -103,6 +103,9 @@ public:
   [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
+  /// The material normal N of each element (reference frame) for the laws that have one;
+  /// empty when no law of the model has one (Model::material_normals).
+  [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const { return normals_; }
   /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
@@ -232,6 +235,7 @@ private:
   std::vector<tensor::Mat3> stress_;
   std::vector<double> damage_;
   std::vector<double> max_stretch_;
+  std::vector<tensor::Vec3> normals_;
   std::vector<std::uint8_t> eroded_;
   std::vector<tensor::Vec3> reaction_;
   std::vector<tensor::Vec3> contact_force_; ///< sum over the pairs, per node

@@ -142,6 +142,10 @@ struct Model {
   std::vector<InitialVelocity> initial_velocities;
   std::vector<RigidBody> bodies;
   std::vector<Contact> contacts;
+  /// The material normal N of each element (block order, then element order) for laws with
+  /// one (the transversely isotropic skin); empty: each element's layer normal
+  /// (mesh::layer_normals), the skin surface's normal for every set-up's mesh.
+  std::vector<tensor::Vec3> material_normals;
   Controls controls;
 };
 
