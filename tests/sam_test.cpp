@@ -163,6 +163,44 @@ TEST(ImpactorForce, MassTimesDecelerationAndTheFilterResponse) {
   EXPECT_LT(amplitude(40000.0), 1e-3);
 }
 
+TEST(ImpactorForce, ARecordStartingAtContactFiltersAsOneStartingInFreeFlight) {
+  // Free flight at 11 m/s to t = 1 ms, then contact: the first 0.01 ms interval loses 0.7 m/s
+  // (a flat face's slap on the skin's nodes), then a steady 100 N.
+  const auto velocity = [](double t) {
+    return t <= 1.0 ? 11.0 : 11.0 - 0.7 * std::min(1.0, (t - 1.0) / 0.01) - 2.5 * (t - 1.0);
+  };
+  std::vector<double> t_long;
+  std::vector<double> v_long;
+  std::vector<double> t_short;
+  std::vector<double> v_short;
+  for (int i = 0; i <= 600; ++i) {
+    t_long.push_back(0.01 * i);
+    v_long.push_back(velocity(t_long.back()));
+    if (i >= 100) {
+      t_short.push_back(0.01 * (i - 100));
+      v_short.push_back(v_long.back());
+    }
+  }
+  using setups::sam::RecordStart;
+  const auto from_flight =
+      setups::sam::impactor_force(t_long, v_long, 40.0, 4, 4000.0, RecordStart::free_flight);
+  const auto at_contact =
+      setups::sam::impactor_force(t_short, v_short, 40.0, 4, 4000.0, RecordStart::free_flight);
+  const auto reflected =
+      setups::sam::impactor_force(t_short, v_short, 40.0, 4, 4000.0, RecordStart::unknown);
+  ASSERT_EQ(at_contact.filtered_N.size(), t_short.size());
+  double peak = 0.0;
+  for (std::size_t i = 0; i < t_short.size(); ++i) {
+    EXPECT_NEAR(at_contact.raw_N[i], from_flight.raw_N[i + 100], 1e-9) << i;
+    EXPECT_NEAR(at_contact.filtered_N[i], from_flight.filtered_N[i + 100], 1e-9) << i;
+    peak = std::max(peak, at_contact.filtered_N[i]);
+  }
+  // The slap's impulse (40 g x 0.7 m/s = 28 N ms) spread by the 4 kHz low pass: a few hundred N,
+  // not the 2,800 N of the raw first interval that the reflection keeps at t = 0.
+  EXPECT_LT(peak, 600.0);
+  EXPECT_GT(reflected.filtered_N.front(), 2000.0);
+}
+
 TEST(LayeredCylinder, BodyRegionMeshAndAllFineDisc) {
   // Pectoralis major with the study's sphere (fine to 2.5 radii): of order 10^4 elements, at
   // least 2 through the skin, the edge on the model radius; a fine radius at the model radius

@@ -207,7 +207,7 @@ FilteredForce low_pass(const std::vector<double>& times_ms, const std::vector<do
 
 FilteredForce impactor_force(const std::vector<double>& times_ms,
                              const std::vector<double>& velocity_m_s, double mass_g, int order,
-                             double cutoff_hz) {
+                             double cutoff_hz, RecordStart start) {
   FilteredForce out;
   const std::size_t n = times_ms.size();
   if (n < 3 || !(times_ms.back() > times_ms.front())) {
@@ -217,12 +217,25 @@ FilteredForce impactor_force(const std::vector<double>& times_ms,
   std::tie(out.times_ms, v) = resample(times_ms, velocity_m_s);
   // F = -m dv/dt (braking positive): g mm/ms^2 = N.
   out.raw_N.resize(n);
+  const double dt = out.times_ms[1] - out.times_ms[0];
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t a = i == 0 ? 0 : i - 1;
     const std::size_t b = i + 1 == n ? n - 1 : i + 1;
-    out.raw_N[i] = -mass_g * (v[b] - v[a]) / (out.times_ms[b] - out.times_ms[a]);
+    // Free flight before the record: v(-dt) = v(0), a central difference at the first sample.
+    const double span =
+        i == 0 && start == RecordStart::free_flight ? 2.0 * dt : out.times_ms[b] - out.times_ms[a];
+    out.raw_N[i] = -mass_g * (v[b] - v[a]) / span;
   }
-  out.filtered_N = zero_phase(out.raw_N, out.times_ms[1] - out.times_ms[0], order, cutoff_hz);
+  if (start == RecordStart::unknown) {
+    out.filtered_N = zero_phase(out.raw_N, dt, order, cutoff_hz);
+    return out;
+  }
+  // The filter's own padding length of zeros before the record: its transient has died there.
+  const std::size_t lead = data::butterworth_padding(cutoff_hz, 1000.0 / dt);
+  std::vector<double> padded(lead, 0.0);
+  padded.insert(padded.end(), out.raw_N.begin(), out.raw_N.end());
+  const std::vector<double> filtered = zero_phase(padded, dt, order, cutoff_hz);
+  out.filtered_N.assign(filtered.begin() + static_cast<std::ptrdiff_t>(lead), filtered.end());
   return out;
 }
 

@@ -81,9 +81,17 @@ struct FilteredForce {
 [[nodiscard]] FilteredForce low_pass(const std::vector<double>& times_ms,
                                      const std::vector<double>& values, int order,
                                      double cutoff_hz);
+/// What came before a force record's first sample: `unknown` (the filter extends the record by
+/// its odd reflection, as filtfilt does) or `free_flight` (an impactor that touches at the
+/// first sample: no force before it, so the difference there is central with the velocity
+/// constant before, and the filter runs over zeros before the record — otherwise the contact's
+/// first-interval slap, reflected about itself, survives the low pass as a peak at t = 0).
+enum class RecordStart { unknown, free_flight };
+
 [[nodiscard]] FilteredForce impactor_force(const std::vector<double>& times_ms,
                                            const std::vector<double>& velocity_m_s, double mass_g,
-                                           int order, double cutoff_hz);
+                                           int order, double cutoff_hz,
+                                           RecordStart start = RecordStart::unknown);
 
 /// The table `name` with time_ms, `raw_column` and filtered_N.
 [[nodiscard]] SeriesTable force_table(const std::string& name, const std::string& raw_column,

@@ -180,7 +180,8 @@ SetupRun build(const CaseValues& v, material::Material skin) {
     for (const auto& r : rows) {
       velocity.push_back(r[2]);
     }
-    return sam::impactor_force(times, velocity, mass, order, cutoff);
+    // The impactor touches the skin at t = 0 and flew freely before.
+    return sam::impactor_force(times, velocity, mass, order, cutoff, sam::RecordStart::free_flight);
   };
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
     return std::vector<SeriesTable>{
@@ -190,7 +191,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                     const std::vector<std::vector<double>>& rows) {
     const sam::FilteredForce f = force(times, rows);
     double peak_filtered = 0.0;
-    double peak_time = NAN; // a flat face's peak can be the slap at contact, t near 0
+    double peak_time = NAN;
     for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
       if (f.filtered_N[i] > peak_filtered) {
         peak_filtered = f.filtered_N[i];
