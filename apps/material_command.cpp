@@ -4,8 +4,11 @@
 ///   dermadyn material list
 ///   dermadyn material show skin-average-c
 ///   dermadyn material write skin-upper --out my-skin.yaml
+///   dermadyn material export-lsdyna skin-average --mid 1 --out skin.k
+///     (the set as LS-DYNA user material 41, lsdyna/umat_skin.f)
 
 #include "apps/commands.hpp"
+#include "io/lsdyna_card.hpp"
 #include "io/material_file.hpp"
 #include "io/output_file.hpp"
 
@@ -37,8 +40,8 @@ int list_materials() {
   return 0;
 }
 
-int write_material(const std::string& which, const std::string& out) {
-  const std::string text = io::material_yaml(io::resolve_material(which));
+/// Prints `text`, or writes it whole to `out` when one is given.
+int print_or_write(const std::string& text, const std::string& out) {
   if (out.empty()) {
     fmt::print("{}", text);
     return 0;
@@ -46,6 +49,22 @@ int write_material(const std::string& which, const std::string& out) {
   io::write_file(out, text);
   fmt::print("wrote {}\n", out);
   return 0;
+}
+
+int write_material(const std::string& which, const std::string& out) {
+  return print_or_write(io::material_yaml(io::resolve_material(which)), out);
+}
+
+int export_lsdyna(const std::string& which, int mid, const std::string& out) {
+  const material::Material m = io::resolve_material(which);
+  const auto* skin = std::get_if<material::QlvOgdenDamage>(&m);
+  if (skin == nullptr) {
+    throw std::invalid_argument(fmt::format(
+        "{}: expected a skin set (qlv-ogden-damage) for the LS-DYNA user material, found {}; the "
+        "sub-tissues' decoupled Ogden is LS-DYNA's *MAT_OGDEN_RUBBER",
+        which, material::law_key(m)));
+  }
+  return print_or_write("*KEYWORD\n" + io::lsdyna_user_material_card(*skin, mid) + "*END\n", out);
 }
 
 } // namespace
@@ -66,6 +85,18 @@ void add_material_command(CLI::App& app, Action& action) {
   write->add_option("--out", *out, "output .yaml file")->required();
   write->callback(
       [which, out, &action] { action = [which, out] { return write_material(*which, *out); }; });
+  auto mid = std::make_shared<int>(1);
+  CLI::App* lsdyna = cmd->add_subcommand(
+      "export-lsdyna", "Write a skin set as an LS-DYNA *MAT_USER_DEFINED_MATERIAL_MODELS card "
+                       "(user material 41: lsdyna/umat_skin.f)");
+  lsdyna->add_option("material", *which, "built-in skin set or FILE.yaml")->required();
+  lsdyna->add_option("--mid", *mid, "material id of the card")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 99999999));
+  lsdyna->add_option("--out", *out, "output keyword file (default: print it)");
+  lsdyna->callback([which, mid, out, &action] {
+    action = [which, mid, out] { return export_lsdyna(*which, *mid, *out); };
+  });
 }
 
 } // namespace dermadyn::apps

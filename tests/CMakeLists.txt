@@ -15,4 +15,11 @@ target_compile_definitions(dermadyn_tests PRIVATE
   DERMADYN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(dermadyn_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
 
+# The LS-DYNA user material (Fortran) against the C++ law: its own program, so the main test
+# program links no Fortran runtime.
+add_executable(dermadyn_umat_tests umat_test.cpp)
+target_include_directories(dermadyn_umat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dermadyn_umat_tests PRIVATE dermadyn_io dermadyn_umat_skin GTest::gtest_main)
+gtest_discover_tests(dermadyn_umat_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+
 include(cli_tests.cmake)

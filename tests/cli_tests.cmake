@@ -24,6 +24,17 @@ cli_test(material_list 0 "skin-upper-c +qlv-ogden-damage +G = 1.786 MPa" materia
 cli_test(material_list_tissues 0 "muscle +ogden-prony +G = 0.02356 MPa, nu = 0.49999, K = 1178 MPa [(]decoupled[)]" material list)
 cli_test(material_write 0 "wrote .*written.yaml" material write skin-upper-c --out ${OUT}/written.yaml)
 cli_test(material_show_file 0 "law: linear-viscoelastic" material show ${DATA}/lve.yaml)
+cli_test(material_export_lsdyna 0 "wrote .*skin.k" material export-lsdyna skin-upper --mid 3 --out ${OUT}/skin.k)
+cli_test(material_export_lsdyna_print 0 "^         1    0.0011        41        36        38         0         1         2$"
+         material export-lsdyna skin-average)
+cli_test(bad_export_lsdyna_ti nonzero "skin-average-ti: expected an isotropic skin set for the LS-DYNA user material"
+         material export-lsdyna skin-average-ti)
+cli_test(bad_export_lsdyna_tissue nonzero "muscle: expected a skin set .* found ogden-prony"
+         material export-lsdyna muscle)
+cli_test(point_through_thickness 0 "wrote 201 rows"
+         point --material skin-average-ti --direction through-thickness --stretch 0.6 --steps 200 --out ${OUT}/tt.csv)
+cli_test(bad_point_direction nonzero "--direction: expected in-plane or through-thickness, found 'sideways'"
+         point --direction sideways --out ${OUT}/x.csv)
 cli_test(version 0 "dermadyn 0\\.1\\.0" --version)
 
 # A path on which the law is not Drucker-stable runs and says where it becomes unreliable.
