@@ -25,7 +25,7 @@ using SummaryEntries = std::vector<std::pair<std::string, double>>;
 
 /// Rows of values along a line of nodes (a deformed contour), captured at the last history row
 /// before the first erosion (or at the last row when nothing erodes); the runner writes them
-/// to DIR/<name>.csv.
+/// to `DIR/<name>.csv`.
 struct Profile {
   std::string name;
   std::vector<std::string> columns; ///< names with units
@@ -33,7 +33,7 @@ struct Profile {
 };
 
 /// A table derived from the whole history (a filtered signal), written by the runner to
-/// DIR/<name>.csv at the end of the run.
+/// `DIR/<name>.csv` at the end of the run.
 struct SeriesTable {
   std::string name;
   std::vector<std::string> columns; ///< names with units

@@ -1,6 +1,6 @@
 #pragma once
 /// @file runner.hpp
-/// Runs a study into DIR: every case is a sam-impact run in DIR/cases/<id>/ (case.yaml,
+/// Runs a study into DIR: every case is a sam-impact run in `DIR/cases/<id>/` (case.yaml,
 /// history.csv, impactor_force.csv, summary.json) on one thread, and its outcome is committed to
 /// DIR/results.sqlite the moment it ends. Cases already in the store are not run again (resume):
 /// a stored case must have been run with the same case file, else the study is refused.
@@ -35,7 +35,7 @@ struct Task {
 /// to true.
 [[nodiscard]] CaseResult result_from_json(const nlohmann::json& j);
 
-/// Runs one case in out/cases/<id>/ on the calling thread (one OpenMP thread). A run that stops
+/// Runs one case in `out/cases/<id>/` on the calling thread (one OpenMP thread). A run that stops
 /// on a numerical failure, or a case file the set-up refuses, gives ok = false and its message.
 [[nodiscard]] CaseResult run_task(const std::filesystem::path& out, const Task& task);
 

@@ -24,7 +24,7 @@ namespace dermadyn::validate {
 source_tension_curve(const material::QlvOgdenDamageParameters& p, double rate_per_s,
                      int steps = 4000);
 
-/// Tension rows at 1, 75 and 180 /s (and the curves as DIR/tension_<rate>.csv).
+/// Tension rows at 1, 75 and 180 /s (and the curves as `DIR/tension_<rate>.csv`).
 [[nodiscard]] std::vector<Row> tension_rows(const material::Material& m, const std::string& label,
                                             const std::filesystem::path& dir);
 
