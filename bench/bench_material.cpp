@@ -79,9 +79,10 @@ void BM_EigenSymmetric(benchmark::State& state) {
 }
 BENCHMARK(BM_EigenSymmetric);
 
-/// The packed law (law_lanes.hpp): 8 points per call, as the solver's batches.
-void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
-  const dermadyn::material::Material m = dermadyn::material::builtin("skin-average-c");
+/// The packed law (law_lanes.hpp): 8 points per call, as the solver's batches, for the set
+/// `name` (the transversely isotropic skin with its normal along z, the default).
+void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state, const char* name) {
+  const dermadyn::material::Material m = dermadyn::material::builtin(name);
   const auto& law = std::get<QlvOgdenDamage>(m);
   constexpr std::size_t kLanes = dermadyn::tensor::kLanes;
   const std::size_t size = law.state_layout().size();
@@ -112,7 +113,11 @@ void BM_QlvOgdenDamageLaneUpdate(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points));
 }
-BENCHMARK(BM_QlvOgdenDamageLaneUpdate)->Arg(1024)->Arg(16384);
+BENCHMARK_CAPTURE(BM_QlvOgdenDamageLaneUpdate, skin_average_c, "skin-average-c")
+    ->Arg(1024)
+    ->Arg(16384);
+BENCHMARK_CAPTURE(BM_QlvOgdenDamageLaneUpdate, skin_average, "skin-average")->Arg(16384);
+BENCHMARK_CAPTURE(BM_QlvOgdenDamageLaneUpdate, skin_average_ti, "skin-average-ti")->Arg(16384);
 
 } // namespace
 

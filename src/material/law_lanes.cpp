@@ -325,45 +325,51 @@ void track_max_stretch(const Kinematics& k, const double* state_old, double* sta
 /// QlvOgdenDamage::update: Ogden-Hill, Prony on the elastic stress, (1 - D(lambda_max)).
 /// ThroughThickness::stress per lane: U n = sum_k lam_k (N_k . n) N_k with the lane's reference
 /// normal n from the state (copied to state_new), the term's unrotated Cauchy stress in `s` and
-/// its stiffness along n in `stiffness` (both 0 where lam_N >= 1). The same expression as the
-/// point law's, so the two agree to rounding.
-void through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at,
+/// its stiffness along n in `stiffness` (both 0 where lam_N >= 1); lam_N^a as exp_in_range(a/2
+/// ln lam_N^2), so the point law's std::pow and this agree to rounding. False (the caller runs
+/// the point law) if a lane's exponent leaves exp_in_range's range.
+bool through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at,
                              const Kinematics& k, const double* state_old, double* state_new,
                              std::array<Lanes, 6>& s, Lanes& stiffness) {
   const double mu = term.parameters().mu_MPa;
-  const double alpha = term.parameters().alpha;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    std::array<double, 3> n;
-    for (std::size_t i = 0; i < 3; ++i) {
-      n[i] = state_old[lane_state_index(normal_at + i, l)];
-      state_new[lane_state_index(normal_at + i, l)] = n[i];
+  const double half_alpha = 0.5 * term.parameters().alpha;
+  std::array<Lanes, 3> n;
+  for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      n[i][l] = state_old[lane_state_index(normal_at + i, l)];
+      state_new[lane_state_index(normal_at + i, l)] = n[i][l];
     }
-    std::array<double, 3> un{0.0, 0.0, 0.0};
-    for (std::size_t q = 0; q < 3; ++q) { // principal direction q: N[3 i + q] its component i
-      const double along = k.N[q][l] * n[0] + k.N[3 + q][l] * n[1] + k.N[6 + q][l] * n[2];
-      const double scaled = std::sqrt(k.c[q][l]) * along;
-      for (std::size_t i = 0; i < 3; ++i) {
-        un[i] += scaled * k.N[3 * i + q][l];
-      }
-    }
-    const double lam = std::sqrt(un[0] * un[0] + un[1] * un[1] + un[2] * un[2]);
-    if (!(lam < 1.0)) {
-      for (auto& v : s) {
-        v[l] = 0.0;
-      }
-      stiffness[l] = 0.0;
-      continue;
-    }
-    const double power = std::pow(lam, alpha);
-    const double c = mu * (power - 1.0) / (lam * lam * k.J[l]);
-    s[0][l] = c * un[0] * un[0];
-    s[1][l] = c * un[1] * un[1];
-    s[2][l] = c * un[2] * un[2];
-    s[3][l] = c * un[1] * un[2];
-    s[4][l] = c * un[0] * un[2];
-    s[5][l] = c * un[0] * un[1];
-    stiffness[l] = mu * alpha * power / k.J[l];
   }
+  int outside = 0;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    double u0 = 0.0;
+    double u1 = 0.0;
+    double u2 = 0.0;
+#pragma GCC unroll 3
+    for (std::size_t q = 0; q < 3; ++q) { // principal direction q: N[3 i + q] its component i
+      const double along = k.N[q][l] * n[0][l] + k.N[3 + q][l] * n[1][l] + k.N[6 + q][l] * n[2][l];
+      const double scaled = std::sqrt(k.c[q][l]) * along;
+      u0 += scaled * k.N[q][l];
+      u1 += scaled * k.N[3 + q][l];
+      u2 += scaled * k.N[6 + q][l];
+    }
+    const double lam2 = u0 * u0 + u1 * u1 + u2 * u2;
+    const double x = half_alpha * tensor::log_in_range(std::max(lam2, 1.0e-300));
+    outside += x > -700.0 && x < 700.0 ? 0 : 1;
+    const double power = tensor::exp_in_range(std::clamp(x, -700.0, 700.0));
+    const bool active = lam2 < 1.0;
+    const double c = active ? mu * (power - 1.0) / (lam2 * k.J[l]) : 0.0;
+    s[0][l] = c * u0 * u0;
+    s[1][l] = c * u1 * u1;
+    s[2][l] = c * u2 * u2;
+    s[3][l] = c * u1 * u2;
+    s[4][l] = c * u0 * u2;
+    s[5][l] = c * u0 * u1;
+    stiffness[l] = active ? mu * 2.0 * half_alpha * power / k.J[l] : 0.0;
+  }
+  return outside == 0;
 }
 
 bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
@@ -380,9 +386,9 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
   std::array<Lanes, 6> normal_term;
   Lanes normal_stiffness{};
   const ThroughThickness* term = law.through_thickness();
-  if (term != nullptr) {
-    through_thickness_lanes(*term, law.normal_offset(), k, state_old, state_new, normal_term,
-                            normal_stiffness);
+  if (term != nullptr && !through_thickness_lanes(*term, law.normal_offset(), k, state_old,
+                                                  state_new, normal_term, normal_stiffness)) {
+    return false;
   }
   std::array<Lanes, 6> total;
   prony_recurrence(law.core().prony(), factors, p.switches.viscoelastic, principal, k.N, state_old,
