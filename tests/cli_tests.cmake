@@ -67,6 +67,13 @@ cli_test(bad_out_dir nonzero "/nonexistent/dir/x.csv: cannot write \\(No such fi
 add_test(NAME cli.new_and_run_single_element
          COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element rate_per_s=75 > ${OUT}/se75.yaml && ${EXPECT} 0 'single-element: first erosion after [0-9]+ cycles' -- $<TARGET_FILE:dermadyn> run ${OUT}/se75.yaml --out ${OUT}/se75 --threads 1 && grep -q '\"failure_stretch\": 1.61' ${OUT}/se75/summary.json")
 set_tests_properties(cli.new_and_run_single_element PROPERTIES LABELS fast)
+# The transversely isotropic skin with a normal the case gives; its frames show it.
+add_test(NAME cli.run_ti_normal_from_case
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element material=skin-average-ti material_normal=1,0,0 field_interval_ms=1 > ${OUT}/ti.yaml && ${EXPECT} 0 'single-element: first erosion' -- $<TARGET_FILE:dermadyn> run ${OUT}/ti.yaml --out ${OUT}/ti --threads 1 && grep -q 'Name=.material_normal.' ${OUT}/ti/fields/frame_00000.vtu")
+set_tests_properties(cli.run_ti_normal_from_case PROPERTIES LABELS fast)
+add_test(NAME cli.bad_material_normal
+         COMMAND bash -c "$<TARGET_FILE:dermadyn> new single-element material=skin-average-ti material_normal=up > ${OUT}/ti_bad.yaml && ${EXPECT} nonzero \"ti_bad.yaml:[0-9]+: key 'material_normal': expected layer, or three numbers x,y,z of a nonzero direction, found 'up'\" -- $<TARGET_FILE:dermadyn> run ${OUT}/ti_bad.yaml --out ${OUT}/ti_bad")
+set_tests_properties(cli.bad_material_normal PROPERTIES LABELS fast)
 cli_test(new_list 0 "dogbone +quarter dogbone" new --list)
 cli_test(new_bad_key nonzero "command line: key 'mesh_size': expected a key of set-up dogbone" new dogbone mesh_size=2)
 cli_test(new_bad_value nonzero "key 'mesh_size_mm': expected a number in \\[0.05, 20\\] mm, found '-1'" new dogbone mesh_size_mm=-1)

@@ -7,6 +7,9 @@
 #include "setups/single_element.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -38,6 +41,9 @@ const std::vector<CaseKey>& common_keys() {
        1e6},
       {"field_interval_ms", KeyKind::number, "0.2", "ms", "time between VTU field frames (0: none)",
        0.0, 1e6},
+      {"material_normal", KeyKind::text, "layer", "-",
+       "the skin's normal N for a transversely isotropic set (-ti): layer (each element's layer "
+       "normal, the skin surface's) or x,y,z (one direction for every element)"},
   };
   return keys;
 }
@@ -92,6 +98,28 @@ std::vector<std::string> split_names(const std::string& list) {
     start = comma + 1;
   }
   return names;
+}
+
+std::vector<tensor::Vec3> material_normals_from(const CaseValues& v) {
+  const std::string& text = v.text("material_normal");
+  if (text == "layer") {
+    return {};
+  }
+  const std::vector<std::string> parts = split_names(text);
+  std::array<double, 3> n{};
+  bool ok = parts.size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) {
+    char* end = nullptr;
+    n[i] = std::strtod(parts[i].c_str(), &end);
+    ok = !parts[i].empty() && end == parts[i].c_str() + parts[i].size() && std::isfinite(n[i]);
+  }
+  const tensor::Vec3 normal(n[0], n[1], n[2]);
+  if (!ok || !(normal.norm() > 0.0)) {
+    throw material::InvalidParameter("material_normal",
+                                     "layer, or three numbers x,y,z of a nonzero direction",
+                                     fmt::format("'{}'", text));
+  }
+  return {normal.normalized()};
 }
 
 solver::Controls controls_from(const CaseValues& v) {

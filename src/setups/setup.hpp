@@ -73,6 +73,10 @@ struct Setup {
 [[nodiscard]] std::vector<CaseKey> all_keys(const Setup& setup);
 /// Solver controls from the common keys.
 [[nodiscard]] solver::Controls controls_from(const CaseValues& values);
+/// Model::material_normals from the common key material_normal: empty for `layer`, one unit
+/// vector (every element's) for `x,y,z`; throws material::InvalidParameter naming the key for
+/// anything else or a zero direction.
+[[nodiscard]] std::vector<tensor::Vec3> material_normals_from(const CaseValues& values);
 
 /// The names of a comma-separated list, each trimmed of spaces ("a, b" -> a, b; "" -> one
 /// empty name, which the caller refuses as it refuses any unknown one).

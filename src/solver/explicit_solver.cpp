@@ -26,9 +26,18 @@ std::vector<tensor::Vec3> checked_material_normals(const Model& model) {
     return mesh::layer_normals(model.mesh);
   }
   const auto ne = static_cast<std::size_t>(model.mesh.element_count());
+  if (model.material_normals.size() == 1) {
+    const tensor::Vec3& n = model.material_normals.front();
+    if (!(n.allFinite() && n.norm() > 0.0)) {
+      throw std::invalid_argument(
+          fmt::format("material normal: expected a finite nonzero vector, found ({}, {}, {})", n(0),
+                      n(1), n(2)));
+    }
+    return std::vector<tensor::Vec3>(ne, n.normalized());
+  }
   if (model.material_normals.size() != ne) {
-    throw std::invalid_argument(fmt::format("material normals: expected one per element ({}), "
-                                            "found {}",
+    throw std::invalid_argument(fmt::format("material normals: expected one, or one per "
+                                            "element ({}), found {}",
                                             ne, model.material_normals.size()));
   }
   std::vector<tensor::Vec3> unit;

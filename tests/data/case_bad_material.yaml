@@ -19,3 +19,4 @@ bulk_viscosity_quadratic: 1.5  # quadratic bulk viscosity coefficient; a number 
 end_at_first_erosion: true  # end the run when the first element erodes; true or false
 history_interval_ms: 0.01  # time between history rows [ms]; a number in [1e-06, 1e+06] ms
 field_interval_ms: 0.2  # time between VTU field frames (0: none) [ms]; a number in [0, 1e+06] ms
+material_normal: layer  # the skin's normal N for a transversely isotropic set (-ti): layer (each element's layer normal, the skin surface's) or x,y,z (one direction for every element); a text value
