@@ -5,8 +5,8 @@
 #include "material/kinematics.hpp"
 #include "material/material.hpp"
 #include "mesh/block_generator.hpp"
-#include "mesh/layer_normals.hpp"
 #include "point/driver.hpp"
+#include "solver/hex8.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -200,19 +200,37 @@ TEST_P(TiCompression, ThroughTheThicknessFollowsTableTensCompressionResponse) {
 
 INSTANTIATE_TEST_SUITE_P(TiSets, TiCompression, ::testing::Values("average", "upper", "lower"));
 
+/// The eight nodes of each element of `m`.
+std::vector<solver::Nodes8> element_nodes(const mesh::Mesh& m) {
+  std::vector<solver::Nodes8> out;
+  for (const mesh::Hex8& e : m.blocks.front().elements) {
+    solver::Nodes8& x = out.emplace_back();
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = m.coordinates_mm[static_cast<std::size_t>(e[a])];
+    }
+  }
+  return out;
+}
+
 TEST(LayerNormals, FlatBlockAndShearedColumns) {
   mesh::Mesh m = mesh::block_mesh({Vec3::Zero(), Vec3(2, 2, 1), {2, 2, 1}, 0, "skin"});
-  for (const Vec3& n : mesh::layer_normals(m)) {
-    EXPECT_NEAR((n - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
+  for (const solver::Nodes8& x : element_nodes(m)) {
+    EXPECT_NEAR((solver::layer_normal(x).normalized() - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
   }
   // Columns moved vertically by z = 0.5 x (a tilted sheet): the normal is the sheet's.
   for (Vec3& x : m.coordinates_mm) {
     x(2) += 0.5 * x(0);
   }
   const Vec3 expected = Vec3(-0.5, 0, 1).normalized();
-  for (const Vec3& n : mesh::layer_normals(m)) {
-    EXPECT_NEAR((n - expected).norm(), 0.0, 1e-14);
+  for (const solver::Nodes8& x : element_nodes(m)) {
+    EXPECT_NEAR((solver::layer_normal(x).normalized() - expected).norm(), 0.0, 1e-14);
   }
+  // A flattened element (top face on the bottom one, edge-on): no normal.
+  solver::Nodes8 flat = element_nodes(m).front();
+  for (Vec3& x : flat) {
+    x(1) = 0.0;
+  }
+  EXPECT_EQ(solver::layer_normal(flat), Vec3::Zero());
 }
 
 } // namespace

@@ -322,7 +322,6 @@ void track_max_stretch(const Kinematics& k, const double* state_old, double* sta
   }
 }
 
-/// QlvOgdenDamage::update: Ogden-Hill, Prony on the elastic stress, (1 - D(lambda_max)).
 /// ThroughThickness::stress per lane: U n = sum_k lam_k (N_k . n) N_k with the lane's reference
 /// normal n from the state (copied to state_new), the term's unrotated Cauchy stress in `s` and
 /// its stiffness along n in `stiffness` (both 0 where lam_N >= 1); lam_N^a as exp_in_range(a/2
@@ -372,6 +371,8 @@ bool through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at
   return outside == 0;
 }
 
+/// QlvOgdenDamage::update: Ogden-Hill (plus the through-thickness term), Prony on the elastic
+/// stress, (1 - D(lambda_max)).
 bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
                 const LaneMatrix& F, const double* state_old, double* state_new,
                 LaneResponse& out) {

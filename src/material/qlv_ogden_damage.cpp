@@ -31,8 +31,8 @@ Response QlvOgdenDamage::step(const tensor::Mat3& F, std::span<const double> sta
                          state_old[normal_at_ + 2]);
     std::copy_n(state_old.begin() + static_cast<std::ptrdiff_t>(normal_at_), 3,
                 state_new.begin() + static_cast<std::ptrdiff_t>(normal_at_));
-    const tensor::Vec3 stretch = k.log_stretch.array().exp().matrix();
-    const tensor::Mat3 U = k.directions * stretch.asDiagonal() * k.directions.transpose();
+    const tensor::Mat3 U =
+        tensor::from_principal(k.log_stretch.array().exp().matrix(), k.directions);
     normal_term = through_thickness_->stress(U, k.J, N);
   }
   const QlvOgdenStress s =

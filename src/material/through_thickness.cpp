@@ -19,10 +19,9 @@ double ThroughThickness::energy_density(const tensor::Mat3& F, const tensor::Vec
 
 ThroughThicknessStress ThroughThickness::stress(const tensor::Mat3& U, double J,
                                                 const tensor::Vec3& N) const {
-  ThroughThicknessStress s{Voigt::Zero(), 0.0, 1.0};
+  ThroughThicknessStress s{Voigt::Zero(), 0.0};
   const tensor::Vec3 un = U * N; // R^T F N: the normal's image in the unrotated frame
   const double lam = un.norm();
-  s.normal_stretch = lam;
   if (!(lam < 1.0)) {
     return s;
   }

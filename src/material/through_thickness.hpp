@@ -45,7 +45,6 @@ inline constexpr ParamSpec alpha{"through_thickness.alpha",
 struct ThroughThicknessStress {
   Voigt unrotated_cauchy_MPa;  ///< (xx, yy, zz, yz, xz, xy); zero when lam_N >= 1
   double normal_stiffness_MPa; ///< d sigma_N / d ln lam_N = mu a lam_N^a / J (0 when off)
-  double normal_stretch;       ///< lam_N
 };
 
 /// A validated through-thickness term. Immutable after construction.

@@ -36,6 +36,51 @@ double lateral_stress(Lateral lateral, const Response& r) {
   return lateral == Lateral::free_normal ? r.cauchy_MPa(2, 2) : r.cauchy_MPa(1, 1);
 }
 
+/// Newton along an equilibrium branch on which the residual `f` rises, from `x` where it is
+/// `fx`: a central-difference slope, steps of at most 10 % of x, halved until |f| decreases
+/// (the volumetric term of a nearly incompressible law is exponential in ln J). Converged at
+/// |f| <= 1e-12 scale, at a step below 1e-14 x, or at round-off (no descent left and |f| <= 1e-8
+/// scale). `f(x)` is nullopt where it cannot be evaluated. nullopt when the branch ends: the
+/// slope vanishes or turns negative (a fold), no step reduces |f|, or 100 iterations pass.
+template <class Residual>
+std::optional<double> newton_on_branch(Residual&& f, double x, double fx, double scale) {
+  const double tol = 1.0e-12 * scale;
+  for (int it = 0; it < 100; ++it) {
+    if (std::abs(fx) <= tol) {
+      return x;
+    }
+    const double h = 1.0e-7 * x;
+    const std::optional<double> up = f(x + h);
+    const std::optional<double> down = f(x - h);
+    if (!up || !down) {
+      return std::nullopt;
+    }
+    const double slope = (*up - *down) / (2.0 * h);
+    if (!(slope > 0.0)) {
+      return std::nullopt;
+    }
+    double step = std::clamp(-fx / slope, -0.1 * x, 0.1 * x);
+    double next = x + step;
+    std::optional<double> f_next = f(next);
+    for (int halving = 0; halving < 60 && !(f_next && std::abs(*f_next) < std::abs(fx));
+         ++halving) {
+      step *= 0.5;
+      next = x + step;
+      f_next = f(next);
+    }
+    if (!(f_next && std::abs(*f_next) < std::abs(fx))) {
+      // No descent left: converged to round-off if the residual is negligible.
+      return std::abs(fx) <= 1.0e-8 * scale ? std::optional<double>(x) : std::nullopt;
+    }
+    x = next;
+    fx = *f_next;
+    if (std::abs(step) <= 1.0e-14 * x) {
+      return x;
+    }
+  }
+  return std::nullopt;
+}
+
 /// One increment: finds the lateral stretch that zeroes the lateral stress (Newton with a
 /// bracketing fallback) and leaves the law's state at the end of the step in `state_new`.
 class Increment {
@@ -52,10 +97,8 @@ public:
   }
 
   /// Lateral stretch on the equilibrium branch through the previous lateral stretch `x0`,
-  /// starting from the predictor `guess`: Newton with a central-difference slope, steps of at
-  /// most 10 % and halved until |sigma_lateral| decreases (the volumetric term of a nearly
-  /// incompressible law is exponential in ln J). nullopt when the branch ends: the slope
-  /// vanishes or turns negative (a fold), or no step reduces the residual.
+  /// starting from the predictor `guess` (newton_on_branch on sigma_lateral); nullopt when the
+  /// branch ends.
   std::optional<double> solve(double axial, double x0, double guess, double dt) {
     if (lateral_ == Lateral::fixed) {
       return 1.0;
@@ -70,36 +113,9 @@ public:
     // 1 MPa. (Not at the previous lateral stretch: with the new axial stretch, J is off there,
     // and for nu near 0.5 the volumetric stress, and with it the tolerance, explodes.)
     const double scale = std::max(1.0, std::abs(at(axial, x, dt).cauchy_MPa(0, 0)));
-    const double tol = 1.0e-12 * scale;
-    for (int it = 0; it < 100; ++it) {
-      if (std::abs(fx) <= tol) {
-        return x;
-      }
-      const double h = 1.0e-7 * x;
-      const double slope =
-          (lateral_stress_at(axial, x + h, dt) - lateral_stress_at(axial, x - h, dt)) / (2.0 * h);
-      if (!(slope > 0.0)) {
-        return std::nullopt;
-      }
-      double step = std::clamp(-fx / slope, -0.1 * x, 0.1 * x);
-      double next = x + step;
-      double f_next = lateral_stress_at(axial, next, dt);
-      for (int halving = 0; halving < 60 && !(std::abs(f_next) < std::abs(fx)); ++halving) {
-        step *= 0.5;
-        next = x + step;
-        f_next = lateral_stress_at(axial, next, dt);
-      }
-      if (!(std::abs(f_next) < std::abs(fx))) {
-        // No descent left: converged to round-off if the residual is negligible.
-        return std::abs(fx) <= 1.0e-8 * scale ? std::optional<double>(x) : std::nullopt;
-      }
-      x = next;
-      fx = f_next;
-      if (std::abs(step) <= 1.0e-14 * x) {
-        return x;
-      }
-    }
-    return std::nullopt;
+    return newton_on_branch(
+        [&](double trial) { return std::optional<double>(lateral_stress_at(axial, trial, dt)); }, x,
+        fx, scale);
   }
 
   /// The root of the lateral stress nearest to `x0` in [0.05, 20] on either side (the other
@@ -244,10 +260,9 @@ private:
   [[nodiscard]] double z() const { return split_ ? z_ : x_; }
 
   /// Both lateral stretches of an in-plane uniaxial step of a law with a normal along z: the
-  /// stretch along y zeroes sigma_yy for each trial z (Increment::solve), and z is found by
-  /// Newton (central-difference slope, steps of at most 10 %, halved until |sigma_zz|
-  /// decreases) so that sigma_zz vanishes too. Leaves z_ at the solution; nullopt when either
-  /// branch ends.
+  /// stretch along y zeroes sigma_yy for each trial z (Increment::solve, from the last y found),
+  /// and newton_on_branch finds the z at which sigma_zz vanishes too. Leaves z_ at the solution;
+  /// nullopt when either branch ends.
   std::optional<double> solve_split(Increment& inc, double target, double guess, double dt) {
     std::optional<double> y;
     double y_guess = guess;
@@ -258,46 +273,18 @@ private:
       if (!y) {
         return std::nullopt;
       }
+      y_guess = *y;
       return inc.at(target, *y, dt).cauchy_MPa(2, 2);
     };
-    double z = z_ * std::pow(target / axial_, -normal_exponent_);
-    std::optional<double> f = residual(z);
-    if (!f) {
+    const double z0 = z_ * std::pow(target / axial_, -normal_exponent_);
+    const std::optional<double> f0 = residual(z0);
+    if (!f0) {
       return std::nullopt;
     }
     const double scale = std::max(1.0, std::abs(inc.at(target, *y, dt).cauchy_MPa(0, 0)));
-    for (int it = 0; it < 100; ++it) {
-      if (std::abs(*f) <= 1.0e-12 * scale) {
-        break;
-      }
-      y_guess = *y;
-      const double h = 1.0e-7 * z;
-      const std::optional<double> up = residual(z + h);
-      const std::optional<double> down = residual(z - h);
-      if (!up || !down || !(*up - *down > 0.0)) {
-        return std::nullopt;
-      }
-      double step = std::clamp(-*f * 2.0 * h / (*up - *down), -0.1 * z, 0.1 * z);
-      std::optional<double> f_next = residual(z + step);
-      for (int halving = 0; halving < 60 && !(f_next && std::abs(*f_next) < std::abs(*f));
-           ++halving) {
-        step *= 0.5;
-        f_next = residual(z + step);
-      }
-      if (!(f_next && std::abs(*f_next) < std::abs(*f))) {
-        if (std::abs(*f) > 1.0e-8 * scale) {
-          return std::nullopt;
-        }
-        break; // converged to round-off
-      }
-      z += step;
-      f = f_next;
-      if (std::abs(step) <= 1.0e-14 * z) {
-        break;
-      }
-    }
-    const std::optional<double> solved = residual(z); // y and z_ at the accepted z
-    return solved ? y : std::nullopt;
+    const std::optional<double> z = newton_on_branch(residual, z0, *f0, scale);
+    // y and z_ at the accepted z.
+    return z && residual(*z) ? y : std::nullopt;
   }
 
   const Material& material_;

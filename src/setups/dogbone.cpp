@@ -47,8 +47,7 @@ SetupRun build(const CaseValues& v, material::Material law) {
   const double speed = rate_per_ms * separation;
   const double rise = v.number("rise_time_ms");
   run.model.velocities = {{"moving_grip", 0, solver::Curve({{0.0, 0.0}, {rise, speed}})}};
-  run.model.controls = controls_from(v);
-  run.model.material_normals = material_normals_from(v);
+  apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = 0.5 * rise + (v.number("end_stretch") - 1.0) / rate_per_ms;
 
   const mesh::Mesh& m = run.model.mesh;

@@ -146,8 +146,7 @@ SetupRun build(const CaseValues& v, material::Material law) {
   } else {
     run.model.fixed.push_back({"circle", {true, true, true}});
   }
-  run.model.controls = controls_from(v);
-  run.model.material_normals = material_normals_from(v);
+  apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = v.number("end_time_ms");
 
   const int centre = m.node_set("centre_bottom").nodes.front();

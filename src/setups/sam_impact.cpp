@@ -123,8 +123,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   c.static_friction = v.number("friction");
   c.dynamic_friction = v.number("friction");
   run.model.contacts.push_back(c);
-  run.model.controls = controls_from(v);
-  run.model.material_normals = material_normals_from(v);
+  apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = v.number("end_time_ms");
   run.model.controls.one_point_elements =
       sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(v, run.model.mesh));

@@ -86,8 +86,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   on_wall.body = 1;
   on_wall.static_friction = on_wall.dynamic_friction = v.number("wall_friction");
   run.model.contacts = {on_indenter, on_wall};
-  run.model.controls = controls_from(v);
-  run.model.material_normals = material_normals_from(v);
+  apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = end;
 
   run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",

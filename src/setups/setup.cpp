@@ -100,6 +100,8 @@ std::vector<std::string> split_names(const std::string& list) {
   return names;
 }
 
+namespace {
+
 std::vector<tensor::Vec3> material_normals_from(const CaseValues& v) {
   const std::string& text = v.text("material_normal");
   if (text == "layer") {
@@ -119,7 +121,7 @@ std::vector<tensor::Vec3> material_normals_from(const CaseValues& v) {
                                      "layer, or three numbers x,y,z of a nonzero direction",
                                      fmt::format("'{}'", text));
   }
-  return {normal.normalized()};
+  return {normal};
 }
 
 solver::Controls controls_from(const CaseValues& v) {
@@ -139,6 +141,13 @@ solver::Controls controls_from(const CaseValues& v) {
   c.end_at_first_erosion = v.boolean("end_at_first_erosion");
   c.history_interval_ms = v.number("history_interval_ms");
   return c;
+}
+
+} // namespace
+
+void apply_common_keys(const CaseValues& v, solver::Model& model) {
+  model.controls = controls_from(v);
+  model.material_normals = material_normals_from(v);
 }
 
 void check_block_names(const mesh::Mesh& mesh, const std::string& key,

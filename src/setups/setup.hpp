@@ -71,12 +71,11 @@ struct Setup {
 [[nodiscard]] const Setup& find_setup(std::string_view name);
 /// `setup`, `material`, the set-up's keys, then the solver and output keys common to all.
 [[nodiscard]] std::vector<CaseKey> all_keys(const Setup& setup);
-/// Solver controls from the common keys.
-[[nodiscard]] solver::Controls controls_from(const CaseValues& values);
-/// Model::material_normals from the common key material_normal: empty for `layer`, one unit
-/// vector (every element's) for `x,y,z`; throws material::InvalidParameter naming the key for
-/// anything else or a zero direction.
-[[nodiscard]] std::vector<tensor::Vec3> material_normals_from(const CaseValues& values);
+/// What the common keys set in `model`: its solver controls, and its material normals (key
+/// material_normal: none for `layer`, one direction for every element for `x,y,z`, which the
+/// solver normalises); throws material::InvalidParameter naming the key for anything else or a
+/// zero direction.
+void apply_common_keys(const CaseValues& values, solver::Model& model);
 
 /// The names of a comma-separated list, each trimmed of spaces ("a, b" -> a, b; "" -> one
 /// empty name, which the caller refuses as it refuses any unknown one).

@@ -53,8 +53,7 @@ SetupRun build(const CaseValues& v, material::Material law) {
                      {"z_min", {false, false, true}}};
   double end_ms = 0.0;
   run.model.velocities = {{"z_max", 2, top_velocity(v, end_ms)}};
-  run.model.controls = controls_from(v);
-  run.model.material_normals = material_normals_from(v);
+  apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = end_ms;
   run.probe.columns = {"stretch", "true_stress_MPa", "eng_stress_MPa", "damage", "eroded"};
   run.probe.values = [](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {

@@ -1,7 +1,6 @@
 #include "solver/explicit_solver.hpp"
 
 #include "material/law_lanes.hpp"
-#include "mesh/layer_normals.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -14,39 +13,29 @@
 namespace dermadyn::solver {
 namespace {
 
-/// The model's material normals, or each element's layer normal when it gives none; checked.
-/// Empty when no law of the model has a normal.
-std::vector<tensor::Vec3> checked_material_normals(const Model& model) {
-  if (std::none_of(model.materials.begin(), model.materials.end(), [](const auto& m) {
-        return material::normal_offset(m) != material::kNoNormal;
-      })) {
-    return {};
-  }
-  if (model.material_normals.empty()) {
-    return mesh::layer_normals(model.mesh);
-  }
+/// True when a law of the model has a material normal (the transversely isotropic skin).
+bool needs_normals(const Model& model) {
+  return std::any_of(model.materials.begin(), model.materials.end(), [](const auto& m) {
+    return material::normal_offset(m) != material::kNoNormal;
+  });
+}
+
+/// The model's given material normals (one for every element, or one each), unit and checked.
+std::vector<tensor::Vec3> given_normals(const Model& model) {
   const auto ne = static_cast<std::size_t>(model.mesh.element_count());
-  if (model.material_normals.size() == 1) {
-    const tensor::Vec3& n = model.material_normals.front();
-    if (!(n.allFinite() && n.norm() > 0.0)) {
-      throw std::invalid_argument(
-          fmt::format("material normal: expected a finite nonzero vector, found ({}, {}, {})", n(0),
-                      n(1), n(2)));
-    }
-    return std::vector<tensor::Vec3>(ne, n.normalized());
-  }
-  if (model.material_normals.size() != ne) {
+  const bool uniform = model.material_normals.size() == 1;
+  if (!uniform && model.material_normals.size() != ne) {
     throw std::invalid_argument(fmt::format("material normals: expected one, or one per "
                                             "element ({}), found {}",
                                             ne, model.material_normals.size()));
   }
   std::vector<tensor::Vec3> unit;
   for (std::size_t e = 0; e < ne; ++e) {
-    const tensor::Vec3& n = model.material_normals[e];
+    const tensor::Vec3& n = model.material_normals[uniform ? 0 : e];
     if (!(n.allFinite() && n.norm() > 0.0)) {
-      throw std::invalid_argument(fmt::format(
-          "material normal of element {}: expected a finite nonzero vector, found ({}, {}, {})",
-          e + 1, n(0), n(1), n(2)));
+      throw std::invalid_argument(
+          fmt::format("material normal{}: expected a finite nonzero vector, found ({}, {}, {})",
+                      uniform ? "" : fmt::format(" of element {}", e + 1), n(0), n(1), n(2)));
     }
     unit.push_back(n.normalized());
   }
@@ -218,7 +207,10 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   max_stretch_.assign(ne, 1.0);
   eroded_.assign(ne, 0);
 
-  // Reference gradients, lumped mass (an eighth of the element mass per node), state offsets.
+  // Reference gradients, lumped mass (an eighth of the element mass per node), state offsets,
+  // and the layer normals when a law needs a normal and the model gives none.
+  const bool normals_wanted = needs_normals(model_);
+  const bool layer_normals = normals_wanted && model_.material_normals.empty();
   std::size_t offset = 0;
   for (std::size_t e = 0; e < ne; ++e) {
     const material::Material& mat =
@@ -228,6 +220,16 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       x[a] = x_[static_cast<std::size_t>(elements_[e].nodes[a])];
     }
     reference_.push_back(hex8_gradient(x));
+    if (layer_normals) {
+      const Vec3 n = layer_normal(x);
+      if (n == Vec3::Zero()) {
+        throw std::invalid_argument(
+            fmt::format("element {} (block {}): expected a hex8 whose mid-surface has a normal "
+                        "(for the skin's material normal), found parallel tangents",
+                        e + 1, m.blocks[static_cast<std::size_t>(elements_[e].block)].name));
+      }
+      normals_.push_back(n.normalized());
+    }
     density_.push_back(material::density_g_per_mm3(mat));
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
@@ -295,7 +297,9 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       state_lane_[e] = kPointLanes;
     }
   }
-  normals_ = checked_material_normals(model_);
+  if (normals_wanted && !model_.material_normals.empty()) {
+    normals_ = given_normals(model_);
+  }
   const std::vector<tensor::Vec3>& normals = normals_;
   for (std::size_t e = 0; e < ne; ++e) {
     const material::Material& law =

@@ -256,6 +256,17 @@ std::array<Nodal8, 4> hourglass_shapes(const Nodes8& x, const Hex8Gradient& g) {
   return gamma;
 }
 
+tensor::Vec3 layer_normal(const Nodes8& x) {
+  tensor::Vec3 x_xi = tensor::Vec3::Zero();
+  tensor::Vec3 x_eta = tensor::Vec3::Zero();
+  for (std::size_t a = 0; a < 8; ++a) {
+    x_xi += kXi[a] * x[a];
+    x_eta += kEta[a] * x[a];
+  }
+  const tensor::Vec3 n = x_xi.cross(x_eta);
+  return n.norm() > 1.0e-12 * x_xi.norm() * x_eta.norm() ? n : tensor::Vec3::Zero();
+}
+
 double characteristic_length(const Nodes8& x, double volume_mm3) {
   // One square root, of the largest: sqrt is monotone and correctly rounded, so this is the
   // largest of the six areas to the bit.

@@ -87,6 +87,13 @@ selective_forces(const std::array<tensor::Mat3, 8>& F,
 /// Volume over the largest face area (LS-DYNA's default length for solids), mm.
 [[nodiscard]] double characteristic_length(const Nodes8& x, double volume_mm3);
 
+/// The normal of the element's layer, x_xi x x_eta at its centre (x_xi, x_eta the tangents of
+/// the mid-surface between the bottom face, nodes 0-3, and the top face, 4-7), not normalised;
+/// zero when those tangents are parallel. For the set-ups' meshes (layers stacked along zeta:
+/// skin, adipose, muscle, the dogbone's thickness) it is the skin surface's normal: (0, 0, 1) on
+/// a flat sample, the dome's on a domed one, whatever the columns' shear.
+[[nodiscard]] tensor::Vec3 layer_normal(const Nodes8& x);
+
 /// Whether an element's volume shrinks fast enough for the bulk viscosity (and its share of
 /// the stable step) to act: div v below -1e-12 of its wave speed over its step length
 /// V / sqrt(2 sum |b_a|^2) (bb = sum |b_a|^2). Slower rates are round-off of an element at

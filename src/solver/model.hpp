@@ -144,7 +144,7 @@ struct Model {
   std::vector<Contact> contacts;
   /// The material normal N of each element (block order, then element order) for laws with
   /// one (the transversely isotropic skin); one vector: every element's; empty: each element's
-  /// layer normal (mesh::layer_normals), the skin surface's normal for every set-up's mesh.
+  /// layer normal (solver::layer_normal), the skin surface's normal for every set-up's mesh.
   std::vector<tensor::Vec3> material_normals;
   Controls controls;
 };
