@@ -29,22 +29,12 @@ Model single_element(material::Material law, double rate_per_s, double end_ms) {
   return m;
 }
 
-/// Axial true stress of the driver at `stretch`, by linear interpolation of its rows.
+/// Axial true stress of the driver at `stretch`, by linear interpolation of its rows, on a
+/// monotonic path in tension or in compression (the stretch rising or falling row by row).
 double driver_stress(const std::vector<point::PointRow>& rows, double stretch) {
+  const bool falling = rows.back().stretch < rows.front().stretch;
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    if (rows[i].stretch >= stretch) {
-      const double s = (stretch - rows[i - 1].stretch) / (rows[i].stretch - rows[i - 1].stretch);
-      return rows[i - 1].true_stress_MPa +
-             s * (rows[i].true_stress_MPa - rows[i - 1].true_stress_MPa);
-    }
-  }
-  return rows.back().true_stress_MPa;
-}
-
-/// The same along a compression path (the stretch falls row by row).
-double driver_stress_down(const std::vector<point::PointRow>& rows, double stretch) {
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    if (rows[i].stretch <= stretch) {
+    if (falling ? rows[i].stretch <= stretch : rows[i].stretch >= stretch) {
       const double s = (stretch - rows[i - 1].stretch) / (rows[i].stretch - rows[i - 1].stretch);
       return rows[i - 1].true_stress_MPa +
              s * (rows[i].true_stress_MPa - rows[i - 1].true_stress_MPa);
@@ -618,7 +608,7 @@ TEST(ExplicitSolver, TransverselyIsotropicSkinTakesItsNormalFromTheMesh) {
                       std::string(point::direction_key(direction)));
     for (const auto& [stretch, stress] : compressed_element(m)) {
       if (stretch <= 0.95) {
-        const double expected = driver_stress_down(reference.rows, stretch);
+        const double expected = driver_stress(reference.rows, stretch);
         EXPECT_NEAR(stress, expected, 0.005 * std::abs(expected)) << "stretch " << stretch;
         worst.relative(stress, expected);
       }
