@@ -12,8 +12,10 @@ using Action = std::function<int()>;
 
 /// Adds `dermadyn point`; sets `action` when the subcommand is chosen.
 void add_point_command(CLI::App& app, Action& action);
-/// Adds `dermadyn material list|show|write`.
+/// Adds `dermadyn material list|show|write|export-lsdyna`.
 void add_material_command(CLI::App& app, Action& action);
+/// Adds `dermadyn export lsdyna CASE.yaml --out DIR`.
+void add_export_command(CLI::App& app, Action& action);
 /// Adds `dermadyn new SETUP [key=value ...]`.
 void add_new_command(CLI::App& app, Action& action);
 /// Adds `dermadyn run CASE.yaml [--out DIR] [--threads N]`.

@@ -31,6 +31,10 @@ cli_test(bad_export_lsdyna_ti nonzero "skin-average-ti: expected an isotropic sk
          material export-lsdyna skin-average-ti)
 cli_test(bad_export_lsdyna_tissue nonzero "muscle: expected a skin set .* found ogden-prony"
          material export-lsdyna muscle)
+cli_test(export_lsdyna 0 "wrote .*/deck/case_se.k: 8 nodes, 1 solids, 0 rigid bodies [(]single-element"
+         export lsdyna ${DATA}/case_se.yaml --out ${OUT}/deck)
+cli_test(bad_export_lsdyna_case 2 "nope.yaml: expected a readable YAML file, found no such file"
+         export lsdyna ${DATA}/nope.yaml --out ${OUT}/deck)
 cli_test(point_through_thickness 0 "wrote 201 rows"
          point --material skin-average-ti --direction through-thickness --stretch 0.6 --steps 200 --out ${OUT}/tt.csv)
 cli_test(bad_point_direction nonzero "--direction: expected in-plane or through-thickness, found 'sideways'"

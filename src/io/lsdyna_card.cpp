@@ -1,6 +1,8 @@
 #include "io/lsdyna_card.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
+#include <sstream>
 #include <stdexcept>
 
 namespace dermadyn::io {
@@ -58,21 +60,47 @@ int umat_history_count(const material::QlvOgdenDamage& law) {
   return 6 + 6 * static_cast<int>(law.parameters().prony.terms.size()) + 2;
 }
 
-std::string lsdyna_field(double value) {
+std::string lsdyna_field(double value, std::size_t width) {
   if (value == 0.0) {
     return "0.0";
   }
-  for (int digits = 9; digits >= 1; --digits) {
-    std::string text = fmt::format("{:.{}g}", value, digits);
+  const auto as_real = [](std::string text) {
     if (text.find_first_of(".e") == std::string::npos) {
       text += ".0"; // a real field, not an integer
     }
-    if (text.size() <= 10) {
+    return text;
+  };
+  // A wide field (a coordinate, a curve point) takes the shortest text that reads back as the
+  // same double when it fits.
+  if (width > 10) {
+    const std::string shortest = as_real(fmt::format("{}", value));
+    if (shortest.size() <= width) {
+      return shortest;
+    }
+  }
+  for (int digits = static_cast<int>(std::min<std::size_t>(width, 18)) - 1; digits >= 1; --digits) {
+    const std::string text = as_real(fmt::format("{:.{}g}", value, digits));
+    if (text.size() <= width) {
       return text;
     }
   }
-  throw std::invalid_argument(
-      fmt::format("LS-DYNA field: expected a value that fits 10 characters, found {}", value));
+  throw std::invalid_argument(fmt::format(
+      "LS-DYNA field: expected a value that fits {} characters, found {}", width, value));
+}
+
+std::string lsdyna_comment(const std::string& text) {
+  std::string out;
+  std::string line(1, '$');
+  std::istringstream words(text);
+  std::string word;
+  while (words >> word) {
+    if (line.size() > 1 && line.size() + 1 + word.size() > 80) {
+      out.append(line).append("\n");
+      line.resize(1); // "$"; an assignment of "$" trips g++ 12's -Wrestrict
+    }
+    line.append(" ").append(word, 0, 78);
+  }
+  return out.append(line).append("\n");
 }
 
 std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid) {
@@ -81,7 +109,7 @@ std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int m
   const auto field = [](const std::string& s) { return fmt::format("{:>10}", s); };
   std::string out;
   out += fmt::format("$ dermadyn skin set '{}' as user material 41 (lsdyna/umat_skin.f)\n", p.name);
-  out += fmt::format("$ source: {}\n", p.source);
+  out += lsdyna_comment("source: " + p.source);
   out += "$ units: mm, ms, g, N, MPa (density g/mm^3, Prony rates 1/ms)\n";
   out += "*MAT_USER_DEFINED_MATERIAL_MODELS\n";
   out += "$      MID        RO        MT       LMC       NHV    IORTHO     IBULK        IG\n";

@@ -29,8 +29,11 @@ inline constexpr std::size_t kUmatConstants = 36;
 /// material id `mid`: MT 41, LMC, NHV, IBULK 1, IG 2, IFAIL 1, IHYPER 1, then the constants,
 /// with comment lines naming each and the unit system. Throws as umat_constants.
 [[nodiscard]] std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid);
-/// `value` in at most 10 characters with as many significant digits as fit; throws
-/// std::invalid_argument if none does.
-[[nodiscard]] std::string lsdyna_field(double value);
+/// `text` as comment lines ("$ ..."), wrapped at word boundaries to 80 characters.
+[[nodiscard]] std::string lsdyna_comment(const std::string& text);
+/// `value` in at most `width` characters (10: a fixed-format field; 16 or 20 for *NODE and
+/// *DEFINE_CURVE) with as many significant digits as fit, always written as a real (with a
+/// point or an exponent); throws std::invalid_argument if none fits.
+[[nodiscard]] std::string lsdyna_field(double value, std::size_t width = 10);
 
 } // namespace dermadyn::io

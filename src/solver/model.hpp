@@ -19,6 +19,8 @@ public:
   /// Throws std::invalid_argument for no points or times that do not increase.
   explicit Curve(std::vector<std::pair<double, double>> points);
   [[nodiscard]] double at(double time_ms) const;
+  /// The (time_ms, value) points, times increasing.
+  [[nodiscard]] const std::vector<std::pair<double, double>>& points() const { return points_; }
 
 private:
   std::vector<std::pair<double, double>> points_;
