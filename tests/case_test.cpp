@@ -1,6 +1,7 @@
 // Case files end to end: reading with checks, running a set-up, its summary.
 #include "io/case_file.hpp"
 #include "io/case_runner.hpp"
+#include "io/material_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,45 @@ TEST(CaseFile, SingleElementErodesAtTheFailureStretch) {
   EXPECT_EQ(s["failed"], true); // a flag, as a JSON boolean
   EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.61, 0.002);
   EXPECT_LT(s["energy_balance_error_max"].get<double>(), 0.01);
+}
+
+/// A skin-average material file with a size regularisation table, in `dir`.
+std::string regularised_skin(const std::filesystem::path& dir, std::vector<double> sizes,
+                             std::vector<double> factors) {
+  auto p = std::get<material::QlvOgdenDamage>(material::builtin("skin-average")).parameters();
+  p.damage.size_regularisation = {std::move(sizes), std::move(factors)};
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "skin-reg.yaml";
+  std::ofstream(file) << material_yaml(material::QlvOgdenDamage(p));
+  return file.string();
+}
+
+TEST(CaseFile, ARegularisedSkinErodesAtItsElementsOwnFailureStretch) {
+  // The 1 mm cube: size 1 mm, factor 1.1 -> 1 + 0.61 x 1.1 = 1.671 instead of 1.61.
+  const std::string skin = regularised_skin(scratch("se_reg_material"), {0.5, 1.0}, {1.2, 1.1});
+  const nlohmann::json s =
+      run_and_summarise(case_yaml(setups::find_setup("single-element"),
+                                  {{"material", skin}, {"end_stretch", "1.75"}}),
+                        "se_reg");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.671, 0.002);
+  EXPECT_EQ(s["first_eroded_element"], 1);
+  EXPECT_NEAR(s["first_eroded_element_size_mm"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(s["first_eroded_element_erosion_stretch"].get<double>(), 1.671, 1e-12);
+}
+
+TEST(CaseFile, TheRegularisationFittedAt3mmPutsTheDogbonesGaugeFailureAtLamF) {
+  // scripts/fit_size_regularisation.py --meshes 3 (docs/validation.md): the 3 mm dogbone's
+  // eroding element is 1.5868 mm and its gauge fails at 1.577 without the table, at lam_f
+  // (1.61) with it. The dogbone's one-point skin runs through the packed kernel.
+  const std::string skin = regularised_skin(scratch("db_reg_material"), {1.58675}, {1.05433});
+  const nlohmann::json s = run_and_summarise(
+      case_yaml(setups::find_setup("dogbone"),
+                {{"material", skin}, {"mesh_size_mm", "3"}, {"field_interval_ms", "0"}}),
+      "db_reg");
+  EXPECT_EQ(s["end"], "first_erosion");
+  EXPECT_NEAR(s["failure_stretch"].get<double>(), 1.61, 0.002);
+  EXPECT_NEAR(s["first_eroded_element_erosion_stretch"].get<double>(), 1.0 + 0.61 * 1.05433, 1e-4);
 }
 
 TEST(CaseFile, LoadUnloadReloadRunsPastTheOldMaximum) {

@@ -47,6 +47,28 @@ TEST(MaterialFile, EveryBuiltInSetRoundTripsExactly) {
   }
 }
 
+TEST(MaterialFile, ASizeRegularisationRoundTripsExactly) {
+  auto p = std::get<material::QlvOgdenDamage>(material::builtin("skin-average")).parameters();
+  p.damage.size_regularisation = {{0.4694, 0.8894, 1.5867}, {1.2, 1.1, 1.0543}};
+  const material::Material m = material::QlvOgdenDamage(p);
+  const std::string text = material_yaml(m);
+  EXPECT_NE(text.find("size_regularisation:"), std::string::npos) << text;
+  const material::Material back = read_material_file(temp_file("reg.yaml", text));
+  EXPECT_EQ(material_yaml(back), text);
+  const auto& r = std::get<material::QlvOgdenDamage>(back).parameters().damage.size_regularisation;
+  EXPECT_EQ(r.element_size_mm, p.damage.size_regularisation.element_size_mm);
+  EXPECT_EQ(r.factor, p.damage.size_regularisation.factor);
+  // A table whose sizes do not increase names the key.
+  std::string bad = text;
+  bad.replace(bad.find("[0.4694, 0.8894"), 15, "[0.8894, 0.4694");
+  try {
+    (void)read_material_file(temp_file("bad_reg.yaml", bad));
+    ADD_FAILURE() << "accepted sizes that do not increase";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "damage.size_regularisation.element_size_mm") << e.what();
+  }
+}
+
 TEST(MaterialFile, ReadsTheExampleSubTissueAndReferenceSkin) {
   const material::Material lve = read_material_file(data("lve.yaml"));
   EXPECT_EQ(material::law_key(lve), "linear-viscoelastic");

@@ -158,5 +158,36 @@ TEST(QlvOgdenDamage, RefusesInconsistentDamageAndDensity) {
   EXPECT_THROW(QlvOgdenDamage{bad}, InvalidParameter);
 }
 
+TEST(StretchDamage, ASizeRegularisationScalesTheFailureStrainByItsTable) {
+  StretchDamageParameters p{3.189, 0.001, 1.47, 1.61};
+  EXPECT_FALSE(StretchDamage(p).regularised());
+  EXPECT_EQ(StretchDamage(p).failure_stretch(0.3), 1.61); // no table: lam_f at any size
+  p.size_regularisation = {{0.5, 1.0, 2.0}, {1.3, 1.1, 1.0}};
+  const StretchDamage d(p);
+  EXPECT_TRUE(d.regularised());
+  EXPECT_DOUBLE_EQ(d.failure_stretch(1.0), 1.0 + 0.61 * 1.1);
+  EXPECT_DOUBLE_EQ(d.failure_stretch(0.75), 1.0 + 0.61 * 1.2); // linear between rows
+  EXPECT_DOUBLE_EQ(d.failure_stretch(0.1), 1.0 + 0.61 * 1.3);  // held beyond the ends
+  EXPECT_DOUBLE_EQ(d.failure_stretch(5.0), 1.61);
+  EXPECT_EQ(d.failed(1.62), true); // the law's own test stays at lam_f
+}
+
+TEST(StretchDamage, RefusesABadSizeRegularisation) {
+  StretchDamageParameters p{3.189, 0.001, 1.47, 1.61};
+  const auto refuses = [&](SizeRegularisation r, const char* key) {
+    p.size_regularisation = std::move(r);
+    try {
+      (void)StretchDamage(p);
+      ADD_FAILURE() << "accepted a bad table for " << key;
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  refuses({{0.5, 1.0}, {1.1}}, "damage.size_regularisation.factor");
+  refuses({{1.0, 0.5}, {1.1, 1.0}}, "damage.size_regularisation.element_size_mm");
+  refuses({{0.0}, {1.1}}, "damage.size_regularisation.element_size_mm");
+  refuses({{1.0}, {0.5}}, "damage.size_regularisation.factor"); // 1.305 below lam* = 1.47
+}
+
 } // namespace
 } // namespace dermadyn::material

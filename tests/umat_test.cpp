@@ -192,6 +192,9 @@ TEST(Umat, RefusesAnInvertedElementAndTheTransverselyIsotropicSkin) {
   EXPECT_THROW((void)umat_constants(
                    std::get<material::QlvOgdenDamage>(material::builtin("skin-average-ti"))),
                std::invalid_argument);
+  auto p = law.parameters(); // a size regularisation is LS-DYNA's LCREGD, not the umat's
+  p.damage.size_regularisation = {{1.0}, {1.05}};
+  EXPECT_THROW((void)umat_constants(material::QlvOgdenDamage(p)), std::invalid_argument);
 }
 
 TEST(LsdynaCard, UserMaterialCardCarriesTheConstantsItsFieldsCanHold) {

@@ -366,6 +366,14 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
   summary["contact_energy_mJ"] = last.energy.contact;
   summary["friction_energy_mJ"] = last.energy.friction;
   summary["eroded_elements"] = last.eroded_elements;
+  if (const long e = solver.first_eroded_element(); e >= 0) {
+    // Where the skin opened, and the size and stretch it eroded at (a size regularisation
+    // makes them the element's own).
+    const auto i = static_cast<std::size_t>(e);
+    summary["first_eroded_element"] = e + 1;
+    summary["first_eroded_element_size_mm"] = std::cbrt(solver.reference_volume_mm3(i));
+    summary["first_eroded_element_erosion_stretch"] = solver.erosion_stretch()[i];
+  }
   summary["max_damage"] = last.max_damage;
   summary["field_frames"] = fields.frames();
   for (const solver::ExplicitSolver::BlockEnergy& b : solver.block_energies()) {

@@ -28,14 +28,22 @@ std::string erosion_progress(const ErosionWatch& w, const solver::ExplicitSolver
   if (!ends_at_erosion || w.ranges.empty()) {
     return {};
   }
+  // The element nearest its own erosion stretch (the same for every element of a law without
+  // a size regularisation): the largest share of its failure strain.
   double largest = 1.0;
+  double at = w.failure_stretch;
+  double share = 0.0;
   for (const auto& [first, last] : w.ranges) {
     for (std::size_t e = first; e < last; ++e) {
-      largest = std::max(largest, solver.max_stretch()[e]);
+      const double s = (solver.max_stretch()[e] - 1.0) / (solver.erosion_stretch()[e] - 1.0);
+      if (s > share) {
+        share = s;
+        largest = solver.max_stretch()[e];
+        at = solver.erosion_stretch()[e];
+      }
     }
   }
-  return fmt::format(" (or sooner: largest stretch {:.3f} of the {:.3g} that erodes)", largest,
-                     w.failure_stretch);
+  return fmt::format(" (or sooner: largest stretch {:.3f} of the {:.3g} that erodes)", largest, at);
 }
 
 } // namespace dermadyn::io

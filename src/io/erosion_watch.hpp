@@ -22,8 +22,9 @@ struct ErosionWatch {
 
 [[nodiscard]] ErosionWatch erosion_watch(const solver::Model& model);
 
-/// " (or sooner: largest stretch 1.388 of the 1.61 that erodes)"; empty when the run does not
-/// end at an erosion or nothing in it erodes.
+/// " (or sooner: largest stretch 1.388 of the 1.61 that erodes)" for the element nearest its
+/// erosion stretch (ExplicitSolver::erosion_stretch, which a size regularisation makes the
+/// element's own); empty when the run does not end at an erosion or nothing in it erodes.
 [[nodiscard]] std::string erosion_progress(const ErosionWatch& watch,
                                            const solver::ExplicitSolver& solver,
                                            bool ends_at_erosion);

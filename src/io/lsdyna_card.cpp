@@ -25,6 +25,12 @@ std::vector<double> umat_constants(const material::QlvOgdenDamage& law) {
         "transversely isotropic law (qlv-ogden-ti-damage), whose normal it does not take",
         p.name));
   }
+  if (law.damage_law().regularised()) {
+    throw std::invalid_argument(fmt::format(
+        "{}: expected a skin set without a size regularisation for the LS-DYNA user material, "
+        "found one (in LS-DYNA it is *MAT_ADD_EROSION's LCREGD curve on the element size)",
+        p.name));
+  }
   if (p.ogden.terms.size() > kUmatOgdenTerms || p.prony.terms.size() > kUmatPronyTerms) {
     throw std::invalid_argument(fmt::format(
         "{}: expected at most {} Ogden and {} Prony terms for the LS-DYNA user material, found "

@@ -70,7 +70,7 @@ Material read_skin(const YamlMap& root, bool transversely_isotropic) {
   check_provenance(root);
   const YamlMap damage = root.map("damage");
   damage.allow_only({damage_spec::d1.leaf(), damage_spec::d2.leaf(), damage_spec::initiation.leaf(),
-                     damage_spec::failure.leaf()});
+                     damage_spec::failure.leaf(), "size_regularisation"});
   const YamlMap switches = root.map("switches");
   switches.allow_only({"viscoelastic", "damage", "erosion"});
   QlvOgdenDamageParameters p;
@@ -82,6 +82,13 @@ Material read_skin(const YamlMap& root, bool transversely_isotropic) {
   p.damage = {damage.number(damage_spec::d1.leaf()), damage.number(damage_spec::d2.leaf()),
               damage.number(damage_spec::initiation.leaf()),
               damage.number(damage_spec::failure.leaf())};
+  if (damage.has("size_regularisation")) {
+    for (const auto& [size, factor] :
+         paired_lists(damage, "size_regularisation", damage_spec::size, damage_spec::factor)) {
+      p.damage.size_regularisation.element_size_mm.push_back(size);
+      p.damage.size_regularisation.factor.push_back(factor);
+    }
+  }
   p.switches = {switches.boolean("viscoelastic"), switches.boolean("damage"),
                 switches.boolean("erosion")};
   if (transversely_isotropic) {
@@ -227,6 +234,18 @@ Material resolve_material(const std::string& name_or_file) {
   }
 }
 
+/// The damage map's size_regularisation (LS-DYNA's LCREGD), when there is one.
+void write_size_regularisation(std::ostringstream& out, const SizeRegularisation& r) {
+  if (r.factor.empty()) {
+    return;
+  }
+  out << "  size_regularisation:  # an element of size h fails at 1 + (lam_f - 1) f(h)\n"
+      << "    " << damage_spec::size.leaf() << ": " << list(r.element_size_mm)
+      << comment(damage_spec::size) << "\n"
+      << "    " << damage_spec::factor.leaf() << ": " << list(r.factor)
+      << comment(damage_spec::factor) << "\n";
+}
+
 std::string material_yaml(const Material& m) {
   std::ostringstream out;
   if (const auto* skin = std::get_if<QlvOgdenDamage>(&m)) {
@@ -241,8 +260,9 @@ std::string material_yaml(const Material& m) {
         << "  " << damage_spec::initiation.leaf() << ": "
         << format_number(p.damage.initiation_stretch) << comment(damage_spec::initiation) << "\n"
         << "  " << damage_spec::failure.leaf() << ": " << format_number(p.damage.failure_stretch)
-        << comment(damage_spec::failure) << "\n"
-        << "switches:  # as in the published user material\n"
+        << comment(damage_spec::failure) << "\n";
+    write_size_regularisation(out, p.damage.size_regularisation);
+    out << "switches:  # as in the published user material\n"
         << "  viscoelastic: " << (p.switches.viscoelastic ? "true" : "false") << "\n"
         << "  damage: " << (p.switches.damage ? "true" : "false") << "\n"
         << "  erosion: " << (p.switches.erosion ? "true" : "false") << "\n";

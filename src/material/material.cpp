@@ -1,6 +1,7 @@
 #include "material/material.hpp"
 
 #include <fmt/format.h>
+#include <limits>
 
 namespace dermadyn::material {
 namespace {
@@ -80,6 +81,12 @@ namespace dermadyn::material {
 bool erodes(const Material& m) {
   const auto* skin = std::get_if<QlvOgdenDamage>(&m);
   return skin != nullptr && skin->parameters().switches.erosion;
+}
+
+double erosion_stretch(const Material& m, double element_size_mm) {
+  const auto* skin = std::get_if<QlvOgdenDamage>(&m);
+  return erodes(m) ? skin->damage_law().failure_stretch(element_size_mm)
+                   : std::numeric_limits<double>::infinity();
 }
 
 std::size_t normal_offset(const Material& m) {

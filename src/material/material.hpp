@@ -49,6 +49,11 @@ struct StepFactors {
 namespace dermadyn::material {
 /// True when the law's erosion switch is on (only the skin law has one).
 [[nodiscard]] bool erodes(const Material& m);
+/// The largest principal stretch at which an element of characteristic size
+/// `element_size_mm` (the cube root of its reference volume) erodes: the damage law's failure
+/// stretch for that size (StretchDamage::failure_stretch); infinity for a law that does not
+/// erode.
+[[nodiscard]] double erosion_stretch(const Material& m, double element_size_mm);
 /// No material normal in the law's state.
 inline constexpr std::size_t kNoNormal = static_cast<std::size_t>(-1);
 /// Offset of the material normal N (3 doubles, reference frame) in the law's state, or

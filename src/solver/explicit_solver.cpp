@@ -231,6 +231,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       normals_.push_back(n.normalized());
     }
     density_.push_back(material::density_g_per_mm3(mat));
+    erosion_stretch_.push_back(material::erosion_stretch(mat, std::cbrt(reference_[e].volume_mm3)));
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
     }
@@ -412,6 +413,7 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
     if (eroded_[e] == 2) {
       eroded_[e] = 1;
       energy_.eroded += element_energy_[e];
+      first_eroded_ = first_eroded_ < 0 ? static_cast<long>(e) : first_eroded_;
     }
   }
   return stable;
@@ -581,7 +583,6 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
     return std::nullopt;
   }
   const ElementRef& ref = elements_[e];
-  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
   Nodes8 x;
   Nodes8 v;
   for (std::size_t a = 0; a < 8; ++a) {
@@ -674,7 +675,7 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
   stress_[e] = r.cauchy_MPa;
   damage_[e] = r.damage;
   max_stretch_[e] = r.max_stretch;
-  if (r.failed && material::erodes(mat)) {
+  if (r.max_stretch >= erosion_stretch_[e]) { // the law's failure test at the element's size
     eroded_[e] = 2; // eroded in this cycle: its energy is booked after the loop
     element_force_[e].fill(Vec3::Zero());
     return std::nullopt;

@@ -106,6 +106,16 @@ public:
   /// The material normal N of each element (reference frame) for the laws that have one;
   /// empty when no law of the model has one (Model::material_normals).
   [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const { return normals_; }
+  /// The largest principal stretch at which each element erodes (material::erosion_stretch
+  /// at the cube root of its reference volume); infinity where its law does not erode.
+  [[nodiscard]] const std::vector<double>& erosion_stretch() const { return erosion_stretch_; }
+  /// The first element that eroded (the lowest index of the first cycle with an erosion), or
+  /// -1.
+  [[nodiscard]] long first_eroded_element() const { return first_eroded_; }
+  /// Element e's reference volume, mm^3 (its characteristic size is the cube root).
+  [[nodiscard]] double reference_volume_mm3(std::size_t e) const {
+    return reference_[e].volume_mm3;
+  }
   /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
@@ -237,6 +247,8 @@ private:
   std::vector<double> max_stretch_;
   std::vector<tensor::Vec3> normals_;
   std::vector<std::uint8_t> eroded_;
+  std::vector<double> erosion_stretch_;
+  long first_eroded_ = -1;
   std::vector<tensor::Vec3> reaction_;
   std::vector<tensor::Vec3> contact_force_; ///< sum over the pairs, per node
   std::vector<ContactPair> pairs_;

@@ -307,7 +307,6 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     }
   }
 
-  const bool erodes = material::erodes(model_.materials[material]);
   for (std::size_t l = 0; l < kLanes; ++l) {
     const std::size_t e = first + l;
     for (std::size_t a = 0; a < 8; ++a) {
@@ -319,7 +318,7 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     stress_[e] = lane_tensor(r.cauchy_MPa, l);
     damage_[e] = r.damage[l];
     max_stretch_[e] = r.max_stretch[l];
-    if (r.failed[l] && erodes) {
+    if (r.max_stretch[l] >= erosion_stretch_[e]) { // the law's failure test at the size
       eroded_[e] = 2;
       element_force_[e].fill(Vec3::Zero());
       continue;
