@@ -27,6 +27,8 @@ void add_fit_command(CLI::App& app, Action& action);
 
 /// Adds `dermadyn study STUDY.yaml --out DIR` and `dermadyn report DIR`.
 void add_study_command(CLI::App& app, Action& action);
+/// Adds `dermadyn risk --function risk.yaml ...`.
+void add_risk_command(CLI::App& app, Action& action);
 /// Adds `dermadyn validate [--material M]... [--quick] [--study DIR] --out DIR`.
 void add_validate_command(CLI::App& app, Action& action);
 

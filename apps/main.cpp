@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   dermadyn::apps::add_fit_command(app, action);
   dermadyn::apps::add_study_command(app, action);
   dermadyn::apps::add_validate_command(app, action);
+  dermadyn::apps::add_risk_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,10 @@
                               momentum density
     injury_response.png       Weibull injury response per configuration with the experimental
                               energy-density thresholds (the fits in matrix mode only)
+    risk.png                  the merged risk function (risk_curves.csv): per configuration,
+                              the energy densities of 10 / 50 / 90 % risk against sectional
+                              density with the thresholds' brackets, the configuration's own
+                              fit and the literature points
 
     /usr/bin/python3 scripts/plot_study.py DIR
 
@@ -233,6 +237,55 @@ def plot_injury_response(directory, responses, points, literature, mode):
     plt.close(fig)
 
 
+def plot_risk(directory, curves, thresholds, literature):
+    by_config = by_configuration(curves)
+    names = list(by_config)
+    cols = min(3, len(names))
+    rows = math.ceil(len(names) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 4 * rows), squeeze=False)
+    brackets = by_configuration(thresholds)
+    for ax, name in zip(axes.flat, names):
+        c = by_config[name]
+        sd = [number(r["sectional_density_g_cm2"]) for r in c]
+        ax.fill_between(sd, [number(r["e50_lo_J_cm2"]) for r in c],
+                        [number(r["e50_hi_J_cm2"]) for r in c], alpha=0.2, color="C0",
+                        label="merged: 50 % risk, 95 % interval")
+        ax.plot(sd, [number(r["e50_J_cm2"]) for r in c], color="C0", label="merged: 50 % risk")
+        ax.plot(sd, [number(r["e10_J_cm2"]) for r in c], "--", color="C0", lw=0.8,
+                label="merged: 10 and 90 % risk")
+        ax.plot(sd, [number(r["e90_J_cm2"]) for r in c], "--", color="C0", lw=0.8)
+        ax.plot(sd, [number(r["e50_alone_J_cm2"]) for r in c], ":", color="C3",
+                label="this configuration alone: 50 %")
+        for t in brackets.get(name, []):
+            x = number(t["sectional_density_g_cm2"])
+            hi = number(t["energy_density_J_cm2"])
+            lo_v, hi_v = number(t["no_failure_m_s"]), number(t["failure_m_s"])
+            lo = hi * (lo_v / hi_v) ** 2 if not math.isnan(lo_v) else hi / 10
+            ax.plot([x, x], [lo, hi], color="black", lw=2,
+                    label="study: bracket (no failure to failure)")
+        for lit in literature:
+            x = number(lit["sectional_density_g_cm2"])
+            if math.isnan(x):
+                x = number(lit.get("projectile_sectional_density_g_cm2"))
+            lo, hi = number(lit["energy_density_lo_J_cm2"]), number(lit["energy_density_hi_J_cm2"])
+            if math.isnan(x) or math.isnan(lo):
+                continue
+            ax.errorbar([x], [math.sqrt(lo * hi)], yerr=[[math.sqrt(lo * hi) - lo],
+                        [hi - math.sqrt(lo * hi)]], fmt="s", ms=4, capsize=3,
+                        label=f"{lit['source']}: {lit['what']}")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(name)
+        ax.set_xlabel("sectional density (g/cm$^2$)")
+        ax.set_ylabel("energy density (J/cm$^2$)")
+        ax.grid(True, which="both", alpha=0.3)
+    for ax in list(axes.flat)[len(names):]:
+        ax.axis("off")
+    legend_below(fig, list(axes.flat), columns=2)
+    fig.savefig(os.path.join(directory, "risk.png"), dpi=120)
+    plt.close(fig)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -257,6 +310,9 @@ def main():
     plot_injury_response(directory, read(directory, "injury_response.csv"),
                          read(directory, "response_points.csv"), literature, mode)
     written += ["failure_displacement.png", "injury_response.png"]
+    if os.path.exists(os.path.join(directory, "risk_curves.csv")):
+        plot_risk(directory, read(directory, "risk_curves.csv"), thresholds, literature)
+        written.append("risk.png")
     print(f"plot_study: wrote {directory}/" + ", ".join(written))
 
 

@@ -300,6 +300,10 @@ cli_test(bad_study_duplicate nonzero "bad_study_duplicate.yaml:17: key 'configur
          study ${DATA}/bad_study_duplicate.yaml --out ${OUT}/bad_study)
 cli_test(bad_study_new nonzero "command line: key 'configurations': expected a built-in configuration: one of baseline, .*, found 'pm-cone'"
          new study configurations=pm-cone)
+cli_test(bad_risk_function 2 "nope.yaml: expected a readable YAML file, found no such file"
+         risk --function ${DATA}/nope.yaml --mass-g 5 --radius-mm 8 --velocity-m-s 50)
+cli_test(bad_risk_region 2 "--region: .*not in .*pectoralis-major"
+         risk --function ${DATA}/nope.yaml --region knee)
 cli_test(bad_report_dir nonzero "nothere/results.sqlite: no results store"
          report ${OUT}/nothere)
 cli_test(new_study 0 "- name: ra-sphere" new study configurations=all mode=matrix)

@@ -106,6 +106,16 @@ report)
   done
   grep -q "## Failure thresholds" r/report.md
   grep -q "0.68 calibre paintball" r/report.md
+  # The merged risk function, even from one configuration and two masses (issue 28).
+  for f in risk.yaml risk.md risk_curves.csv risk.png; do
+    test -s "r/$f" || { echo "missing r/$f"; exit 1; }
+  done
+  "$dermadyn" risk --function r/risk.yaml --mass-g 5 --radius-mm 8.636 --velocity-m-s 60 > risk.log
+  grep -Eq "^P\(open skin injury\) = [01]\.[0-9]{3} \(95 % [01]\.[0-9]{3}-[01]\.[0-9]{3}\) at 60 m/s" risk.log
+  grep -Eq "^velocity for 10 % risk [0-9.]+ m/s .*50 % [0-9.]+ m/s .*90 % [0-9.]+ m/s" risk.log
+  "$dermadyn" risk --function r/risk.yaml --table | grep -q "0.68 calibre paintball"
+  "$dermadyn" risk --function r/risk.yaml --mass-g 5 --radius-mm 8.636 --shape cylinder \
+    --velocity-m-s 60 | grep -q "WARNING: cylinder = 1, but the study had only 0"
   ;;
 *)
   echo "unknown check $check"; exit 2 ;;

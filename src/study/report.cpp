@@ -174,6 +174,7 @@ ReportFiles write_report(const std::filesystem::path& dir) {
   write_responses(dir, a);
   write_references(dir, a);
   write_markdown(dir, a);
+  write_risk(dir, a);
   // What the plots need to know of the study.
   io::write_file(dir / "study.json",
                  nlohmann::json{{"source", a.study.source},

@@ -36,5 +36,8 @@ constexpr double edge_limit = 1.05;
 
 /// report.md: the tables and the plots of scripts/plot_study.py.
 void write_markdown(const std::filesystem::path& dir, const StudyAnalysis& a);
+/// risk.yaml and risk.md: the merged risk function (study/risk.hpp), its leave-one-out check
+/// and its risk at the munitions of table 13.
+void write_risk(const std::filesystem::path& dir, const StudyAnalysis& a);
 
 } // namespace dermadyn::study::report_detail
