@@ -100,17 +100,19 @@ void literature(std::ostream& md, const StudyAnalysis& a, const RiskFunction& f)
     rules += "---|";
   }
   md << "## Model risk at the literature points\n\nP(open skin injury) of the merged function "
-        "(95 % interval) for the literature's projectile, a sphere of its sectional density, on "
-        "each configuration's region and skin; * marks an answer outside what the study "
+        "(95 % interval) for a sphere of the literature projectile's sectional density (and the "
+        "configuration's impactor radius) on each configuration's region and skin; * marks an "
+        "answer outside what the study "
         "covered (`dermadyn risk` says which).\n\n"
      << "| source | point | sectional density (g/cm^2) | energy density (J/cm^2) |" << configs
      << "\n|---|---|---|---|" << rules << "\n";
-  constexpr double r = 5.0; // mass and radius enter through the sectional density only
   for (const Point& p : literature_points()) {
     md << fmt::format("| {} | {} | {:.3g} | {:.3g} |", p.source, p.what, p.sd, p.e);
-    const double m = p.sd * presented_area_cm2(r);
-    const double v = std::sqrt(p.e / energy_density_J_cm2(m, 1.0, r));
     for (int k = 0; k < n; ++k) {
+      // The study's impactor size at the point's sectional density.
+      const double r = a.study.configurations[std::size_t(k)].impactor_radius_mm;
+      const double m = p.sd * presented_area_cm2(r);
+      const double v = std::sqrt(p.e / energy_density_J_cm2(m, 1.0, r));
       const RiskAnswer x = risk_at(f, sphere_on(a, k, m, r), v);
       md << fmt::format(" {}{} |", estimate(x.probability, "{:.2f}"),
                         x.warnings.empty() ? "" : "*");

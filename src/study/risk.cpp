@@ -95,7 +95,8 @@ const std::vector<std::string>& risk_covariates() {
                                               "base_free",
                                               "skin_uts_MPa",
                                               "ln_sectional_density_x_depth_mm",
-                                              "ln_sectional_density_x_uts_MPa"};
+                                              "ln_sectional_density_x_uts_MPa",
+                                              "ln_presented_area_cm2"};
   return names;
 }
 
@@ -111,7 +112,8 @@ std::vector<double> covariate_values(const Impact& i) {
           i.base_free ? 1.0 : 0.0,
           i.skin_uts_MPa,
           ln_sd * (r.adipose_mm + r.muscle_mm),
-          ln_sd * i.skin_uts_MPa};
+          ln_sd * i.skin_uts_MPa,
+          std::log(presented_area_cm2(i.radius_mm))};
 }
 
 double skin_uts_MPa(const std::string& skin) {

@@ -10,7 +10,8 @@
 ///   region's skin thickness and soft-tissue depth under it (adipose + muscle, mm) and a base
 ///   free to move (rectus abdominis), the skin set's engineering UTS at 180 /s (MPa), and ln
 ///   sectional density times the depth and times the UTS (the mass dependence differs by
-///   region and skin: on the compliant abdomen heavy impactors need more energy);
+///   region and skin: on the compliant abdomen heavy impactors need more energy), and ln
+///   presented area (cm^2: the impactor's size at a given sectional density);
 /// a covariate that does not vary in the study (or is a combination of others) is left out, so
 /// a study of one configuration still gives a function. P(open injury | impact) = P(threshold
 /// <= the impact's energy density) = 1 - exp(-(e / lambda)^k), with a 95 % interval from the
