@@ -401,21 +401,23 @@ TEST(RigidShells, SphereAndCylinderAreasMatchTheirClosedForms) {
   EXPECT_NEAR(area(rigid_shell_mesh(shapes()[0], {}, t)), 4.0 * pi * R * R,
               0.01 * 4.0 * pi * R * R);
   // A cylinder with rounded ends: two discs, the side, two quarter tori (all offset by t/2).
+  const std::vector<solver::Shape> all = shapes();
   for (const std::size_t i : {1, 2, 3}) {
-    const auto& c = std::get<solver::Cylinder>(shapes()[i]);
+    const auto& c = std::get<solver::Cylinder>(all[i]);
     const double r = c.radius_mm - 0.5 * t;
     const double re = std::max(0.0, c.edge_radius_mm - 0.5 * t);
     const double l = c.length_mm - t;
     const double exact = 2.0 * pi * (r - re) * (r - re) + 2.0 * pi * r * (l - 2.0 * re) +
                          2.0 * 2.0 * pi * re * ((r - re) * 0.5 * pi + re);
-    EXPECT_NEAR(area(rigid_shell_mesh(shapes()[i], {}, t)), exact, 0.01 * exact) << i;
+    EXPECT_NEAR(area(rigid_shell_mesh(all[i], {}, t)), exact, 0.01 * exact) << i;
   }
 }
 
 TEST(RigidShells, OpenSurfacesCoverTheMesh) {
   const std::vector<Vec3> extent = block_extent();
+  const std::vector<solver::Shape> all = shapes();
   for (const std::size_t i : {4, 5, 6}) {
-    const solver::Shape& shape = shapes()[i];
+    const solver::Shape& shape = all[i];
     SCOPED_TRACE(solver::shape_kind(shape));
     const ShellMesh m = rigid_shell_mesh(shape, extent, 0.1);
     Vec3 low = m.nodes_mm.front();

@@ -1,6 +1,7 @@
 // g++ 12 reports Eigen's AVX-512 kernels for dynamic-size matrices as "maybe uninitialized"
-// (a false positive inside avx512fintrin.h).
+// (a false positive inside avx512fintrin.h; -Wuninitialized in the sanitizer build).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
 #include "study/risk.hpp"
 
