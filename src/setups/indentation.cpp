@@ -67,14 +67,9 @@ solver::Contact contact(const std::string& set, int body, double mu) {
   return c;
 }
 
-SetupRun build(const CaseValues& v, material::Material law) {
-  const std::string variant = v.text("variant");
-  const bool sandwiched = variant != "taut-fixed";
-  const double t = v.number("skin_thickness_mm");
-  const double R = 0.5 * v.number("hole_diameter_mm");
-  const double W = 0.5 * v.number("clamp_width_mm");
-  const double h = variant == "curved-sandwiched" ? v.number("dome_height_mm") : 0.0;
-  const double L = v.number("mesh_size_mm");
+/// The keys that must agree: a clamp wider than the hole, screws between hole and edge, a hole
+/// edge radius and an indenter smaller than the hole.
+void check_geometry(const CaseValues& v, bool sandwiched, double R, double W, double L) {
   if (sandwiched && !(W > R + L)) {
     throw material::InvalidParameter("clamp_width_mm",
                                      "a clamped square wider than the hole by two elements",
@@ -95,68 +90,59 @@ SetupRun build(const CaseValues& v, material::Material law) {
                                      fmt::format("less than the hole's diameter {} mm", 2.0 * R),
                                      fmt::format("{} mm", v.number("indenter_diameter_mm")));
   }
-  if (v.number("poisson_ratio") > 0.0) {
-    law = material::with_poisson_ratio(law, v.number("poisson_ratio"));
-  }
-  const mesh::Planform planform = mesh::quarter_disc({R, sandwiched ? W : 0.0, L});
-  const int layers = std::max(2, static_cast<int>(std::lround(t / L)));
-  SetupRun run;
-  run.model.mesh = mesh::extrude(planform, {{"skin", 0, layers, 0.0, t}}, [=](double x, double y) {
-    const double r2 = (x * x + y * y) / (R * R);
-    return r2 < 1.0 ? -h * std::sqrt(1.0 - r2) : 0.0;
-  });
-  run.model.materials.push_back(std::move(law));
-  run.model.fixed = {{"symmetry_x", {true, false, false}}, {"symmetry_y", {false, true, false}}};
-  run.model.bodies.push_back(indenter(v, t - h));
-  run.model.contacts.push_back(contact("all", 0, v.number("indenter_friction")));
+}
+
+/// The sandwiched variants: the two plates with the hole, their contacts, and the screws (every
+/// node within 1.5 mm of a screw axis, at least the nearest column, pinned).
+void clamp_between_plates(SetupRun& run, const CaseValues& v, const mesh::Planform& planform,
+                          int layers, double t, double R) {
   mesh::Mesh& m = run.model.mesh;
-  if (sandwiched) {
-    const double edge = v.number("hole_edge_radius_mm");
-    solver::RigidBody top;
-    top.name = "top_plate";
-    top.shape = solver::HolePlate{Vec3(0, 0, t), Vec3(0, 0, -1), R, edge};
-    solver::RigidBody bottom;
-    bottom.name = "bottom_plate";
-    bottom.shape = solver::HolePlate{Vec3::Zero(), Vec3(0, 0, 1), R, edge};
-    run.model.bodies.push_back(top);
-    run.model.bodies.push_back(bottom);
-    run.model.contacts.push_back(contact("all", 1, v.number("plate_friction")));
-    run.model.contacts.push_back(contact("all", 2, v.number("plate_friction")));
-    // Screws: every node within 1.5 mm of a screw axis (at least the nearest column) pinned.
-    mesh::NodeSet screws{"screws", {}};
-    const auto np = static_cast<int>(planform.points_mm.size());
-    for (const Vec2& s :
-         screw_positions(v.number("screw_offset_mm"), static_cast<int>(v.integer("screws")))) {
-      std::vector<int> points{mesh::nearest_point(planform, s)};
-      for (int i = 0; i < np; ++i) {
-        if ((planform.points_mm[static_cast<std::size_t>(i)] - s).norm() <= 1.5) {
-          points.push_back(i);
-        }
-      }
-      for (int k = 0; k <= layers; ++k) {
-        for (const int p : points) {
-          screws.nodes.push_back(p + np * k);
-        }
+  const double edge = v.number("hole_edge_radius_mm");
+  solver::RigidBody top;
+  top.name = "top_plate";
+  top.shape = solver::HolePlate{Vec3(0, 0, t), Vec3(0, 0, -1), R, edge};
+  solver::RigidBody bottom;
+  bottom.name = "bottom_plate";
+  bottom.shape = solver::HolePlate{Vec3::Zero(), Vec3(0, 0, 1), R, edge};
+  run.model.bodies.push_back(top);
+  run.model.bodies.push_back(bottom);
+  run.model.contacts.push_back(contact("all", 1, v.number("plate_friction")));
+  run.model.contacts.push_back(contact("all", 2, v.number("plate_friction")));
+  // Screws: every node within 1.5 mm of a screw axis (at least the nearest column) pinned.
+  mesh::NodeSet screws{"screws", {}};
+  const auto np = static_cast<int>(planform.points_mm.size());
+  for (const Vec2& s :
+       screw_positions(v.number("screw_offset_mm"), static_cast<int>(v.integer("screws")))) {
+    std::vector<int> points{mesh::nearest_point(planform, s)};
+    for (int i = 0; i < np; ++i) {
+      if ((planform.points_mm[static_cast<std::size_t>(i)] - s).norm() <= 1.5) {
+        points.push_back(i);
       }
     }
-    std::sort(screws.nodes.begin(), screws.nodes.end());
-    screws.nodes.erase(std::unique(screws.nodes.begin(), screws.nodes.end()), screws.nodes.end());
-    m.node_sets.push_back(std::move(screws));
-    run.model.fixed.push_back({"screws", {true, true, true}});
-  } else {
-    run.model.fixed.push_back({"circle", {true, true, true}});
+    for (int k = 0; k <= layers; ++k) {
+      for (const int p : points) {
+        screws.nodes.push_back(p + np * k);
+      }
+    }
   }
-  apply_common_keys(v, run.model);
-  run.model.controls.end_time_ms = v.number("end_time_ms");
+  std::sort(screws.nodes.begin(), screws.nodes.end());
+  screws.nodes.erase(std::unique(screws.nodes.begin(), screws.nodes.end()), screws.nodes.end());
+  m.node_sets.push_back(std::move(screws));
+  run.model.fixed.push_back({"screws", {true, true, true}});
+}
 
+/// The history columns: indenter force (x4) and per thickness, centre displacement, indenter
+/// displacement and velocity, the centre element's strain, erosions, centre depth.
+Probe probe_of(const mesh::Mesh& m, double t) {
+  Probe probe;
   const int centre = m.node_set("centre_bottom").nodes.front();
   const double z_centre = m.coordinates_mm[static_cast<std::size_t>(centre)](2);
   const std::size_t centre_element = 0; // core cell (0, 0), bottom layer: the most stretched
-  run.probe.columns = {"indenter_force_N",       "force_per_thickness_N_mm",
-                       "centre_displacement_mm", "indenter_displacement_mm",
-                       "indenter_velocity_m_s",  "centre_max_principal_strain",
-                       "eroded_elements",        "centre_depth_mm"};
-  run.probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
+  probe.columns = {"indenter_force_N",       "force_per_thickness_N_mm",
+                   "centre_displacement_mm", "indenter_displacement_mm",
+                   "indenter_velocity_m_s",  "centre_max_principal_strain",
+                   "eroded_elements",        "centre_depth_mm"};
+  probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
     const double force = 4.0 * row.contact_force_N[0](2); // quarter model; the skin pushes up
     return std::vector<double>{
         force,
@@ -168,8 +154,14 @@ SetupRun build(const CaseValues& v, material::Material law) {
         double(row.eroded_elements),
         -(z_centre + s.displacement_mm()[static_cast<std::size_t>(centre)](2))};
   };
-  run.summary = [t](const std::vector<double>& times,
-                    const std::vector<std::vector<double>>& rows) {
+  return probe;
+}
+
+/// Failure force: the largest force up to the frame before the first erosion; displacement
+/// and depth at that frame.
+std::function<SummaryEntries(const std::vector<double>&, const std::vector<std::vector<double>>&)>
+summary_of(double t) {
+  return [t](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
     double peak = 0.0;
     double before_force = 0.0; // the largest force up to the frame before the first erosion
     double before_displacement = NAN;
@@ -202,7 +194,10 @@ SetupRun build(const CaseValues& v, material::Material law) {
                           {"max_displacement_mm", max_displacement},
                           {"centre_max_principal_strain", max_strain}};
   };
-  // The bottom surface along y = 0: radius vs z.
+}
+
+/// The bottom surface along y = 0 (radius, z, displacement) at the frame before failure.
+Profile contour_of(const mesh::Mesh& m) {
   std::vector<int> line;
   const std::vector<int>& on_axis = m.node_set("symmetry_y").nodes; // sorted
   for (const int id : m.node_set("bottom").nodes) {
@@ -214,18 +209,54 @@ SetupRun build(const CaseValues& v, material::Material law) {
     return m.coordinates_mm[static_cast<std::size_t>(a)](0) <
            m.coordinates_mm[static_cast<std::size_t>(b)](0);
   });
-  run.profile = Profile{"contour",
-                        {"radius_mm", "z_mm", "displacement_z_mm"},
-                        [line](const solver::ExplicitSolver& s) {
-                          std::vector<std::vector<double>> rows;
-                          for (const int id : line) {
-                            const auto n = static_cast<std::size_t>(id);
-                            const Vec3 x =
-                                s.model().mesh.coordinates_mm[n] + s.displacement_mm()[n];
-                            rows.push_back({x(0), x(2), s.displacement_mm()[n](2)});
-                          }
-                          return rows;
-                        }};
+  return Profile{"contour",
+                 {"radius_mm", "z_mm", "displacement_z_mm"},
+                 [line](const solver::ExplicitSolver& s) {
+                   std::vector<std::vector<double>> rows;
+                   for (const int id : line) {
+                     const auto n = static_cast<std::size_t>(id);
+                     const Vec3 x = s.model().mesh.coordinates_mm[n] + s.displacement_mm()[n];
+                     rows.push_back({x(0), x(2), s.displacement_mm()[n](2)});
+                   }
+                   return rows;
+                 }};
+}
+
+SetupRun build(const CaseValues& v, material::Material law) {
+  const std::string variant = v.text("variant");
+  const bool sandwiched = variant != "taut-fixed";
+  const double t = v.number("skin_thickness_mm");
+  const double R = 0.5 * v.number("hole_diameter_mm");
+  const double W = 0.5 * v.number("clamp_width_mm");
+  const double h = variant == "curved-sandwiched" ? v.number("dome_height_mm") : 0.0;
+  const double L = v.number("mesh_size_mm");
+  check_geometry(v, sandwiched, R, W, L);
+  if (v.number("poisson_ratio") > 0.0) {
+    law = material::with_poisson_ratio(law, v.number("poisson_ratio"));
+  }
+  const mesh::Planform planform = mesh::quarter_disc({R, sandwiched ? W : 0.0, L});
+  const int layers = std::max(2, static_cast<int>(std::lround(t / L)));
+  SetupRun run;
+  run.model.mesh = mesh::extrude(planform, {{"skin", 0, layers, 0.0, t}}, [=](double x, double y) {
+    const double r2 = (x * x + y * y) / (R * R);
+    return r2 < 1.0 ? -h * std::sqrt(1.0 - r2) : 0.0;
+  });
+  run.model.materials.push_back(std::move(law));
+  run.model.fixed = {{"symmetry_x", {true, false, false}}, {"symmetry_y", {false, true, false}}};
+  run.model.bodies.push_back(indenter(v, t - h));
+  run.model.contacts.push_back(contact("all", 0, v.number("indenter_friction")));
+  mesh::Mesh& m = run.model.mesh;
+  if (sandwiched) {
+    clamp_between_plates(run, v, planform, layers, t, R);
+  } else {
+    run.model.fixed.push_back({"circle", {true, true, true}});
+  }
+  apply_common_keys(v, run.model);
+  run.model.controls.end_time_ms = v.number("end_time_ms");
+
+  run.probe = probe_of(m, t);
+  run.summary = summary_of(t);
+  run.profile = contour_of(m);
   return run;
 }
 

@@ -64,17 +64,9 @@ std::vector<std::string> far_field_blocks(const CaseValues& v, const mesh::Mesh&
   return names;
 }
 
-SetupRun build(const CaseValues& v, material::Material skin) {
-  const sam::BodyRegion& region = sam::body_region(v.text("region"));
-  const double t_skin = region_or(v, "skin_thickness_mm", region.skin_mm);
-  const double t_adipose = region_or(v, "adipose_thickness_mm", region.adipose_mm);
-  const double t_muscle = region_or(v, "muscle_thickness_mm", region.muscle_mm);
-  const double R = region_or(v, "model_radius_mm", region.model_radius_mm);
-  const double a = v.number("impactor_radius_mm");
-  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
-  const double L = v.number("mesh_size_mm");
-  sam::check_mesh_sizes(v);
-  sam::check_force_filter(v);
+/// The keys that must agree: a thickness size of 0 or at least 0.05 mm, an impactor inside the
+/// model, a dome wider than the model.
+void check_keys(const CaseValues& v, double a, double R) {
   const double thickness_size = v.number("thickness_size_mm");
   if (thickness_size != 0.0 && !(thickness_size >= 0.05)) {
     throw material::InvalidParameter("thickness_size_mm", "0 (mesh_size_mm) or at least 0.05 mm",
@@ -91,23 +83,12 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                      fmt::format("0 (flat) or more than the model radius {} mm", R),
                                      fmt::format("{} mm", dome));
   }
-  mesh::LayeredCylinderSpec spec{
-      R,
-      fine_radius,
-      L,
-      v.number("coarse_size_mm"),
-      sam::tissue_layers(t_skin, t_adipose, t_muscle, v.number("muscle_element_thickness_mm")),
-      static_cast<int>(v.integer("skin_elements")),
-      thickness_size,
-      {}};
-  if (dome > 0.0) {
-    spec.z_shift = [dome](double x, double y) {
-      return std::sqrt(dome * dome - (x * x + y * y)) - dome; // a spherical cap, top at z = 0
-    };
-  }
-  SetupRun run;
-  run.model.mesh = mesh::layered_cylinder(spec);
-  run.model.materials = sam::tissue_materials(v, std::move(skin));
+}
+
+/// Symmetry, base and edge supports, the impactor with its contact on every skin node, the
+/// common keys, the one-point far field and how the run ends.
+void add_conditions(SetupRun& run, const CaseValues& v, const sam::BodyRegion& region,
+                    double fine_radius) {
   run.model.fixed = {{"symmetry_x", {true, false, false}}, {"symmetry_y", {false, true, false}}};
   const std::string base = v.text("base");
   if (base == "held" || (base == "region" && region.base_held)) {
@@ -133,22 +114,26 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                              ? solver::Controls::BodyEnd::When::stops
                                              : solver::Controls::BodyEnd::When::leaves};
   }
+}
 
-  const mesh::Mesh& m = run.model.mesh;
+/// The history columns: impactor force (x4), travel and velocity, skin centre and deepest
+/// displacement, the largest stretch at the model's edge (skin, all layers), erosions, damage.
+Probe probe_of(const mesh::Mesh& m) {
+  Probe probe;
   const std::vector<int> top = m.node_set("top").nodes;
   const int centre = m.node_set("centre_top").nodes.front();
   const std::vector<std::size_t> skin_edge = sam::elements_touching(m, "outer", "skin");
   const std::vector<std::size_t> edge = sam::elements_touching(m, "outer");
-  run.probe.columns = {"impactor_force_N",
-                       "impactor_displacement_mm",
-                       "impactor_velocity_m_s",
-                       "skin_centre_displacement_mm",
-                       "max_skin_displacement_mm",
-                       "skin_edge_max_stretch",
-                       "edge_max_stretch_all_layers",
-                       "eroded_elements",
-                       "max_damage"};
-  run.probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
+  probe.columns = {"impactor_force_N",
+                   "impactor_displacement_mm",
+                   "impactor_velocity_m_s",
+                   "skin_centre_displacement_mm",
+                   "max_skin_displacement_mm",
+                   "skin_edge_max_stretch",
+                   "edge_max_stretch_all_layers",
+                   "eroded_elements",
+                   "max_damage"};
+  probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
     const auto& u = s.displacement_mm();
     double deepest = 0.0;
     for (const int n : top) {
@@ -171,6 +156,93 @@ SetupRun build(const CaseValues& v, material::Material skin) {
                                double(row.eroded_elements),
                                row.max_damage};
   };
+  return probe;
+}
+
+/// The summary from the history rows (probe_of's columns) and the filtered impactor force.
+SummaryEntries impact_summary(const std::vector<double>& times,
+                              const std::vector<std::vector<double>>& rows,
+                              const sam::FilteredForce& f) {
+  double peak_filtered = 0.0;
+  double peak_time = NAN;
+  for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
+    if (f.filtered_N[i] > peak_filtered) {
+      peak_filtered = f.filtered_N[i];
+      peak_time = f.times_ms[i];
+    }
+  }
+  double peak_contact = 0.0;
+  double deepest = 0.0;
+  double skin_edge_stretch = 1.0;
+  double edge_stretch = 1.0;
+  double max_damage = 0.0;
+  double max_travel = 0.0;
+  double failure_time = NAN;
+  double stop_time = NAN;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    if (std::isnan(failure_time) && r[7] > 0.0) {
+      failure_time = times[i];
+    }
+    if (std::isnan(stop_time) && i > 0 && r[2] <= 0.0) {
+      stop_time = times[i];
+    }
+    peak_contact = std::max(peak_contact, r[0]);
+    max_travel = std::max(max_travel, r[1]);
+    deepest = std::max(deepest, r[4]);
+    skin_edge_stretch = std::max(skin_edge_stretch, r[5]);
+    edge_stretch = std::max(edge_stretch, r[6]);
+    max_damage = std::max(max_damage, r[8]);
+  }
+  const double rebound = rows.empty() ? NAN : -rows.back()[2];
+  return SummaryEntries{{"failed", std::isnan(failure_time) ? 0.0 : 1.0},
+                        {"failure_time_ms", failure_time},
+                        {"max_damage", max_damage},
+                        {"max_skin_displacement_mm", deepest},
+                        {"edge_max_stretch", skin_edge_stretch},
+                        {"edge_max_stretch_all_layers", edge_stretch},
+                        {"impactor_rebound_m_s", rebound},
+                        {"peak_force_N", peak_filtered},
+                        {"peak_force_time_ms", peak_time},
+                        {"peak_contact_force_N", peak_contact},
+                        {"max_impactor_displacement_mm", max_travel},
+                        {"impactor_stop_time_ms", stop_time}};
+}
+
+SetupRun build(const CaseValues& v, material::Material skin) {
+  const sam::BodyRegion& region = sam::body_region(v.text("region"));
+  const double t_skin = region_or(v, "skin_thickness_mm", region.skin_mm);
+  const double t_adipose = region_or(v, "adipose_thickness_mm", region.adipose_mm);
+  const double t_muscle = region_or(v, "muscle_thickness_mm", region.muscle_mm);
+  const double R = region_or(v, "model_radius_mm", region.model_radius_mm);
+  const double a = v.number("impactor_radius_mm");
+  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
+  const double L = v.number("mesh_size_mm");
+  sam::check_mesh_sizes(v);
+  sam::check_force_filter(v);
+  check_keys(v, a, R);
+  const double thickness_size = v.number("thickness_size_mm");
+  const double dome = v.number("dome_radius_mm");
+  mesh::LayeredCylinderSpec spec{
+      R,
+      fine_radius,
+      L,
+      v.number("coarse_size_mm"),
+      sam::tissue_layers(t_skin, t_adipose, t_muscle, v.number("muscle_element_thickness_mm")),
+      static_cast<int>(v.integer("skin_elements")),
+      thickness_size,
+      {}};
+  if (dome > 0.0) {
+    spec.z_shift = [dome](double x, double y) {
+      return std::sqrt(dome * dome - (x * x + y * y)) - dome; // a spherical cap, top at z = 0
+    };
+  }
+  SetupRun run;
+  run.model.mesh = mesh::layered_cylinder(spec);
+  run.model.materials = sam::tissue_materials(v, std::move(skin));
+  add_conditions(run, v, region, fine_radius);
+  const mesh::Mesh& m = run.model.mesh;
+  run.probe = probe_of(m);
   const double mass = v.number("impactor_mass_g");
   const auto order = static_cast<int>(v.integer("force_filter_order"));
   const double cutoff = v.number("force_cutoff_hz");
@@ -189,51 +261,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   };
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
-    const sam::FilteredForce f = force(times, rows);
-    double peak_filtered = 0.0;
-    double peak_time = NAN;
-    for (std::size_t i = 0; i < f.filtered_N.size(); ++i) {
-      if (f.filtered_N[i] > peak_filtered) {
-        peak_filtered = f.filtered_N[i];
-        peak_time = f.times_ms[i];
-      }
-    }
-    double peak_contact = 0.0;
-    double deepest = 0.0;
-    double skin_edge_stretch = 1.0;
-    double edge_stretch = 1.0;
-    double max_damage = 0.0;
-    double max_travel = 0.0;
-    double failure_time = NAN;
-    double stop_time = NAN;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto& r = rows[i];
-      if (std::isnan(failure_time) && r[7] > 0.0) {
-        failure_time = times[i];
-      }
-      if (std::isnan(stop_time) && i > 0 && r[2] <= 0.0) {
-        stop_time = times[i];
-      }
-      peak_contact = std::max(peak_contact, r[0]);
-      max_travel = std::max(max_travel, r[1]);
-      deepest = std::max(deepest, r[4]);
-      skin_edge_stretch = std::max(skin_edge_stretch, r[5]);
-      edge_stretch = std::max(edge_stretch, r[6]);
-      max_damage = std::max(max_damage, r[8]);
-    }
-    const double rebound = rows.empty() ? NAN : -rows.back()[2];
-    return SummaryEntries{{"failed", std::isnan(failure_time) ? 0.0 : 1.0},
-                          {"failure_time_ms", failure_time},
-                          {"max_damage", max_damage},
-                          {"max_skin_displacement_mm", deepest},
-                          {"edge_max_stretch", skin_edge_stretch},
-                          {"edge_max_stretch_all_layers", edge_stretch},
-                          {"impactor_rebound_m_s", rebound},
-                          {"peak_force_N", peak_filtered},
-                          {"peak_force_time_ms", peak_time},
-                          {"peak_contact_force_N", peak_contact},
-                          {"max_impactor_displacement_mm", max_travel},
-                          {"impactor_stop_time_ms", stop_time}};
+    return impact_summary(times, rows, force(times, rows));
   };
   return run;
 }
