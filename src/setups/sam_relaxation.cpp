@@ -30,6 +30,112 @@ namespace {
 
 using tensor::Vec3;
 
+/// The indenter (hemispherical or flat, driven down by `travel` then held) and the tube, with
+/// their contacts on the top and the outer surface.
+void add_indenter_and_tube(SetupRun& run, const CaseValues& v, double a, double R, double total,
+                           std::vector<std::pair<double, double>> travel) {
+  solver::RigidBody indenter;
+  indenter.name = "indenter";
+  if (v.text("indenter") == "hemispherical") {
+    indenter.shape = solver::Sphere{Vec3(0, 0, a), a};
+  } else {
+    indenter.shape = sam::flat_face(v, "indenter_edge_radius_mm", a, 0.0);
+  }
+  indenter.fixed_dofs = {true, true, false};
+  indenter.motions.push_back(
+      {solver::RigidBody::Motion::Kind::displacement, 2, solver::Curve(std::move(travel))});
+  solver::RigidBody tube;
+  tube.name = "tube";
+  tube.shape = solver::Tube{Vec3(0, 0, -total), Vec3(0, 0, 1), R};
+  run.model.bodies = {indenter, tube};
+  solver::Contact on_indenter;
+  on_indenter.node_set = "top";
+  on_indenter.body = 0;
+  on_indenter.static_friction = on_indenter.dynamic_friction = v.number("indenter_friction");
+  solver::Contact on_wall;
+  on_wall.node_set = "outer";
+  on_wall.body = 1;
+  on_wall.static_friction = on_wall.dynamic_friction = v.number("wall_friction");
+  run.model.contacts = {on_indenter, on_wall};
+}
+
+/// The indenter force low-passed like the impact force (zero-phase Butterworth): the penalty
+/// contact's force rings at the element frequencies.
+struct IndenterForce {
+  int order;
+  double cutoff;
+  sam::FilteredForce operator()(const std::vector<double>& times,
+                                const std::vector<std::vector<double>>& rows) const {
+    std::vector<double> f;
+    for (const auto& r : rows) {
+      f.push_back(r[0]);
+    }
+    return sam::low_pass(times, f, order, cutoff);
+  }
+};
+
+/// The ramp and hold the indenter follows.
+struct Loading {
+  double ramp_ms;
+  double end_ms;
+  double compression;
+};
+
+/// The tissue's peak is that of the intact block: the record up to the last row before the
+/// first skin erosion, filtered alone (an erosion's force spike would otherwise be smeared into
+/// the filtered peak, or be the peak).
+SummaryEntries relaxation_summary(const std::vector<double>& times,
+                                  const std::vector<std::vector<double>>& rows,
+                                  const IndenterForce& force, const Loading& load) {
+  constexpr std::size_t eroded_column = 4; // skin_eroded_elements
+  const double cutoff = force.cutoff;
+  const double ramp = load.ramp_ms;
+  const double end = load.end_ms;
+  std::size_t intact = rows.size();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i][eroded_column] > 0.0) {
+      intact = i;
+      break;
+    }
+  }
+  const bool skin_failed = intact < rows.size();
+  const std::vector<double> before(times.begin(), times.begin() + std::ptrdiff_t(intact));
+  const std::vector<std::vector<double>> rows_before(rows.begin(),
+                                                     rows.begin() + std::ptrdiff_t(intact));
+  const sam::FilteredForce f =
+      before.size() >= 2 ? force(before, rows_before) : sam::FilteredForce{};
+  // A zero-phase filter keeps a record's last values: a record cut at an erosion ends on the
+  // eroding element's spike, so its last filter period (1 / cutoff) is not searched.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double searched_to =
+      !skin_failed ? inf : (intact > 0 ? times[intact - 1] - 1.0e3 / cutoff : -inf);
+  double peak = 0.0;
+  double peak_time = NAN;
+  for (std::size_t i = 0; i < f.filtered_N.size() && f.times_ms[i] <= searched_to; ++i) {
+    if (f.filtered_N[i] > peak) {
+      peak = f.filtered_N[i];
+      peak_time = f.times_ms[i];
+    }
+  }
+  const double peak_compression =
+      std::isnan(peak_time) ? NAN : std::min(peak_time / ramp, 1.0) * load.compression;
+  double peak_raw = 0.0;
+  for (std::size_t i = 0; i < rows_before.size() && times[i] <= searched_to; ++i) {
+    peak_raw = std::max(peak_raw, rows_before[i][0]);
+  }
+  const bool held_to_end = !skin_failed && !times.empty() && times.back() >= end - 1e-9;
+  const double end_force = held_to_end ? f.filtered_N.back() : NAN;
+  return SummaryEntries{{"peak_force_N", peak},
+                        {"peak_contact_force_N", peak_raw},
+                        {"peak_time_ms", peak_time},
+                        {"compression_at_peak", peak_compression},
+                        {"skin_failed", skin_failed ? 1.0 : 0.0},
+                        {"skin_failure_time_ms", skin_failed ? times[intact] : NAN},
+                        {"end_force_N", end_force},
+                        {"relaxed_fraction", peak > 0.0 ? 1.0 - end_force / peak : NAN},
+                        {"ramp_time_ms", ramp}};
+}
+
 SetupRun build(const CaseValues& v, material::Material skin) {
   const double R = v.number("tube_radius_mm");
   const double a = v.number("indenter_radius_mm");
@@ -59,109 +165,32 @@ SetupRun build(const CaseValues& v, material::Material skin) {
   const double speed = v.number("strain_rate_per_s") * 1.0e-3 * total; // mm/ms
   const double ramp = depth / speed;
   const double end = ramp + v.number("hold_ms");
-  solver::RigidBody indenter;
-  indenter.name = "indenter";
-  if (v.text("indenter") == "hemispherical") {
-    indenter.shape = solver::Sphere{Vec3(0, 0, a), a};
-  } else {
-    indenter.shape = sam::flat_face(v, "indenter_edge_radius_mm", a, 0.0);
-  }
-  indenter.fixed_dofs = {true, true, false};
   std::vector<std::pair<double, double>> travel{{0.0, 0.0}, {ramp, -depth}};
   if (end > ramp) {
     travel.emplace_back(end, -depth);
   }
-  indenter.motions.push_back(
-      {solver::RigidBody::Motion::Kind::displacement, 2, solver::Curve(std::move(travel))});
-  solver::RigidBody tube;
-  tube.name = "tube";
-  tube.shape = solver::Tube{Vec3(0, 0, -total), Vec3(0, 0, 1), R};
-  run.model.bodies = {indenter, tube};
-  solver::Contact on_indenter;
-  on_indenter.node_set = "top";
-  on_indenter.body = 0;
-  on_indenter.static_friction = on_indenter.dynamic_friction = v.number("indenter_friction");
-  solver::Contact on_wall;
-  on_wall.node_set = "outer";
-  on_wall.body = 1;
-  on_wall.static_friction = on_wall.dynamic_friction = v.number("wall_friction");
-  run.model.contacts = {on_indenter, on_wall};
+  add_indenter_and_tube(run, v, a, R, total, std::move(travel));
   apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = end;
 
   run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",
                        "wall_force_N", "skin_eroded_elements"};
-  constexpr std::size_t eroded_column = 4; // skin_eroded_elements
   run.probe.values = [total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
     const double travel = -row.bodies[0].displacement_mm(2);
     return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
                                4.0 * row.contact_force_N[1].head<2>().norm(),
                                double(row.eroded_elements)}; // only the skin law erodes
   };
-  // The penalty contact's force rings at the element frequencies: the load cell's record is
-  // low-passed like the impact force (zero-phase Butterworth).
   const auto order = static_cast<int>(v.integer("force_filter_order"));
   const double cutoff = v.number("force_cutoff_hz");
-  const auto force = [=](const std::vector<double>& times,
-                         const std::vector<std::vector<double>>& rows) {
-    std::vector<double> f;
-    for (const auto& r : rows) {
-      f.push_back(r[0]);
-    }
-    return sam::low_pass(times, f, order, cutoff);
-  };
+  const IndenterForce force{order, cutoff};
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
     return std::vector<SeriesTable>{
         sam::force_table("indenter_force", "contact_N", force(times, rows))};
   };
-  // The tissue's peak is that of the intact block: the record up to the last row before the
-  // first skin erosion, filtered alone (an erosion's force spike would otherwise be smeared
-  // into the filtered peak, or be the peak).
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
-    std::size_t intact = rows.size();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i][eroded_column] > 0.0) {
-        intact = i;
-        break;
-      }
-    }
-    const bool skin_failed = intact < rows.size();
-    const std::vector<double> before(times.begin(), times.begin() + std::ptrdiff_t(intact));
-    const std::vector<std::vector<double>> rows_before(rows.begin(),
-                                                       rows.begin() + std::ptrdiff_t(intact));
-    const sam::FilteredForce f =
-        before.size() >= 2 ? force(before, rows_before) : sam::FilteredForce{};
-    // A zero-phase filter keeps a record's last values: a record cut at an erosion ends on the
-    // eroding element's spike, so its last filter period (1 / cutoff) is not searched.
-    const double inf = std::numeric_limits<double>::infinity();
-    const double searched_to =
-        !skin_failed ? inf : (intact > 0 ? times[intact - 1] - 1.0e3 / cutoff : -inf);
-    double peak = 0.0;
-    double peak_time = NAN;
-    for (std::size_t i = 0; i < f.filtered_N.size() && f.times_ms[i] <= searched_to; ++i) {
-      if (f.filtered_N[i] > peak) {
-        peak = f.filtered_N[i];
-        peak_time = f.times_ms[i];
-      }
-    }
-    const double peak_compression =
-        std::isnan(peak_time) ? NAN : std::min(peak_time / ramp, 1.0) * v.number("compression");
-    double peak_raw = 0.0;
-    for (std::size_t i = 0; i < rows_before.size() && times[i] <= searched_to; ++i) {
-      peak_raw = std::max(peak_raw, rows_before[i][0]);
-    }
-    const bool held_to_end = !skin_failed && !times.empty() && times.back() >= end - 1e-9;
-    const double end_force = held_to_end ? f.filtered_N.back() : NAN;
-    return SummaryEntries{{"peak_force_N", peak},
-                          {"peak_contact_force_N", peak_raw},
-                          {"peak_time_ms", peak_time},
-                          {"compression_at_peak", peak_compression},
-                          {"skin_failed", skin_failed ? 1.0 : 0.0},
-                          {"skin_failure_time_ms", skin_failed ? times[intact] : NAN},
-                          {"end_force_N", end_force},
-                          {"relaxed_fraction", peak > 0.0 ? 1.0 - end_force / peak : NAN},
-                          {"ramp_time_ms", ramp}};
+    return relaxation_summary(times, rows, force, {ramp, end, v.number("compression")});
   };
   return run;
 }
