@@ -73,19 +73,8 @@ std::string paraview_script(const std::filesystem::path& dir, const std::vector<
   return text;
 }
 
-} // namespace
-
-FieldWriter::FieldWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
-
-void FieldWriter::write(const solver::ExplicitSolver& solver) {
-  if (frames_.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir_ / "fields", ec);
-    if (ec) {
-      throw OutputError(
-          fmt::format("{}: cannot write ({})", (dir_ / "fields").string(), ec.message()));
-    }
-  }
+/// The nodes at their current place, with node_id, displacement_mm and velocity_mm_per_ms.
+void add_points(vtkUnstructuredGrid* grid, const solver::ExplicitSolver& solver) {
   const mesh::Mesh& mesh = solver.model().mesh;
   const auto& u = solver.displacement_mm();
   const auto& v = solver.velocity_mm_per_ms();
@@ -102,6 +91,16 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
     displacement->SetTuple3(n, u[i](0), u[i](1), u[i](2));
     velocity->SetTuple3(n, v[i](0), v[i](1), v[i](2));
   }
+  grid->SetPoints(points);
+  grid->GetPointData()->AddArray(node_id);
+  grid->GetPointData()->AddArray(displacement);
+  grid->GetPointData()->AddArray(velocity);
+}
+
+/// The hexahedra with block_id, element_id, the Cauchy stress, von Mises, pressure, the largest
+/// stretch, damage, eroded (and hidden: vtkGhostType) and, for a law with one, the normal.
+void add_cells(vtkUnstructuredGrid* grid, const solver::ExplicitSolver& solver) {
+  const mesh::Mesh& mesh = solver.model().mesh;
   vtkNew<vtkCellArray> cells;
   const auto elements = static_cast<vtkIdType>(solver.cauchy_MPa().size());
   auto block_id = int_array("block_id", elements);
@@ -140,12 +139,7 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
     eroded->SetValue(e, solver.eroded()[i] != 0 ? 1 : 0);
     ghost->SetValue(e, solver.eroded()[i] != 0 ? vtkDataSetAttributes::HIDDENCELL : 0);
   }
-  vtkNew<vtkUnstructuredGrid> grid;
-  grid->SetPoints(points);
   grid->SetCells(VTK_HEXAHEDRON, cells);
-  grid->GetPointData()->AddArray(node_id);
-  grid->GetPointData()->AddArray(displacement);
-  grid->GetPointData()->AddArray(velocity);
   grid->GetCellData()->AddArray(block_id);
   grid->GetCellData()->AddArray(element_id);
   grid->GetCellData()->AddArray(stress);
@@ -163,6 +157,39 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
     }
     grid->GetCellData()->AddArray(normal);
   }
+}
+
+/// The rigid bodies' surfaces of frame `index` (fields/bodies_NNNNN.vtp); returns its name.
+std::string write_body_frame(const std::filesystem::path& dir, std::size_t index,
+                             const solver::ExplicitSolver& solver) {
+  const std::string body_name = fmt::format("fields/bodies_{:05d}.vtp", index);
+  vtkNew<vtkXMLPolyDataWriter> body_writer;
+  body_writer->SetFileName((dir / body_name).string().c_str());
+  body_writer->SetInputData(body_surfaces(solver.model(), solver.body_displacement_mm()));
+  body_writer->SetDataModeToAppended();
+  if (body_writer->Write() != 1) {
+    throw OutputError(fmt::format("{}: cannot write (VTK could not write the frame)",
+                                  (dir / body_name).string()));
+  }
+  return body_name;
+}
+
+} // namespace
+
+FieldWriter::FieldWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+void FieldWriter::write(const solver::ExplicitSolver& solver) {
+  if (frames_.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_ / "fields", ec);
+    if (ec) {
+      throw OutputError(
+          fmt::format("{}: cannot write ({})", (dir_ / "fields").string(), ec.message()));
+    }
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  add_points(grid, solver);
+  add_cells(grid, solver);
 
   const std::string name = fmt::format("fields/frame_{:05d}.vtu", frames_.size());
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
@@ -175,16 +202,7 @@ void FieldWriter::write(const solver::ExplicitSolver& solver) {
   }
   const bool bodies = !solver.model().bodies.empty();
   if (bodies) {
-    const std::string body_name = fmt::format("fields/bodies_{:05d}.vtp", frames_.size());
-    vtkNew<vtkXMLPolyDataWriter> body_writer;
-    body_writer->SetFileName((dir_ / body_name).string().c_str());
-    body_writer->SetInputData(body_surfaces(solver.model(), solver.body_displacement_mm()));
-    body_writer->SetDataModeToAppended();
-    if (body_writer->Write() != 1) {
-      throw OutputError(fmt::format("{}: cannot write (VTK could not write the frame)",
-                                    (dir_ / body_name).string()));
-    }
-    body_frames_.emplace_back(solver.time_ms(), body_name);
+    body_frames_.emplace_back(solver.time_ms(), write_body_frame(dir_, frames_.size(), solver));
     write_series(dir_ / "bodies.pvd", body_frames_);
   }
   if (frames_.empty()) {
