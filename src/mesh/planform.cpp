@@ -23,12 +23,9 @@ int graded_divisions(double length, double h1, double h2) {
   return std::max(1, static_cast<int>(std::lround(n)));
 }
 
-} // namespace
-
-Planform quarter_disc(const QuarterDiscSpec& spec) {
-  const double R = spec.radius_mm;
-  const double L = spec.mesh_size_mm;
-  const double W = spec.half_width_mm;
+/// Throws std::invalid_argument for a radius or mesh size out of range, or an outer square
+/// (half-width W, 0: none) that does not reach past the circle.
+void check_spec(double R, double L, double W) {
   if (!(R > 0.0) || !(L > 0.0) || !(L <= R)) {
     throw std::invalid_argument(fmt::format(
         "quarter disc: expected a radius > 0 and a mesh size in (0, radius], found {} and {} mm", R,
@@ -39,26 +36,20 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
         "quarter disc: expected an outer half-width beyond the circle (> {} mm), found {} mm",
         R + 0.5 * L, W));
   }
-  const int nc = std::max(2, static_cast<int>(std::lround(std::numbers::pi * R / (4.0 * L))));
-  const double a = 0.6 * R; // the core square's side in the quarter (before rounding)
-  // Radial cells of the ring: its longest radial line (on the axes, R - a) at most L long.
-  const int nr = std::max(2, static_cast<int>(std::ceil((R - a) / L - 1e-9)));
-  const int ns = 2 * nc; // cells along the circle
-  const double outer_size = spec.outer_mesh_size_mm > 0.0 ? spec.outer_mesh_size_mm : L;
-  const double circle_size = 0.5 * std::numbers::pi * R / ns;
-  const double grading = outer_size / circle_size;
-  const int no = W > 0.0 ? graded_divisions(W - R, circle_size, outer_size) : 0;
-  // Every quad becomes at least one element: refuse a planform that cannot fit before it is
-  // allocated.
-  check_size("quarter-disc planform", double(nc) * nc + double(ns) * (nr + no),
-             kOnePointElementBytes);
-  Planform p;
-  const auto core = [&](int i, int j) { return i + (nc + 1) * j; };
-  // The core: a rounded square, its outer sides blended with the circle of radius a that
-  // touches them on the axes, e = (1 - b) q + b a q / |q|. A sharp square corner leaves the
-  // ring's cells on the diagonal half as deep as on the axes and sheared (about half the
-  // stable time step of a square cell); b = 0.4 takes the corner in to 1.25 a. Interior by
-  // transfinite (Coons) interpolation of the four sides.
+}
+
+/// Point (i, j) of the core's (nc + 1)^2 grid.
+int core_point(int i, int j, int nc) {
+  return i + (nc + 1) * j;
+}
+
+/// The core: a rounded square, its outer sides blended with the circle of radius a that
+/// touches them on the axes, e = (1 - b) q + b a q / |q|. A sharp square corner leaves the
+/// ring's cells on the diagonal half as deep as on the axes and sheared (about half the
+/// stable time step of a square cell); b = 0.4 takes the corner in to 1.25 a. Interior by
+/// transfinite (Coons) interpolation of the four sides.
+void add_core(Planform& p, int nc, double a) {
+  const auto core = [nc](int i, int j) { return core_point(i, j, nc); };
   constexpr double kRounding = 0.4;
   const auto rounded = [&](Vec2 q) {
     return Vec2((1.0 - kRounding) * q + kRounding * a * q.normalized());
@@ -88,6 +79,31 @@ Planform quarter_disc(const QuarterDiscSpec& spec) {
       p.quads.push_back({core(i, j), core(i + 1, j), core(i + 1, j + 1), core(i, j + 1)});
     }
   }
+}
+
+} // namespace
+
+Planform quarter_disc(const QuarterDiscSpec& spec) {
+  const double R = spec.radius_mm;
+  const double L = spec.mesh_size_mm;
+  const double W = spec.half_width_mm;
+  check_spec(R, L, W);
+  const int nc = std::max(2, static_cast<int>(std::lround(std::numbers::pi * R / (4.0 * L))));
+  const double a = 0.6 * R; // the core square's side in the quarter (before rounding)
+  // Radial cells of the ring: its longest radial line (on the axes, R - a) at most L long.
+  const int nr = std::max(2, static_cast<int>(std::ceil((R - a) / L - 1e-9)));
+  const int ns = 2 * nc; // cells along the circle
+  const double outer_size = spec.outer_mesh_size_mm > 0.0 ? spec.outer_mesh_size_mm : L;
+  const double circle_size = 0.5 * std::numbers::pi * R / ns;
+  const double grading = outer_size / circle_size;
+  const int no = W > 0.0 ? graded_divisions(W - R, circle_size, outer_size) : 0;
+  // Every quad becomes at least one element: refuse a planform that cannot fit before it is
+  // allocated.
+  check_size("quarter-disc planform", double(nc) * nc + double(ns) * (nr + no),
+             kOnePointElementBytes);
+  Planform p;
+  const auto core = [nc](int i, int j) { return core_point(i, j, nc); };
+  add_core(p, nc, a);
   // Rings of 2 nc + 1 points each; ring 0 is the core's edge, from the x axis to the y axis.
   std::vector<std::vector<int>> rings(1);
   for (int s = 0; s <= ns; ++s) {
