@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
-  clang-format clang libomp-dev libclang-rt-dev doxygen
+  clang-format clang libomp-dev libclang-rt-dev doxygen universal-ctags
   libvtk9-dev
   libsqlite3-dev libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy

@@ -7,8 +7,9 @@
 # sanitizers; their code paths run under ASan in shorter tests), and three study checks (MPI
 # ranks, which OpenMPI's own allocations keep out of ASan; workers and threshold, 3 min each
 # there: the threads, store and scheduler run under ASan in the resume and report checks). `--all` also runs the slow validation runs
-# (ctest -L slow). The sources are checked against clang-format and the headers' Doxygen
-# comments (scripts/check_docs.sh) first. This is the README's
+# (ctest -L slow). The sources are checked against clang-format, the headers' Doxygen
+# comments (scripts/check_docs.sh) and the functions' length (scripts/check_function_length.sh)
+# first. This is the README's
 # test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +20,7 @@ if [ "${1:-}" = "--all" ]; then labels=(); fi
 bash scripts/install-deps.sh
 bash scripts/check_format.sh
 bash scripts/check_docs.sh
+bash scripts/check_function_length.sh
 cmake --preset release
 cmake --build --preset release
 ctest --preset release "${labels[@]}"
