@@ -2,7 +2,7 @@
 # check_function_length.sh — no function in src/ over 100 lines (issue 26, point 7), measured
 # by universal-ctags (definition line to closing brace). The functions still over it are listed
 # below with their length now: they may shrink, never grow, and none may join them. The list
-# goes as the solver's split (issue 26, point 1) and the calibration's steps land.
+# goes as the solver's split (issue 26, point 1) lands.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=100
@@ -11,7 +11,6 @@ declare -A allowed=(
   ["src/solver/explicit_solver_lanes.cpp packed_forces"]=260
   ["src/solver/explicit_solver.cpp run"]=206
   ["src/solver/explicit_solver_lanes.cpp packed_selective"]=153
-  ["src/fit/qlv_fit.cpp fit_qlv"]=132
   ["src/solver/explicit_solver.cpp element_force"]=114
 )
 failed=0

@@ -59,32 +59,8 @@ void ogden_bounds(SignRule rule, std::pair<double, double>& mu, std::pair<double
                      : std::pair{-30.0, 30.0};
 }
 
-} // namespace
-
-SignRule parse_signs(const std::string& text) {
-  if (text == "free") {
-    return SignRule::free;
-  }
-  if (text == "mu-positive") {
-    return SignRule::mu_positive;
-  }
-  if (text == "alpha-positive") {
-    return SignRule::alpha_positive;
-  }
-  if (text == "all-positive") {
-    return SignRule::all_positive;
-  }
-  if (text == "all-negative") {
-    return SignRule::all_negative;
-  }
-  throw std::invalid_argument(fmt::format(
-      "--signs: expected free, mu-positive, alpha-positive, all-positive or all-negative, found "
-      "'{}'",
-      text));
-}
-
-QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCurve>& tension,
-               const QlvFitOptions& o) {
+void check_options(const std::vector<LabCurve>& relaxation, const std::vector<LabCurve>& tension,
+                   const QlvFitOptions& o) {
   if (relaxation.empty() || tension.empty()) {
     throw std::invalid_argument(fmt::format(
         "fit qlv: expected at least one relaxation and one tension curve, found {} and {}",
@@ -95,20 +71,11 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
         "fit qlv: expected 1 to 4 Ogden terms and at least one Prony rate, found {} and {}",
         o.ogden_terms, o.prony_rates_per_s.size()));
   }
-  // The fitted part of each curve.
-  std::vector<LabCurve> sr = relaxation;
-  std::vector<LabCurve> dt;
-  for (const LabCurve& c : tension) {
-    dt.push_back(o.tension_range == TensionRange::all
-                     ? c
-                     : truncated(c, max_tangent_index(c.stretch, c.true_stress_MPa)));
-  }
-  const double s_sr = sum_abs(sr);
-  const double s_dt = sum_abs(dt);
-  const double w_sr = std::max(s_sr, s_dt) / s_sr;
-  const double w_dt = std::max(s_sr, s_dt) / s_dt;
-  const double scale = 1.0 / (w_sr * s_sr + w_dt * s_dt); // keeps the objective near 1
+}
 
+/// The search: mu_j, alpha_j within the sign rule's bounds, G_i in [0, 1]; sum mu alpha > 0 and
+/// sum G <= 1 as constraints; trust-region radii on the scale of the answer.
+Problem search_space(const QlvFitOptions& o) {
   const auto n = static_cast<std::size_t>(o.ogden_terms);
   const std::size_t np = o.prony_rates_per_s.size();
   Problem problem;
@@ -153,6 +120,99 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
       }
     }
   };
+  return problem;
+}
+
+/// The base set as the first start when it has the same shape (a published set is where a lab
+/// begins), clamped into the bounds.
+void add_base_start(Problem& problem, const QlvFitOptions& o) {
+  const auto n = static_cast<std::size_t>(o.ogden_terms);
+  const std::size_t np = o.prony_rates_per_s.size();
+  if (o.base.ogden.terms.size() == n && o.base.prony.terms.size() == np) {
+    std::vector<double> guess;
+    for (const material::OgdenTerm& t : o.base.ogden.terms) {
+      guess.push_back(t.mu_MPa);
+    }
+    for (const material::OgdenTerm& t : o.base.ogden.terms) {
+      guess.push_back(t.alpha);
+    }
+    for (const material::PronyTerm& t : o.base.prony.terms) {
+      guess.push_back(t.g);
+    }
+    for (std::size_t i = 0; i < guess.size(); ++i) {
+      guess[i] = std::clamp(guess[i], problem.lower[i], problem.upper[i]);
+    }
+    problem.initial_guesses.push_back(std::move(guess));
+  }
+}
+
+/// The fitted parameters and every curve's model response and N-RMSE (tension: over the part
+/// fitted; the response over the whole curve).
+QlvFit fitted(const Minimum& best, const QlvFitOptions& o, const std::vector<LabCurve>& sr,
+              const std::vector<LabCurve>& tension, const std::vector<LabCurve>& dt) {
+  QlvFit out;
+  out.parameters = trial(best.x, o);
+  out.objective = best.value;
+  out.evaluations = best.evaluations;
+  const material::Material law = material::QlvOgdenDamage(out.parameters);
+  for (const LabCurve& c : sr) {
+    std::vector<double> model = replay(law, c);
+    out.curves.push_back({c.path, c.family, c.true_stress_MPa.size(),
+                          nrmse(model, c.true_stress_MPa), std::move(model)});
+  }
+  for (std::size_t k = 0; k < tension.size(); ++k) { // the model over the whole curve
+    std::vector<double> model = replay(law, tension[k]);
+    const std::size_t fitted = dt[k].true_stress_MPa.size();
+    const std::vector<double> head(
+        model.begin(), model.begin() + static_cast<std::ptrdiff_t>(std::min(fitted, model.size())));
+    out.curves.push_back({tension[k].path, Family::tension, fitted,
+                          nrmse(head, dt[k].true_stress_MPa), std::move(model)});
+  }
+  return out;
+}
+
+} // namespace
+
+SignRule parse_signs(const std::string& text) {
+  if (text == "free") {
+    return SignRule::free;
+  }
+  if (text == "mu-positive") {
+    return SignRule::mu_positive;
+  }
+  if (text == "alpha-positive") {
+    return SignRule::alpha_positive;
+  }
+  if (text == "all-positive") {
+    return SignRule::all_positive;
+  }
+  if (text == "all-negative") {
+    return SignRule::all_negative;
+  }
+  throw std::invalid_argument(fmt::format(
+      "--signs: expected free, mu-positive, alpha-positive, all-positive or all-negative, found "
+      "'{}'",
+      text));
+}
+
+QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCurve>& tension,
+               const QlvFitOptions& o) {
+  check_options(relaxation, tension, o);
+  // The fitted part of each curve.
+  std::vector<LabCurve> sr = relaxation;
+  std::vector<LabCurve> dt;
+  for (const LabCurve& c : tension) {
+    dt.push_back(o.tension_range == TensionRange::all
+                     ? c
+                     : truncated(c, max_tangent_index(c.stretch, c.true_stress_MPa)));
+  }
+  const double s_sr = sum_abs(sr);
+  const double s_dt = sum_abs(dt);
+  const double w_sr = std::max(s_sr, s_dt) / s_sr;
+  const double w_dt = std::max(s_sr, s_dt) / s_dt;
+  const double scale = 1.0 / (w_sr * s_sr + w_dt * s_dt); // keeps the objective near 1
+
+  Problem problem = search_space(o);
   problem.objective = [&](const std::vector<double>& x) {
     std::optional<material::Material> law;
     try {
@@ -175,45 +235,10 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
     }
     return j * scale;
   };
-  // The base set is the first start when it has the same shape (a published set is where a
-  // lab begins), clamped into the bounds.
-  if (o.base.ogden.terms.size() == n && o.base.prony.terms.size() == np) {
-    std::vector<double> guess;
-    for (const material::OgdenTerm& t : o.base.ogden.terms) {
-      guess.push_back(t.mu_MPa);
-    }
-    for (const material::OgdenTerm& t : o.base.ogden.terms) {
-      guess.push_back(t.alpha);
-    }
-    for (const material::PronyTerm& t : o.base.prony.terms) {
-      guess.push_back(t.g);
-    }
-    for (std::size_t i = 0; i < guess.size(); ++i) {
-      guess[i] = std::clamp(guess[i], problem.lower[i], problem.upper[i]);
-    }
-    problem.initial_guesses.push_back(std::move(guess));
-  }
+  add_base_start(problem, o);
   const Minimum best = minimize(problem, o.search);
 
-  QlvFit out;
-  out.parameters = trial(best.x, o);
-  out.objective = best.value;
-  out.evaluations = best.evaluations;
-  const material::Material law = material::QlvOgdenDamage(out.parameters);
-  for (const LabCurve& c : sr) {
-    std::vector<double> model = replay(law, c);
-    out.curves.push_back({c.path, c.family, c.true_stress_MPa.size(),
-                          nrmse(model, c.true_stress_MPa), std::move(model)});
-  }
-  for (std::size_t k = 0; k < tension.size(); ++k) { // the model over the whole curve
-    std::vector<double> model = replay(law, tension[k]);
-    const std::size_t fitted = dt[k].true_stress_MPa.size();
-    const std::vector<double> head(
-        model.begin(), model.begin() + static_cast<std::ptrdiff_t>(std::min(fitted, model.size())));
-    out.curves.push_back({tension[k].path, Family::tension, fitted,
-                          nrmse(head, dt[k].true_stress_MPa), std::move(model)});
-  }
-  return out;
+  return fitted(best, o, sr, tension, dt);
 }
 
 } // namespace dermadyn::fit
