@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# measure_performance.sh [--quick] [OUT_DIR] — re-measures docs/performance.md's headline table
+# on this machine, so it cannot go stale: issue 25's figures, each with its target, in one run,
+# printed as a markdown table headed by the date, commit and machine (and written to
+# OUT_DIR/performance.md). --quick takes the benchmarks only (about 2 min); the full run adds
+# the main job (the baseline threshold search, as scripts/quickstart.sh runs it), the tube
+# test at its defaults and the pectoral 40 g cylinder impact at 1 mm (about 20 min on 2 cores).
+# Run it on an otherwise idle machine: shared cores move these figures by 15-25 %.
+#
+#   bash scripts/measure_performance.sh --quick      (after cmake --build --preset release)
+#   bash scripts/measure_performance.sh              (the full table; docs/performance.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=false
+if [ "${1:-}" = --quick ]; then quick=true; shift; fi
+out=${1:-out/performance}
+bin=build/release/apps/dermadyn
+bench=build/release/bench
+rm -rf "$out" && mkdir -p "$out"
+py=/usr/bin/python3
+
+# The solver bench's element-cycles per second for one argument set (Google Benchmark CSV).
+solver_rate() { # ARGS (e.g. 40/cycles:100/threads:1/packed:1/selective:0)
+  "$bench/dermadyn_bench_solver" --benchmark_filter="n:$1" --benchmark_format=csv 2>/dev/null |
+    $py -c 'import csv,sys; r=list(csv.DictReader(l for l in sys.stdin if l[0] in "n\"")); print(float(r[-1]["element_cycles_per_s"]))'
+}
+# Wall seconds of a dermadyn command (its own summary or study line is kept in OUT_DIR).
+wall() { # NAME COMMAND...
+  local name=$1
+  shift
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > "$out/$name.log" 2>&1
+  t1=$(date +%s.%N)
+  $py -c "print(f'{$t1 - $t0:.1f}')"
+}
+
+one_1=$(solver_rate "40/cycles:100/threads:1/packed:1/selective:0")
+one_2=$(solver_rate "40/cycles:100/threads:2/packed:1/selective:0")
+sel_1=$(solver_rate "40/cycles:20/threads:1/packed:1/selective:1")
+lane=$("$bench/dermadyn_bench" --benchmark_filter='LaneUpdate/skin_average/16384' \
+  --benchmark_format=csv 2>/dev/null | $py -c 'import csv,sys; r=list(csv.DictReader(l for l in sys.stdin if l[0] in "n\"")); print(1e9 / float(r[-1]["items_per_second"]))')
+
+rows=()
+row() { rows+=("| $1 | $2 | $3 |"); }
+fmt() { $py -c "print(f'{$1:$2}')"; }
+row "one-point skin elements, 1 thread (51,200-element bench)" \
+  "$(fmt "$one_1 / 1e6" .2f) M element-cycles/s" ">= 5 M per thread"
+row "one-point skin elements, 2 threads" \
+  "$(fmt "$one_2 / 1e6" .2f) M ($(fmt "$one_2 / $one_1" .2f)x)" ">= 1.85x"
+row "selectively reduced element, 1 thread" \
+  "$(fmt "1e6 / $sel_1" .2f) us per element-cycle" "<= 0.6 us"
+row "packed skin law per point (skin-average, 16,384 points)" "$(fmt "$lane" .1f) ns" "-"
+
+if ! $quick; then
+  "$bin" new study > "$out/study.yaml"
+  row "main job: the baseline threshold search (after the build)" \
+    "$(wall search "$bin" study "$out/study.yaml" --out "$out/search") s" "<= 150 s"
+  "$bin" new sam-relaxation field_interval_ms=0 > "$out/tube.yaml"
+  row "tube test at the default (0.66 travel)" \
+    "$(wall tube "$bin" run "$out/tube.yaml" --out "$out/tube") s" "<= 60 s"
+  "$bin" new sam-impact impactor_mass_g=40 velocity_m_s=11 mesh_size_mm=1 \
+    field_interval_ms=0 > "$out/cylinder.yaml"
+  row "pectoral 40 g cylinder validation impact at 1 mm" \
+    "$(wall cylinder "$bin" run "$out/cylinder.yaml" --out "$out/cylinder") s" "<= 20 s"
+fi
+
+{
+  echo "$(date -u +%Y-%m-%d), commit $(git rev-parse --short HEAD)$(git diff --quiet || echo '+changes'), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+  echo
+  echo "| figure | measured | target (issue 25) |"
+  echo "|---|---|---|"
+  printf '%s\n' "${rows[@]}"
+} | tee "$out/performance.md"
