@@ -35,8 +35,7 @@ std::string estimate(const study::Estimate& e, const char* unit, int digits) {
 }
 
 study::Impact impact_of(const RiskArgs& a, double mass_g, double radius_mm, bool cylinder) {
-  const bool held =
-      a.base == "held" || (a.base == "region" && setups::sam::body_region(a.region).base_held);
+  const bool held = setups::sam::base_held(a.base, setups::sam::body_region(a.region));
   return {mass_g, radius_mm, cylinder, a.region, !held, study::skin_uts_MPa(a.skin)};
 }
 

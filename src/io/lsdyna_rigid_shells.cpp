@@ -22,11 +22,8 @@ struct Frame {
   Vec3 e2;
   Vec3 axis;
 
-  Frame(const Vec3& o, const Vec3& a) : origin(o), axis(a) {
-    const Vec3 trial = std::abs(a(0)) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    e1 = (trial - trial.dot(a) * a).normalized();
-    e2 = a.cross(e1);
-  }
+  Frame(const Vec3& o, const Vec3& a)
+      : origin(o), e1(solver::any_normal(a)), e2(a.cross(e1)), axis(a) {}
   [[nodiscard]] Vec3 at(double r, double h, double angle) const {
     return origin + h * axis + r * (std::cos(angle) * e1 + std::sin(angle) * e2);
   }

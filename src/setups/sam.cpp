@@ -20,6 +20,10 @@ const std::vector<BodyRegion>& body_regions() {
   return regions;
 }
 
+bool base_held(std::string_view base, const BodyRegion& region) {
+  return base == "held" || (base == "region" && region.base_held);
+}
+
 std::string_view region_choices() {
   return "pectoralis-major|external-oblique|rectus-abdominis";
 }

@@ -23,6 +23,9 @@ struct BodyRegion {
 
 /// pectoralis-major, external-oblique, rectus-abdominis.
 [[nodiscard]] const std::vector<BodyRegion>& body_regions();
+/// Whether the base is held vertically for the `base` key's value (region | held | free) on
+/// `region`: held, or the region's own support (muscle on bone) for `region`.
+[[nodiscard]] bool base_held(std::string_view base, const BodyRegion& region);
 /// "a|b|c" for a choice key.
 [[nodiscard]] std::string_view region_choices();
 [[nodiscard]] const BodyRegion& body_region(std::string_view name);

@@ -90,8 +90,7 @@ void check_keys(const CaseValues& v, double a, double R) {
 void add_conditions(SetupRun& run, const CaseValues& v, const sam::BodyRegion& region,
                     double fine_radius) {
   run.model.fixed = {{"symmetry_x", {true, false, false}}, {"symmetry_y", {false, true, false}}};
-  const std::string base = v.text("base");
-  if (base == "held" || (base == "region" && region.base_held)) {
+  if (sam::base_held(v.text("base"), region)) {
     run.model.fixed.push_back({"bottom", {false, false, true}});
   }
   if (v.text("edge") == "fixed") {

@@ -10,13 +10,6 @@ namespace {
 
 using tensor::Vec3;
 
-/// A unit vector normal to `axis` (for points on the axis, where the radial direction is
-/// arbitrary: any choice gives the same distance).
-Vec3 any_normal(const Vec3& axis) {
-  const Vec3 trial = std::abs(axis(0)) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  return (trial - trial.dot(axis) * axis).normalized();
-}
-
 /// Radial distance from the line (origin, axis) and the unit radial direction.
 std::pair<double, Vec3> radial(const Vec3& relative, const Vec3& axis) {
   const Vec3 r = relative - relative.dot(axis) * axis;
@@ -108,6 +101,11 @@ struct Validate {
 };
 
 } // namespace
+
+Vec3 any_normal(const Vec3& axis) {
+  const Vec3 trial = std::abs(axis(0)) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  return (trial - trial.dot(axis) * axis).normalized();
+}
 
 SurfaceDistance distance(const Shape& shape, const Vec3& x_mm, const Vec3& offset_mm) {
   return std::visit(DistanceTo{x_mm, offset_mm}, shape);

@@ -70,6 +70,9 @@ struct SurfaceDistance {
 /// radii and lengths; `name` leads the message.
 void validate(const Shape& shape, const std::string& name);
 
+/// A unit vector normal to the unit vector `axis` (the radial direction of a point on an axis,
+/// where any choice gives the same distance; the first axis of a frame about `axis`).
+[[nodiscard]] tensor::Vec3 any_normal(const tensor::Vec3& axis);
 /// "sphere", "cylinder", "plane", "hole-plate" or "tube".
 [[nodiscard]] const char* shape_kind(const Shape& shape);
 

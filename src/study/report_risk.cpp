@@ -1,7 +1,7 @@
 // The merged risk function's part of a study report: risk.yaml (the function, for `dermadyn
 // risk`), risk.md (its parameters, the leave-one-configuration-out check, the likelihood
 // against separate fits, the model risk at the literature points and at the munitions of
-// table 13) and risk_points.csv (for the plot).
+// table 13) and risk_curves.csv (for the plot).
 
 #include "study/report_tables.hpp"
 #include "study/risk.hpp"
@@ -140,22 +140,13 @@ void literature(std::ostream& md, const StudyAnalysis& a, const RiskFunction& f)
 /// risk_curves.csv: per configuration, over its sectional densities, the energy densities of
 /// 10, 50 (with its interval) and 90 % risk of the merged function, and the 50 % of the
 /// configuration's own fit (for scripts/plot_study.py's risk.png).
-void curves(const std::filesystem::path& dir, const StudyAnalysis& a, const RiskFunction& f) {
+void curves(const std::filesystem::path& dir, const StudyAnalysis& a, const RiskFunction& f,
+            const RiskValidation& validation) {
   io::OutputFile out = open(dir / "risk_curves.csv");
   out << "configuration,sectional_density_g_cm2,e10_J_cm2,e50_J_cm2,e50_lo_J_cm2,e50_hi_J_cm2,"
          "e90_J_cm2,e50_alone_J_cm2\n";
   for (int k = 0; k < int(a.study.configurations.size()); ++k) {
-    std::vector<Threshold> own;
-    for (const Threshold& t : a.thresholds) {
-      if (t.configuration == k) {
-        own.push_back(t);
-      }
-    }
-    std::optional<RiskFunction> alone;
-    try {
-      alone = fit_risk(a.study, own);
-    } catch (const std::invalid_argument&) {
-    }
+    const std::optional<RiskFunction>& alone = validation.alone[std::size_t(k)];
     const double r = a.study.configurations[std::size_t(k)].impactor_radius_mm;
     const auto [lo, hi] = std::minmax_element(a.study.masses_g.begin(), a.study.masses_g.end());
     for (int i = 0; i <= 40; ++i) {
@@ -192,9 +183,10 @@ void write_risk(const std::filesystem::path& dir, const StudyAnalysis& a) {
   f.provenance = fmt::format("{} (dermadyn report {})", f.provenance, dir.string());
   io::write_file(dir / "risk.yaml", risk_yaml(f));
   parameters(md, f);
-  leave_one_out(md, a, validate_risk(a.study, a.thresholds));
+  const RiskValidation validation = validate_risk(a.study, a.thresholds, f);
+  leave_one_out(md, a, validation);
   literature(md, a, f);
-  curves(dir, a, f);
+  curves(dir, a, f, validation);
   md << "![Merged risk function](risk.png)\n";
   md.commit();
 }

@@ -9,6 +9,7 @@
 #include "io/yaml_reader.hpp"
 #include "point/driver.hpp"
 #include "setups/sam.hpp"
+#include "study/study_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,26 +21,6 @@ namespace dermadyn::study {
 namespace {
 
 constexpr double kZ95 = 1.959963984540054; // the two-sided 95 % normal quantile
-
-/// A configuration's value of a sam-impact key: its own, the study's, then the default.
-std::string key_value(const StudyDefinition& study, int configuration, std::string_view key) {
-  for (const auto& [k, v] : study.configurations[std::size_t(configuration)].case_keys) {
-    if (k == key) {
-      return v;
-    }
-  }
-  for (const auto& [k, v] : study.case_keys) {
-    if (k == key) {
-      return v;
-    }
-  }
-  for (const setups::CaseKey& k : setups::all_keys(setups::find_setup("sam-impact"))) {
-    if (k.key == key) {
-      return std::string(k.default_value);
-    }
-  }
-  throw std::logic_error(fmt::format("sam-impact has no key {}", key));
-}
 
 /// Greedily the columns (intercept first) that are not constant and add to the rank of the
 /// centred design, keeping at least one observation more than parameters.
@@ -127,16 +108,16 @@ double skin_uts_MPa(const std::string& skin) {
 }
 
 Impact configuration_impact(const StudyDefinition& study, int configuration, double mass_g) {
-  const std::string region = key_value(study, configuration, "region");
-  const std::string base = key_value(study, configuration, "base");
-  const bool held =
-      base == "held" || (base == "region" && setups::sam::body_region(region).base_held);
+  const auto value = [&](std::string_view key) {
+    return configuration_value(study, configuration, key);
+  };
+  const std::string region = value("region");
   return {mass_g,
           study.configurations[std::size_t(configuration)].impactor_radius_mm,
-          key_value(study, configuration, "impactor") == "cylinder",
+          value("impactor") == "cylinder",
           region,
-          !held,
-          skin_uts_MPa(key_value(study, configuration, "material"))};
+          !setups::sam::base_held(value("base"), setups::sam::body_region(region)),
+          skin_uts_MPa(value("material"))};
 }
 
 RiskFunction fit_risk(const StudyDefinition& study, const std::vector<Threshold>& thresholds,
@@ -356,10 +337,9 @@ RiskFunction read_risk_yaml(const std::filesystem::path& path) {
   return f;
 }
 
-RiskValidation validate_risk(const StudyDefinition& study,
-                             const std::vector<Threshold>& thresholds) {
+RiskValidation validate_risk(const StudyDefinition& study, const std::vector<Threshold>& thresholds,
+                             const RiskFunction& merged) {
   RiskValidation v{};
-  const RiskFunction merged = fit_risk(study, thresholds);
   v.merged_aic = merged.fit.aic;
   v.merged_log_likelihood = merged.fit.log_likelihood;
   const int n = int(study.configurations.size());
@@ -372,11 +352,12 @@ RiskValidation validate_risk(const StudyDefinition& study,
         own.push_back(t);
       }
     }
+    v.alone.emplace_back();
     if (own.empty()) {
       continue;
     }
     try {
-      const RiskFunction f = fit_risk(study, own);
+      const RiskFunction& f = v.alone.back().emplace(fit_risk(study, own));
       v.separate_aic += f.fit.aic;
       v.separate_log_likelihood += f.fit.log_likelihood;
     } catch (const std::invalid_argument&) {

@@ -90,7 +90,8 @@ struct RiskAnswer {
 [[nodiscard]] RiskFunction read_risk_yaml(const std::filesystem::path& path);
 
 /// Leave one configuration out: each configuration's six thresholds predicted by the function
-/// fitted to the others, and the per-configuration fits' likelihood against the merged one.
+/// fitted to the others, and the per-configuration fits (and their likelihood) against the
+/// merged function `merged` (fit_risk of every threshold).
 struct LeaveOneOut {
   std::string configuration;
   std::vector<double> mass_g;
@@ -100,12 +101,15 @@ struct LeaveOneOut {
 };
 struct RiskValidation {
   std::vector<LeaveOneOut> left_out;
+  /// Each configuration fitted alone (nullopt: no thresholds, or too few for a fit).
+  std::vector<std::optional<RiskFunction>> alone;
   double merged_aic;
   double separate_aic; ///< the sum over configurations fitted alone (ln SD, ln SD^2)
   double merged_log_likelihood;
   double separate_log_likelihood;
 };
 [[nodiscard]] RiskValidation validate_risk(const StudyDefinition& study,
-                                           const std::vector<Threshold>& thresholds);
+                                           const std::vector<Threshold>& thresholds,
+                                           const RiskFunction& merged);
 
 } // namespace dermadyn::study

@@ -58,15 +58,26 @@ std::pair<std::string, std::string> check_case_key(const std::string& key,
   return {};
 }
 
-double radius_of(const KeyValues& config, const KeyValues& common) {
+/// A sam-impact key's text: the configuration's, else the study's `case` value, else the
+/// set-up's default.
+std::string value_of(const KeyValues& config, const KeyValues& common, std::string_view key) {
   for (const KeyValues* kv : {&config, &common}) {
-    for (const auto& [key, value] : *kv) {
-      if (key == "impactor_radius_mm") {
-        return std::stod(value);
+    for (const auto& [k, value] : *kv) {
+      if (k == key) {
+        return value;
       }
     }
   }
-  return std::stod(std::string(find_key("impactor_radius_mm")->default_value));
+  const setups::CaseKey* k = find_key(key);
+  if (k == nullptr) {
+    throw std::logic_error(
+        fmt::format("study: {} is not a sam-impact key of a configuration", key));
+  }
+  return std::string(k->default_value);
+}
+
+double radius_of(const KeyValues& config, const KeyValues& common) {
+  return std::stod(value_of(config, common, "impactor_radius_mm"));
 }
 
 /// Reads a map of sam-impact keys (the `case` map or a configuration).
@@ -209,6 +220,12 @@ StudyDefinition read_study(const std::string& path) {
     ++i;
   }
   return s;
+}
+
+std::string configuration_value(const StudyDefinition& study, int configuration,
+                                std::string_view key) {
+  return value_of(study.configurations.at(std::size_t(configuration)).case_keys, study.case_keys,
+                  key);
 }
 
 std::string case_file_text(const StudyDefinition& study, const CaseSpec& c) {

@@ -18,6 +18,7 @@
 #include "study/study.hpp"
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,11 @@ namespace dermadyn::study {
 /// key, which goes to the `case` map; checked like file values (file "command line").
 [[nodiscard]] std::string
 study_yaml(const std::vector<std::pair<std::string, std::string>>& assignments);
+
+/// The text of sam-impact key `key` for configuration `configuration`: its own value, else the
+/// study's `case` value, else the set-up's default (what its case files hold).
+[[nodiscard]] std::string configuration_value(const StudyDefinition& study, int configuration,
+                                              std::string_view key);
 
 /// The sam-impact case file of one case: the set-up's defaults, the study's `case` keys, the
 /// configuration's keys, then the case's mass and velocity.
