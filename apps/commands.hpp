@@ -16,9 +16,11 @@ void add_point_command(CLI::App& app, Action& action);
 void add_material_command(CLI::App& app, Action& action);
 /// Adds `dermadyn export lsdyna CASE.yaml --out DIR`.
 void add_export_command(CLI::App& app, Action& action);
+/// Adds `dermadyn import lsdyna DECK.k --units U --out DIR`.
+void add_import_command(CLI::App& app, Action& action);
 /// Adds `dermadyn new SETUP [key=value ...]`.
 void add_new_command(CLI::App& app, Action& action);
-/// Adds `dermadyn run CASE.yaml [--out DIR] [--threads N]`.
+/// Adds `dermadyn run CASE.yaml|DECK.k [--units U] [--out DIR] [--threads N]`.
 void add_run_command(CLI::App& app, Action& action);
 /// Adds `dermadyn data metrics|corridor|filter|compare|ranksum`.
 void add_data_command(CLI::App& app, Action& action);

@@ -23,6 +23,7 @@ namespace {
 struct ExportArgs {
   std::string case_file;
   std::string out;
+  bool long_format = false;
 };
 
 int export_lsdyna(const ExportArgs& a) {
@@ -30,7 +31,8 @@ int export_lsdyna(const ExportArgs& a) {
   const solver::Model& model = loaded.run.model;
   const std::filesystem::path stem = std::filesystem::path(a.case_file).stem();
   const io::DeckSource source{fmt::format("dermadyn {}: {}", loaded.setup->name, stem.string()),
-                              a.case_file, loaded.values.number("field_interval_ms")};
+                              a.case_file, loaded.values.number("field_interval_ms"),
+                              a.long_format};
   const std::string deck = io::lsdyna_deck(model, source);
   std::filesystem::create_directories(a.out);
   const std::filesystem::path path = std::filesystem::path(a.out) / (stem.string() + ".k");
@@ -51,6 +53,8 @@ void add_export_command(CLI::App& app, Action& action) {
       cmd->add_subcommand("lsdyna", "Write a case as an LS-DYNA keyword deck (DIR/CASE.k)");
   lsdyna->add_option("case", args->case_file, "case file (.yaml)")->required();
   lsdyna->add_option("--out", args->out, "output folder")->required();
+  lsdyna->add_flag("--long", args->long_format,
+                   "long format (LONG=Y, 20-character fields): numbers keep their digits");
   lsdyna->callback([args, &action] { action = [args] { return export_lsdyna(*args); }; });
 }
 

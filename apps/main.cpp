@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   dermadyn::apps::add_new_command(app, action);
   dermadyn::apps::add_run_command(app, action);
   dermadyn::apps::add_export_command(app, action);
+  dermadyn::apps::add_import_command(app, action);
   dermadyn::apps::add_data_command(app, action);
   dermadyn::apps::add_fit_command(app, action);
   dermadyn::apps::add_study_command(app, action);

@@ -7,6 +7,7 @@
 
 #include "apps/commands.hpp"
 #include "io/case_runner.hpp"
+#include "io/deck_case.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -21,8 +22,25 @@ namespace {
 struct RunArgs {
   std::string case_file;
   std::string out;
+  std::string units;
   int threads = 0;
 };
+
+/// A case file, or a keyword deck in the declared units (required: no silent default).
+io::LoadedCase load(const RunArgs& a) {
+  if (!io::is_keyword_deck(a.case_file)) {
+    if (!a.units.empty()) {
+      throw io::InputError(a.case_file, 0, "--units", "a keyword deck (.k) to go with it",
+                           "a case file");
+    }
+    return io::load_case(a.case_file);
+  }
+  if (a.units.empty()) {
+    throw io::InputError(a.case_file, 0, "--units",
+                         "the deck's unit system: " + io::deck_unit_names(), "none given");
+  }
+  return io::load_deck_case(a.case_file, io::deck_units(a.units));
+}
 
 /// Set by the first SIGINT or SIGTERM: the run ends after the cycle it is in, with its summary
 /// and tables written. The handler is then the default again, so a second signal ends the
@@ -47,7 +65,7 @@ void catch_stop_signals() {
 }
 
 int run_run(const RunArgs& a) {
-  io::LoadedCase loaded = io::load_case(a.case_file);
+  io::LoadedCase loaded = load(a);
   const std::string out =
       a.out.empty() ? std::filesystem::path(a.case_file).replace_extension("").string() : a.out;
   catch_stop_signals();
@@ -78,7 +96,9 @@ int run_run(const RunArgs& a) {
 void add_run_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a case file");
-  cmd->add_option("case", args->case_file, "case file (.yaml)")->required();
+  cmd->add_option("case", args->case_file, "case file (.yaml) or LS-DYNA keyword deck (.k)")
+      ->required();
+  cmd->add_option("--units", args->units, "a keyword deck's unit system: " + io::deck_unit_names());
   cmd->add_option("--out", args->out, "output folder (default: the case file's name)");
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));

@@ -7,7 +7,8 @@ add_executable(dermadyn_tests
   qlv_verification_test.cpp other_laws_test.cpp lanes_test.cpp point_driver_test.cpp
   material_file_test.cpp mesh_test.cpp hex8_test.cpp solver_test.cpp contact_test.cpp case_test.cpp table_csv_test.cpp
   data_test.cpp fit_test.cpp sam_test.cpp study_test.cpp validate_test.cpp size_limit_test.cpp
-  field_writer_test.cpp through_thickness_test.cpp lsdyna_deck_test.cpp risk_test.cpp)
+  field_writer_test.cpp through_thickness_test.cpp lsdyna_deck_test.cpp risk_test.cpp
+  lsdyna_import_test.cpp)
 target_include_directories(dermadyn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dermadyn_tests PRIVATE dermadyn_io dermadyn_solver dermadyn_data dermadyn_fit dermadyn_study dermadyn_validate
   GTest::gtest_main)

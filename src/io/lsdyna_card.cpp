@@ -109,17 +109,18 @@ std::string lsdyna_comment(const std::string& text) {
   return out.append(line).append("\n");
 }
 
-std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid) {
+std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid, int width) {
   const std::vector<double> cm = umat_constants(law);
   const material::QlvOgdenDamageParameters& p = law.parameters();
-  const auto field = [](const std::string& s) { return fmt::format("{:>10}", s); };
+  const auto field = [width](const std::string& s) { return fmt::format("{:>{}}", s, width); };
   std::string out;
   out += fmt::format("$ dermadyn skin set '{}' as user material 41 (lsdyna/umat_skin.f)\n", p.name);
   out += lsdyna_comment("source: " + p.source);
   out += "$ units: mm, ms, g, N, MPa (density g/mm^3, Prony rates 1/ms)\n";
   out += "*MAT_USER_DEFINED_MATERIAL_MODELS\n";
   out += "$      MID        RO        MT       LMC       NHV    IORTHO     IBULK        IG\n";
-  out += field(std::to_string(mid)) + field(lsdyna_field(p.density_g_per_mm3)) + field("41") +
+  out += field(std::to_string(mid)) +
+         field(lsdyna_field(p.density_g_per_mm3, static_cast<std::size_t>(width))) + field("41") +
          field(std::to_string(cm.size())) + field(std::to_string(umat_history_count(law))) +
          field("0") + field("1") + field("2") + "\n";
   out += "$    IVECT     IFAIL    ITHERM    IHYPER      IEOS      LMCA\n";
@@ -131,7 +132,7 @@ std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int m
     out += fmt::format("$ P{}-P{}\n", i + 1, std::min(i + 8, cm.size()));
     std::string line;
     for (std::size_t k = i; k < std::min(i + 8, cm.size()); ++k) {
-      line += field(lsdyna_field(cm[k]));
+      line += field(lsdyna_field(cm[k], static_cast<std::size_t>(width)));
     }
     out += line + "\n";
   }

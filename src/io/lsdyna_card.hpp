@@ -27,8 +27,10 @@ inline constexpr std::size_t kUmatConstants = 36;
 [[nodiscard]] int umat_history_count(const material::QlvOgdenDamage& law);
 /// A complete *MAT_USER_DEFINED_MATERIAL_MODELS card (fixed format, 10-character fields) with
 /// material id `mid`: MT 41, LMC, NHV, IBULK 1, IG 2, IFAIL 1, IHYPER 1, then the constants,
-/// with comment lines naming each and the unit system. Throws as umat_constants.
-[[nodiscard]] std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid);
+/// with comment lines naming each and the unit system; `width` 20 for a long-format deck.
+/// Throws as umat_constants.
+[[nodiscard]] std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid,
+                                                    int width = 10);
 /// `text` as comment lines ("$ ..."), wrapped at word boundaries to 80 characters.
 [[nodiscard]] std::string lsdyna_comment(const std::string& text);
 /// `value` in at most `width` characters (10: a fixed-format field; 16 or 20 for *NODE and

@@ -2,6 +2,7 @@
 
 #include "io/lsdyna_card.hpp"
 #include "io/lsdyna_rigid_shells.hpp"
+#include "io/lsdyna_tags.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -13,16 +14,6 @@ namespace dermadyn::io {
 namespace {
 
 using tensor::Vec3;
-
-std::string i10(long v) {
-  return fmt::format("{:>10}", v);
-}
-std::string r10(double v) {
-  return fmt::format("{:>10}", lsdyna_field(v));
-}
-std::string i8(long v) {
-  return fmt::format("{:>8}", v);
-}
 
 /// Section ids: one-point solids (ELFORM 1), selectively reduced solids (ELFORM 2), rigid
 /// shells; one hourglass card.
@@ -76,7 +67,8 @@ material::QlvOgdenDamage as_user_material(const material::OgdenProny& law) {
 
 class DeckWriter {
 public:
-  DeckWriter(const solver::Model& m, const DeckSource& s) : m_(m), s_(s) {
+  DeckWriter(const solver::Model& m, const DeckSource& s)
+      : m_(m), s_(s), w_(s.long_format ? 20 : 10), w8_(s.long_format ? 20 : 8) {
     solid_parts();
     for (const solver::RigidBody& b : m_.bodies) {
       shells_.push_back(rigid_shell_mesh(b.shape, m_.mesh.coordinates_mm, kRigidShellThickness));
@@ -103,6 +95,16 @@ public:
 
 private:
   void line(const std::string& text) { (out_ += text) += '\n'; }
+
+  /// Fields of the deck's format: 10 characters (8 for ids of element and node cards), or 20
+  /// for each in long format.
+  std::string i10(long v) const { return fmt::format("{:>{}}", v, w_); }
+  std::string r10(double v) const { return fmt::format("{:>{}}", lsdyna_field(v, w_), w_); }
+  std::string i8(long v) const { return fmt::format("{:>{}}", v, w8_); }
+  std::string r16(double v) const {
+    const std::size_t w = s_.long_format ? 20 : 16;
+    return fmt::format("{:>{}}", lsdyna_field(v, w), w);
+  }
 
   int rigid_part(std::size_t body) const { return static_cast<int>(parts_.size() + body + 1); }
   int rigid_material(std::size_t body) const {
@@ -138,7 +140,7 @@ private:
   }
 
   void header() {
-    line("*KEYWORD");
+    line(s_.long_format ? "*KEYWORD LONG=Y" : "*KEYWORD");
     out_ +=
         lsdyna_comment("dermadyn export: a keyword deck of the model built from " + s_.case_file);
     line("$ units: mm, ms, g, N, MPa (consistent: density g/mm^3, velocity mm/ms = m/s,");
@@ -211,7 +213,7 @@ private:
   }
 
   void material(const material::QlvOgdenDamage& law, int mid) {
-    out_ += lsdyna_user_material_card(law, mid);
+    out_ += lsdyna_user_material_card(law, mid, w_);
   }
 
   void material(const material::OgdenProny& law, int mid) {
@@ -249,6 +251,17 @@ private:
                                        "{:g} MPa, g_inf = {:g}",
                                        p.name, g0, k, g_inf));
     line("*MAT_OGDEN_RUBBER");
+    std::vector<double> exact{p.ogden.poisson_ratio, static_cast<double>(p.ogden.terms.size())};
+    for (const material::OgdenTerm& t : p.ogden.terms) {
+      exact.insert(exact.end(), {t.mu_MPa, t.alpha});
+    }
+    exact.push_back(static_cast<double>(p.prony.terms.size()));
+    for (const material::PronyTerm& t : p.prony.terms) {
+      exact.insert(exact.end(), {t.g, t.beta_per_ms});
+    }
+    for (const std::string& tag : tag_lines(kLawTag, "decoupled-ogden-prony", exact)) {
+      line("$" + tag); // dermadyn's own parameters, which the card holds to rounding
+    }
     line("$      MID        RO        PR         N        NV");
     line(i10(mid) + r10(p.density_g_per_mm3) + r10(nu) + i10(0) +
          i10(static_cast<long>(p.prony.terms.size())));
@@ -283,6 +296,10 @@ private:
       const SolidPart& p = parts_[i];
       line("*PART");
       line(p.name);
+      for (const std::string& tag :
+           tag_lines(kBlockTag, m_.mesh.blocks[static_cast<std::size_t>(p.block)].name, {})) {
+        line("$" + tag); // the block a one-point part of a selective block belongs to
+      }
       line("$      PID     SECID       MID     EOSID      HGID");
       const int mid = m_.mesh.blocks[static_cast<std::size_t>(p.block)].material + 1;
       line(i10(static_cast<long>(i + 1)) + i10(p.selective ? kSelectiveSection : kOnePointSection) +
@@ -295,8 +312,7 @@ private:
     line("$    NID               X               Y               Z      TC      RC");
     int id = 1;
     const auto node = [&](const Vec3& x) {
-      line(fmt::format("{:>8}{:>16}{:>16}{:>16}{:>8}{:>8}", id++, lsdyna_field(x(0), 16),
-                       lsdyna_field(x(1), 16), lsdyna_field(x(2), 16), 0, 0));
+      line(i8(id++) + r16(x(0)) + r16(x(1)) + r16(x(2)) + i8(0) + i8(0));
     };
     for (const Vec3& x : m_.mesh.coordinates_mm) {
       node(x);
@@ -491,6 +507,9 @@ private:
     const bool free = body.mass_g > 0.0 && body.motions.empty();
     line(free ? "*PART_INERTIA" : "*PART");
     line(body.name);
+    for (const std::string& tag : shape_tag(body.shape)) { // the exact surface, for dermadyn import
+      line("$" + tag);
+    }
     line("$      PID     SECID       MID");
     line(i10(rigid_part(b)) + i10(kShellSection) + i10(rigid_material(b)));
     if (!free) {
@@ -547,6 +566,8 @@ private:
 
   const solver::Model& m_;
   const DeckSource& s_;
+  const int w_;
+  const int w8_;
   std::string out_;
   std::string curves_;
   int next_curve_ = 1;

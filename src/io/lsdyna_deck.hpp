@@ -23,6 +23,9 @@ struct DeckSource {
   std::string case_file; ///< the case file it was built from
   /// *DATABASE_BINARY_D3PLOT's interval (ms); 0: a fiftieth of the end time.
   double field_interval_ms = 0.0;
+  /// LONG=Y: every field 20 characters, so that numbers keep (nearly) all their digits: the
+  /// form `dermadyn import` reads back to within 1e-15 of the model.
+  bool long_format = false;
 };
 
 /// Thickness of the rigid bodies' shells (mm); their mid-surface lies half of it inside the

@@ -1,8 +1,13 @@
 #include "io/lsdyna_rigid_shells.hpp"
 
+#include "io/lsdyna_tags.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
+#include <sstream>
+#include <vector>
 
 namespace dermadyn::io {
 namespace {
@@ -224,6 +229,84 @@ ShellMesh rigid_shell_mesh(const solver::Shape& shape, std::span<const tensor::V
     }
   }
   return m;
+}
+
+} // namespace dermadyn::io
+
+namespace dermadyn::io {
+namespace {
+
+std::vector<double> shape_numbers(const solver::Shape& shape) {
+  const auto vec = [](const Vec3& v) { return std::vector<double>{v(0), v(1), v(2)}; };
+  const auto join = [](std::vector<double> a, std::initializer_list<double> b) {
+    a.insert(a.end(), b);
+    return a;
+  };
+  if (const auto* s = std::get_if<solver::Sphere>(&shape)) {
+    return join(vec(s->centre_mm), {s->radius_mm});
+  }
+  if (const auto* c = std::get_if<solver::Cylinder>(&shape)) {
+    return join(join(vec(c->face_centre_mm), {c->axis(0), c->axis(1), c->axis(2)}),
+                {c->radius_mm, c->length_mm, c->edge_radius_mm});
+  }
+  if (const auto* p = std::get_if<solver::Plane>(&shape)) {
+    return join(vec(p->point_mm), {p->normal(0), p->normal(1), p->normal(2)});
+  }
+  if (const auto* h = std::get_if<solver::HolePlate>(&shape)) {
+    return join(join(vec(h->point_mm), {h->normal(0), h->normal(1), h->normal(2)}),
+                {h->hole_radius_mm, h->edge_radius_mm});
+  }
+  const auto& t = std::get<solver::Tube>(shape);
+  return join(join(vec(t.point_mm), {t.axis(0), t.axis(1), t.axis(2)}), {t.inner_radius_mm});
+}
+
+} // namespace
+
+std::vector<std::string> shape_tag(const solver::Shape& shape) {
+  return tag_lines(kShapeTag, solver::shape_kind(shape), shape_numbers(shape));
+}
+
+std::optional<solver::Shape> parse_shape_tag(std::span<const std::string_view> comments,
+                                             double length_mm) {
+  const std::optional<CommentTag> tag = read_tag(comments, kShapeTag);
+  if (!tag) {
+    return std::nullopt;
+  }
+  const std::string& kind = tag->kind;
+  const std::vector<double>& v = tag->values;
+  const auto need = [&](std::size_t n) {
+    if (v.size() != n) {
+      throw std::invalid_argument(
+          fmt::format("expected a {} tag with {} numbers, found {}", kind, n, v.size()));
+    }
+  };
+  const auto point = [&](std::size_t i) {
+    return Vec3(v[i] * length_mm, v[i + 1] * length_mm, v[i + 2] * length_mm);
+  };
+  const auto axis = [&](std::size_t i) { return Vec3(v[i], v[i + 1], v[i + 2]); };
+  if (kind == "sphere") {
+    need(4);
+    return solver::Sphere{point(0), v[3] * length_mm};
+  }
+  if (kind == "cylinder") {
+    need(9);
+    return solver::Cylinder{point(0), axis(3), v[6] * length_mm, v[7] * length_mm,
+                            v[8] * length_mm};
+  }
+  if (kind == "plane") {
+    need(6);
+    return solver::Plane{point(0), axis(3)};
+  }
+  if (kind == "hole-plate") {
+    need(8);
+    return solver::HolePlate{point(0), axis(3), v[6] * length_mm, v[7] * length_mm};
+  }
+  if (kind == "tube") {
+    need(7);
+    return solver::Tube{point(0), axis(3), v[6] * length_mm};
+  }
+  throw std::invalid_argument(fmt::format(
+      "expected a shape sphere, cylinder, plane, hole-plate or tube, found '{}'", kind));
 }
 
 } // namespace dermadyn::io

@@ -12,7 +12,10 @@
 #include "solver/rigid_surface.hpp"
 
 #include <array>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace dermadyn::io {
@@ -32,5 +35,18 @@ inline constexpr int kShellSegments = 48;
 [[nodiscard]] ShellMesh rigid_shell_mesh(const solver::Shape& shape,
                                          std::span<const tensor::Vec3> extent_mm,
                                          double thickness_mm);
+
+/// The comment lines (their text after the '$', each under 80 characters) that carry `shape`
+/// exactly, every number to 17 digits, lengths in mm; the importer reads them back instead of
+/// fitting a shape to the shells: " dermadyn-shape: sphere", then " dermadyn-shape+ X Y Z"
+/// lines of up to three numbers: sphere centre, radius; cylinder face centre, axis, radius,
+/// length, edge radius; plane point, normal; hole-plate point, normal, hole radius, edge
+/// radius; tube point, axis, inner radius.
+[[nodiscard]] std::vector<std::string> shape_tag(const solver::Shape& shape);
+/// The shape the comments of a keyword carry (shape_tag's lines among them), lengths times
+/// `length_mm`; nullopt when none is a tag. Throws std::invalid_argument for a tag that does
+/// not read.
+[[nodiscard]] std::optional<solver::Shape>
+parse_shape_tag(std::span<const std::string_view> comments, double length_mm);
 
 } // namespace dermadyn::io
