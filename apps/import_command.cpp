@@ -1,12 +1,12 @@
 /// dermadyn import lsdyna — reads an LS-DYNA keyword deck in a declared unit system and writes
 /// what dermadyn makes of it: DIR/import.md (parts as blocks with their laws and formulation,
 /// rigid bodies with their surfaces and masses, sets, conditions, contacts, controls, the
-/// choices made and every unsupported keyword) and DIR/STEM.k, the model in dermadyn's units
-/// (long format), which `dermadyn run` takes. A deck whose unsupported keywords change the
-/// mechanics is refused after the report is written.
+/// choices made and every unsupported keyword) and, with --write-deck, DIR/STEM.k, the model in
+/// dermadyn's units (long format). A deck whose unsupported keywords change the mechanics is
+/// refused after the report is written. `dermadyn run DECK.k --units U` runs a deck directly.
 ///
 ///   dermadyn import lsdyna region.k --units mm-s-t-N-MPa --out region
-///   dermadyn run region/region.k --units mm-ms-g-N-MPa --out region-run
+///   dermadyn run region.k --units mm-s-t-N-MPa --out region-run
 
 #include "apps/commands.hpp"
 #include "io/lsdyna_deck.hpp"
@@ -24,6 +24,7 @@ struct ImportArgs {
   std::string deck;
   std::string units;
   std::string out;
+  bool write_deck = false;
 };
 
 std::string law_name(const material::Material& m) {
@@ -77,15 +78,17 @@ int import_lsdyna(const ImportArgs& a) {
   const std::filesystem::path stem = std::filesystem::path(a.deck).stem();
   io::write_file(std::filesystem::path(a.out) / "import.md", report(d, a));
   io::refuse_unsupported(d);
-  const std::filesystem::path deck = std::filesystem::path(a.out) / (stem.string() + ".k");
-  io::write_file(deck,
-                 io::lsdyna_deck(d.model, {fmt::format("{} (imported)", d.title.substr(0, 60)),
-                                           a.deck, d.field_interval_ms, true}));
-  fmt::print(
-      "imported {} ({}): {} nodes, {} solids, {} block(s), {} rigid bod(ies); wrote {}/import.md "
-      "and {} (mm-ms-g-N-MPa)\n",
-      a.deck, a.units, d.model.mesh.node_count(), d.model.mesh.element_count(),
-      d.model.mesh.blocks.size(), d.model.bodies.size(), a.out, deck.string());
+  std::string wrote = fmt::format("{}/import.md", a.out);
+  if (a.write_deck) {
+    const std::filesystem::path deck = std::filesystem::path(a.out) / (stem.string() + ".k");
+    const io::DeckSource source{fmt::format("{} (imported)", d.title.substr(0, 60)), a.deck,
+                                d.field_interval_ms, true};
+    io::write_file(deck, io::lsdyna_deck(d.model, source));
+    wrote += fmt::format(" and {} (mm-ms-g-N-MPa)", deck.string());
+  }
+  fmt::print("imported {} ({}): {} nodes, {} solids, {} block(s), {} rigid bod(ies); wrote {}\n",
+             a.deck, a.units, d.model.mesh.node_count(), d.model.mesh.element_count(),
+             d.model.mesh.blocks.size(), d.model.bodies.size(), wrote);
   return 0;
 }
 
@@ -96,11 +99,14 @@ void add_import_command(CLI::App& app, Action& action) {
   cmd->require_subcommand(1);
   auto args = std::make_shared<ImportArgs>();
   CLI::App* lsdyna = cmd->add_subcommand(
-      "lsdyna", "Read an LS-DYNA keyword deck: DIR/import.md and DIR/STEM.k in dermadyn's units");
+      "lsdyna",
+      "Read an LS-DYNA keyword deck and report what dermadyn makes of it (DIR/import.md)");
   lsdyna->add_option("deck", args->deck, "keyword deck (.k)")->required();
   lsdyna->add_option("--units", args->units, "the deck's unit system: " + io::deck_unit_names())
       ->required();
   lsdyna->add_option("--out", args->out, "output folder")->required();
+  lsdyna->add_flag("--write-deck", args->write_deck,
+                   "also write DIR/STEM.k: the model in dermadyn's units (long format)");
   lsdyna->callback([args, &action] { action = [args] { return import_lsdyna(*args); }; });
 }
 

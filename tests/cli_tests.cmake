@@ -348,3 +348,11 @@ endforeach()
 add_test(NAME cli.run_small_model_one_thread
          COMMAND bash -c "$<TARGET_FILE:dermadyn> new indentation field_interval_ms=0 > ${OUT}/onethread.yaml && ${EXPECT} 0 'indentation: 1200 elements .0 selectively reduced., [0-9]+ nodes, about [0-9.]+ GiB; 1 thread.s. .a cycle of about 0.4 ms of work: more do not pay below 0.8 ms; --threads N sets them.' -- $<TARGET_FILE:dermadyn> run ${OUT}/onethread.yaml --out ${OUT}/onethread && grep -q '\"threads\": 1,' ${OUT}/onethread/summary.json")
 set_tests_properties(cli.run_small_model_one_thread PROPERTIES LABELS fast)
+
+# LS-DYNA keyword decks: the export -> run round trip, a body-model-like region, bad decks.
+foreach(check round_trip hbm bad)
+  add_test(NAME cli.lsdyna_${check}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lsdyna_cli.sh ${check} $<TARGET_FILE:dermadyn>
+                   ${OUT} ${PROJECT_SOURCE_DIR}/scripts)
+  set_tests_properties(cli.lsdyna_${check} PROPERTIES LABELS fast)
+endforeach()

@@ -446,8 +446,19 @@ private:
     towards /= std::max(1, out_.model.mesh.node_count());
     try {
       solver::Shape s = deck::fit_rigid_shape(g.nodes, g.half_thickness_mm, towards);
-      out_.notes.push_back(fmt::format("rigid part {} ({}): surface fitted to its {} nodes: a {}",
-                                       p.pid, p.title, g.nodes.size(), solver::shape_kind(s)));
+      std::string what = solver::shape_kind(s);
+      if (const auto* ball = std::get_if<solver::Sphere>(&s)) {
+        what +=
+            fmt::format(" of radius {:.6g} mm about ({:.6g}, {:.6g}, {:.6g}) mm", ball->radius_mm,
+                        ball->centre_mm(0), ball->centre_mm(1), ball->centre_mm(2));
+      } else if (const auto* plane = std::get_if<solver::Plane>(&s)) {
+        what += fmt::format(" through ({:.6g}, {:.6g}, {:.6g}) mm facing ({:.3g}, {:.3g}, {:.3g})",
+                            plane->point_mm(0), plane->point_mm(1), plane->point_mm(2),
+                            plane->normal(0), plane->normal(1), plane->normal(2));
+      }
+      out_.notes.push_back(fmt::format("rigid part {} ({}): surface fitted to its {} nodes "
+                                       "(with half its shells' thickness): a {}",
+                                       p.pid, p.title, g.nodes.size(), what));
       return s;
     } catch (const std::invalid_argument& e) {
       fail(p.where, "*PART (rigid)", "a surface dermadyn can model", e.what());

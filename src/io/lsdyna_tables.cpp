@@ -364,7 +364,7 @@ private:
   bool controls(const DeckKeyword& k) {
     const std::string& n = k.name;
     const auto card = [&] { return CardFields(d_, k, 0, kTenWide); };
-    if (n == "PARAMETER") {
+    if (n == "PARAMETER" || n == "INCLUDE") {
       return true; // read with the keywords
     }
     if (n == "TITLE") {
