@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fuzz.sh [SECONDS] [TARGET...] — runs the libFuzzer harnesses of fuzz/ (one per reader: case,
-# material, study, table, store) for SECONDS each (default 30), seeded from the examples and the
-# test data, with ASan + UBSan + LeakSanitizer; an input slower than 1 s or over 2 GB is a
+# material, study, table, store, lsdyna) for SECONDS each (default 30), seeded from the examples and the
+# test data (lsdyna: the exported decks of the test cases), with ASan + UBSan + LeakSanitizer; an input slower than 1 s or over 2 GB is a
 # finding. Builds the `fuzz` preset first (clang). Prints each target's executions and exits 1
 # on any finding (the input is kept under out/fuzz/findings/TARGET/).
 #   bash scripts/fuzz.sh 30               # the CI run
@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(case material study table store)
+[ ${#targets[@]} -gt 0 ] || targets=(case material study table store lsdyna)
 
 bash scripts/install-deps.sh > /dev/null
 cmake --preset fuzz > /dev/null
@@ -28,6 +28,14 @@ seeds() { # seeds TARGET DIR: the files a reader of that kind is given in the ex
       tests/data/ogden_prony.yaml tests/data/muscle_one_term.yaml "$2"/ ;;
   study) cp tests/data/bad_study_*.yaml "$2"/ ;;
   table) find tests/data -name '*.csv' -size -20k -exec cp {} "$2"/ \; ;;
+  lsdyna)
+    local d=build/release/apps/dermadyn
+    if [ -x "$d" ]; then
+      "$d" export lsdyna tests/data/case_se.yaml --out "$2" > /dev/null
+      "$d" export lsdyna tests/data/case_se.yaml --out "$2/long" --long > /dev/null
+      mv "$2/long/case_se.k" "$2/case_se_long.k"
+    fi
+    ;;
   store)
     # A real store: a two-case study on the coarsest mesh, if the release build is there.
     local d=build/release/apps/dermadyn

@@ -205,6 +205,11 @@ TEST(LsdynaKeywords, BadDecksNameFileLineKeywordAndField) {
   EXPECT_NE(node.find(file + ":10: key '*ELEMENT_SOLID N': expected a node defined by *NODE"),
             std::string::npos)
       << node;
+  const std::string short_line = deck("*ELEMENT_SOLID\n       1       1       1       2\n*END\n");
+  EXPECT_NE(short_line.find(file + ":3: key '*ELEMENT_SOLID N3 (field 5)': expected an integer, "
+                                   "found a blank field"),
+            std::string::npos)
+      << short_line;
   write(dir / "d.k", "1, 2, 3\n*KEYWORD\n*END\n");
   EXPECT_NE(error_of([&] { (void)read_keywords(dir / "d.k"); }).find(file + ":1:"),
             std::string::npos);

@@ -43,8 +43,9 @@ private:
     if (depth > 20) {
       throw InputError(name, 0, "*INCLUDE", "at most 20 nested includes", "an include loop");
     }
+    std::error_code ec;
     std::ifstream in(path, std::ios::binary);
-    if (!in || std::filesystem::is_directory(path)) {
+    if (!in || !std::filesystem::is_regular_file(path, ec)) { // not a directory, a device, a pipe
       throw InputError(name, 0, "", "a readable LS-DYNA keyword file", "none");
     }
     std::ostringstream text;
