@@ -23,10 +23,10 @@
 #include "data/iso18571.hpp"
 #include "data/nrmse.hpp"
 #include "data/rank_sum.hpp"
-#include "data/table_checks.hpp"
 #include "data/tension_metrics.hpp"
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
+#include "io/table_checks.hpp"
 #include "io/table_csv.hpp"
 
 #include <filesystem>
@@ -63,7 +63,7 @@ struct MetricsArgs {
 data::TensionCurve read_tension(const std::string& path) {
   const io::Table t = io::read_table(path, {{stretch_col, stress_col}, stretch_col, 2});
   if (!(t.column(stretch_col).front() > 0.0)) {
-    throw io::InputError(path, data::row_line(t, 0), stretch_col, "a positive stretch",
+    throw io::InputError(path, io::row_line(t, 0), stretch_col, "a positive stretch",
                          fmt::format("{}", t.column(stretch_col).front()));
   }
   return {t.column(stretch_col), t.column(stress_col),
@@ -202,7 +202,7 @@ int run_filter(const FilterArgs& a) {
   if (a.resample_ms) {
     t = resampled(t, a.time_column, a.column, *a.resample_ms);
   }
-  const double fs = 1000.0 / data::uniform_step(t, a.time_column); // ms -> Hz
+  const double fs = 1000.0 / io::uniform_step(t, a.time_column); // ms -> Hz
   const std::vector<double>& x = t.column(a.column);
   std::vector<double> y;
   std::string label;

@@ -9,8 +9,8 @@
 ///   -> wrote di-deck/di.k: 1938 nodes, 1200 solids, 3 rigid bodies (...)
 
 #include "apps/commands.hpp"
-#include "io/case_file.hpp"
-#include "io/lsdyna_deck.hpp"
+#include "cases/case_file.hpp"
+#include "cases/lsdyna_deck.hpp"
 #include "io/output_file.hpp"
 
 #include <filesystem>
@@ -27,13 +27,13 @@ struct ExportArgs {
 };
 
 int export_lsdyna(const ExportArgs& a) {
-  const io::LoadedCase loaded = io::load_case(a.case_file);
+  const cases::LoadedCase loaded = cases::load_case(a.case_file);
   const solver::Model& model = loaded.run.model;
   const std::filesystem::path stem = std::filesystem::path(a.case_file).stem();
-  const io::DeckSource source{fmt::format("dermadyn {}: {}", loaded.setup->name, stem.string()),
-                              a.case_file, loaded.values.number("field_interval_ms"),
-                              a.long_format};
-  const std::string deck = io::lsdyna_deck(model, source);
+  const cases::DeckSource source{fmt::format("dermadyn {}: {}", loaded.setup->name, stem.string()),
+                                 a.case_file, loaded.values.number("field_interval_ms"),
+                                 a.long_format};
+  const std::string deck = cases::lsdyna_deck(model, source);
   std::filesystem::create_directories(a.out);
   const std::filesystem::path path = std::filesystem::path(a.out) / (stem.string() + ".k");
   io::write_file(path, deck);

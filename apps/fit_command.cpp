@@ -14,9 +14,9 @@
 ///     dermadyn fit muscle --case relax.yaml --stiffening-alpha -20 --out m.yaml
 
 #include "apps/commands.hpp"
+#include "calibrate/muscle_fit.hpp"
 #include "fit/compression_fit.hpp"
 #include "fit/damage_fit.hpp"
-#include "fit/muscle_fit.hpp"
 #include "fit/qlv_fit.hpp"
 #include "fit/synthesize.hpp"
 #include "fit/weibull_fit.hpp"
@@ -250,7 +250,7 @@ int run_synthesize(const FitArgs& a) {
 } // namespace
 
 struct MuscleArgs {
-  fit::MuscleFitSpec spec;
+  calibrate::MuscleFitSpec spec;
   std::string start = "muscle";
   std::string out;
 };
@@ -266,11 +266,11 @@ int run_muscle(MuscleArgs a) {
   a.spec.start = law->parameters();
   a.spec.work_dir = a.out + ".runs";
   const auto t0 = Clock::now();
-  const fit::MuscleFitResult r = fit::fit_muscle(a.spec, std::cout);
+  const calibrate::MuscleFitResult r = calibrate::fit_muscle(a.spec, std::cout);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   material::OgdenPronyParameters p = r.parameters;
-  const fit::MuscleFitRun& best = r.runs[r.best];
-  const bool stiffening = a.spec.form == fit::MuscleForm::stiffening;
+  const calibrate::MuscleFitRun& best = r.runs[r.best];
+  const bool stiffening = a.spec.form == calibrate::MuscleForm::stiffening;
   p.source = fmt::format(
       "inverse FE (dermadyn fit muscle{}): {:.4g} MPa true stress at {:g} % compression, {:g} /s "
       "(material point) and a {:.4g} N peak force in {} (run: {:.4g} N); start set {}",
@@ -283,7 +283,7 @@ int run_muscle(MuscleArgs a) {
                       "  wall_s: {:.4g}\n  runs:\n",
                       utc_now(), escaped(a.spec.case_file), r.bracketed, r.converged, wall);
   std::vector<std::vector<double>> columns(7);
-  for (const fit::MuscleFitRun& run : r.runs) {
+  for (const calibrate::MuscleFitRun& run : r.runs) {
     text += fmt::format("    - {{alpha: {:.6g}, mu_MPa: {:.6g}, share: {:.6g}, mu2_MPa: {:.6g}, "
                         "point_stress_MPa: {:.6g}, peak_force_N: {:.6g}, wall_s: {:.3g}}}\n",
                         run.alpha, run.mu_MPa, run.share, run.mu2_MPa, run.point_stress_MPa,
@@ -360,7 +360,7 @@ void add_fit_muscle(CLI::App* fit, Action& action) {
                 "fit a second Ogden term of this negative exponent (the source's stiffening past "
                 "the point target's compression) instead of the first term's alpha")
       ->check(CLI::Range(-100.0, -1.0))
-      ->each([m](const std::string&) { m->spec.form = fit::MuscleForm::stiffening; });
+      ->each([m](const std::string&) { m->spec.form = calibrate::MuscleForm::stiffening; });
   c->add_option("--share-min", m->spec.share_lo,
                 "with --stiffening-alpha: least share of the point stress in the second term")
       ->capture_default_str()

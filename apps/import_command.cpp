@@ -9,8 +9,8 @@
 ///   dermadyn run region.k --units mm-s-t-N-MPa --out region-run
 
 #include "apps/commands.hpp"
-#include "io/lsdyna_deck.hpp"
-#include "io/lsdyna_import.hpp"
+#include "cases/lsdyna_deck.hpp"
+#include "cases/lsdyna_import.hpp"
 #include "io/output_file.hpp"
 
 #include <filesystem>
@@ -31,7 +31,7 @@ std::string law_name(const material::Material& m) {
   return std::visit([](const auto& law) { return law.parameters().name; }, m);
 }
 
-std::string report(const io::ImportedDeck& d, const ImportArgs& a) {
+std::string report(const cases::ImportedDeck& d, const ImportArgs& a) {
   const solver::Model& m = d.model;
   std::string r = fmt::format("# dermadyn import lsdyna: {}\n\n", a.deck);
   r += fmt::format("Title: {}\n\nUnits: {} converted to mm, ms, g, N, MPa.\n\n", d.title, a.units);
@@ -66,24 +66,24 @@ std::string report(const io::ImportedDeck& d, const ImportArgs& a) {
     r += fmt::format("- {}\n", n);
   }
   r += "\n## Unsupported keywords\n\n";
-  for (const std::string& l : io::unsupported_lines(d)) {
+  for (const std::string& l : cases::unsupported_lines(d)) {
     r += fmt::format("- {}\n", l);
   }
   return r;
 }
 
 int import_lsdyna(const ImportArgs& a) {
-  const io::ImportedDeck d = io::import_lsdyna(a.deck, io::deck_units(a.units));
+  const cases::ImportedDeck d = cases::import_lsdyna(a.deck, io::deck_units(a.units));
   std::filesystem::create_directories(a.out);
   const std::filesystem::path stem = std::filesystem::path(a.deck).stem();
   io::write_file(std::filesystem::path(a.out) / "import.md", report(d, a));
-  io::refuse_unsupported(d);
+  cases::refuse_unsupported(d);
   std::string wrote = fmt::format("{}/import.md", a.out);
   if (a.write_deck) {
     const std::filesystem::path deck = std::filesystem::path(a.out) / (stem.string() + ".k");
-    const io::DeckSource source{fmt::format("{} (imported)", d.title.substr(0, 60)), a.deck,
-                                d.field_interval_ms, true};
-    io::write_file(deck, io::lsdyna_deck(d.model, source));
+    const cases::DeckSource source{fmt::format("{} (imported)", d.title.substr(0, 60)), a.deck,
+                                   d.field_interval_ms, true};
+    io::write_file(deck, cases::lsdyna_deck(d.model, source));
     wrote += fmt::format(" and {} (mm-ms-g-N-MPa)", deck.string());
   }
   fmt::print("imported {} ({}): {} nodes, {} solids, {} block(s), {} rigid bod(ies); wrote {}\n",

@@ -7,7 +7,7 @@
 ///   dermadyn new --list
 
 #include "apps/commands.hpp"
-#include "io/case_file.hpp"
+#include "cases/case_file.hpp"
 #include "study/study_file.hpp"
 
 #include <fmt/format.h>
@@ -60,7 +60,7 @@ int run_new(const NewArgs& a) {
                          fmt::format("a set-up: one of {}", fmt::join(names, ", ")),
                          "'" + a.setup + "'");
   }
-  fmt::print("{}", io::case_yaml(*setup, overrides));
+  fmt::print("{}", cases::case_yaml(*setup, overrides));
   return 0;
 }
 

@@ -6,8 +6,8 @@
 ///   -> single-element: first_erosion at t = 3.39 ms after 2400 cycles ...
 
 #include "apps/commands.hpp"
-#include "io/case_runner.hpp"
-#include "io/deck_case.hpp"
+#include "cases/case_runner.hpp"
+#include "cases/deck_case.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -27,19 +27,19 @@ struct RunArgs {
 };
 
 /// A case file, or a keyword deck in the declared units (required: no silent default).
-io::LoadedCase load(const RunArgs& a) {
-  if (!io::is_keyword_deck(a.case_file)) {
+cases::LoadedCase load(const RunArgs& a) {
+  if (!cases::is_keyword_deck(a.case_file)) {
     if (!a.units.empty()) {
       throw io::InputError(a.case_file, 0, "--units", "a keyword deck (.k) to go with it",
                            "a case file");
     }
-    return io::load_case(a.case_file);
+    return cases::load_case(a.case_file);
   }
   if (a.units.empty()) {
     throw io::InputError(a.case_file, 0, "--units",
                          "the deck's unit system: " + io::deck_unit_names(), "none given");
   }
-  return io::load_deck_case(a.case_file, io::deck_units(a.units));
+  return cases::load_deck_case(a.case_file, io::deck_units(a.units));
 }
 
 /// Set by the first SIGINT or SIGTERM: the run ends after the cycle it is in, with its summary
@@ -65,14 +65,14 @@ void catch_stop_signals() {
 }
 
 int run_run(const RunArgs& a) {
-  io::LoadedCase loaded = load(a);
+  cases::LoadedCase loaded = load(a);
   const std::string out =
       a.out.empty() ? std::filesystem::path(a.case_file).replace_extension("").string() : a.out;
   catch_stop_signals();
-  const io::CaseOutcome o = io::run_case(loaded, out, a.threads, std::cerr, &stop_requested);
+  const cases::CaseOutcome o = cases::run_case(loaded, out, a.threads, std::cerr, &stop_requested);
   std::string how = o.end.reason == solver::RunEnd::Reason::failed
                         ? std::string("FAILED")
-                        : std::string(io::end_reason_key(o.end.reason));
+                        : std::string(cases::end_reason_key(o.end.reason));
   std::replace(how.begin(), how.end(), '_', ' '); // "first erosion", "impactor stopped"
 
   const int frames = o.summary.value("field_frames", 0);

@@ -8,8 +8,8 @@
 # ranks, which OpenMPI's own allocations keep out of ASan; workers and threshold, 3 min each
 # there: the threads, store and scheduler run under ASan in the resume and report checks). `--all` also runs the slow validation runs
 # (ctest -L slow). The sources are checked against clang-format, the headers' Doxygen
-# comments (scripts/check_docs.sh) and the functions' length (scripts/check_function_length.sh)
-# first. This is the README's
+# comments (scripts/check_docs.sh), the functions' length (scripts/check_function_length.sh)
+# and the module layers (scripts/check_layers.sh) first. This is the README's
 # test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +22,7 @@ bash scripts/check_format.sh
 bash scripts/check_docs.sh
 bash scripts/check_function_length.sh
 cmake --preset release
+bash scripts/check_layers.sh
 cmake --build --preset release
 ctest --preset release "${labels[@]}"
 

@@ -10,7 +10,7 @@ add_executable(dermadyn_tests
   field_writer_test.cpp through_thickness_test.cpp lsdyna_deck_test.cpp risk_test.cpp
   lsdyna_import_test.cpp)
 target_include_directories(dermadyn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dermadyn_tests PRIVATE dermadyn_io dermadyn_solver dermadyn_data dermadyn_fit dermadyn_study dermadyn_validate
+target_link_libraries(dermadyn_tests PRIVATE dermadyn_cases dermadyn_calibrate dermadyn_io dermadyn_solver dermadyn_data dermadyn_fit dermadyn_study dermadyn_validate
   GTest::gtest_main)
 target_compile_definitions(dermadyn_tests PRIVATE
   DERMADYN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,6 +1,6 @@
 // Case files end to end: reading with checks, running a set-up, its summary.
-#include "io/case_file.hpp"
-#include "io/case_runner.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_runner.hpp"
 #include "io/material_file.hpp"
 
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace dermadyn::io {
+namespace dermadyn::cases {
 namespace {
 
 std::string data(const char* name) {
@@ -50,7 +50,7 @@ std::string regularised_skin(const std::filesystem::path& dir, std::vector<doubl
   p.damage.size_regularisation = {std::move(sizes), std::move(factors)};
   std::filesystem::create_directories(dir);
   const auto file = dir / "skin-reg.yaml";
-  std::ofstream(file) << material_yaml(material::QlvOgdenDamage(p));
+  std::ofstream(file) << io::material_yaml(material::QlvOgdenDamage(p));
   return file.string();
 }
 
@@ -154,7 +154,7 @@ TEST_P(BadCaseFile, NamesFileLineKeyExpectedAndFound) {
   try {
     (void)load_case(data(b.file));
     FAIL() << b.file << " was accepted";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.line(), b.line) << what;
     EXPECT_EQ(e.key(), b.key) << what;
@@ -182,10 +182,10 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(CaseFile, NewRefusesUnknownKeysAndBadValues) {
   const setups::Setup& se = setups::find_setup("single-element");
-  EXPECT_THROW((void)case_yaml(se, {{"mesh_size_mm", "1"}}), InputError);
-  EXPECT_THROW((void)case_yaml(se, {{"rate_per_s", "-3"}}), InputError);
+  EXPECT_THROW((void)case_yaml(se, {{"mesh_size_mm", "1"}}), io::InputError);
+  EXPECT_THROW((void)case_yaml(se, {{"rate_per_s", "-3"}}), io::InputError);
   EXPECT_NE(case_yaml(se, {{"rate_per_s", "75"}}).find("rate_per_s: 75  #"), std::string::npos);
 }
 
 } // namespace
-} // namespace dermadyn::io
+} // namespace dermadyn::cases

@@ -9,9 +9,9 @@
 #include "data/iso18571.hpp"
 #include "data/nrmse.hpp"
 #include "data/rank_sum.hpp"
-#include "data/table_checks.hpp"
 #include "data/tension_metrics.hpp"
 #include "io/input_error.hpp"
+#include "io/table_checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 // The VTU frames and the bodies' surfaces a run writes for ParaView (issue 29): ids, von Mises
 // and pressure from the stress written beside them, eroded cells hidden, each rigid body's
 // surface where the body is, and the script that reflects a quarter model.
-#include "io/case_file.hpp"
-#include "io/case_runner.hpp"
-#include "io/erosion_watch.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_runner.hpp"
+#include "cases/erosion_watch.hpp"
 #include "material/qlv_ogden_damage.hpp"
 
 #include <filesystem>
@@ -22,7 +22,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-namespace dermadyn::io {
+namespace dermadyn::cases {
 namespace {
 
 /// Runs `setup` with `keys` into a fresh folder; returns the folder.
@@ -134,9 +134,9 @@ TEST(FieldWriter, BodiesSurfacesFollowTheBodyAndTheScriptReflectsTheQuarter) {
 }
 
 } // namespace
-} // namespace dermadyn::io
+} // namespace dermadyn::cases
 
-namespace dermadyn::io {
+namespace dermadyn::cases {
 namespace {
 
 TEST(ErosionWatch, SaysHowFarTheErodingSkinIsFromItsFailureStretch) {
@@ -171,4 +171,4 @@ TEST(ErosionWatch, SaysHowFarTheErodingSkinIsFromItsFailureStretch) {
 }
 
 } // namespace
-} // namespace dermadyn::io
+} // namespace dermadyn::cases

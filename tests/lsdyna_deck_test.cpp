@@ -1,8 +1,8 @@
 // The LS-DYNA keyword export: every set-up's model whole in its deck (read back card by card
 // with a small fixed-format reader), the sub-tissue mapping, and the rigid bodies' shells.
-#include "io/case_file.hpp"
-#include "io/lsdyna_deck.hpp"
-#include "io/lsdyna_rigid_shells.hpp"
+#include "cases/case_file.hpp"
+#include "cases/lsdyna_deck.hpp"
+#include "cases/lsdyna_rigid_shells.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-namespace dermadyn::io {
+namespace dermadyn::cases {
 namespace {
 
 using tensor::Vec3;
@@ -437,4 +437,4 @@ TEST(RigidShells, OpenSurfacesCoverTheMesh) {
 }
 
 } // namespace
-} // namespace dermadyn::io
+} // namespace dermadyn::cases

@@ -1,12 +1,12 @@
 // The LS-DYNA keyword import: the reader's rules (*PARAMETER, *INCLUDE, long and free format,
 // comments, *END), its errors (file, line, keyword, field), the unit systems, and the round
 // trip export -> import -> run for every set-up against the direct run.
-#include "io/case_file.hpp"
-#include "io/deck_case.hpp"
-#include "io/lsdyna_deck.hpp"
-#include "io/lsdyna_import.hpp"
+#include "cases/case_file.hpp"
+#include "cases/deck_case.hpp"
+#include "cases/lsdyna_deck.hpp"
+#include "cases/lsdyna_import.hpp"
+#include "cases/lsdyna_rigid_shells.hpp"
 #include "io/lsdyna_keywords.hpp"
-#include "io/lsdyna_rigid_shells.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include <iostream>
 #include <numbers>
 
-namespace dermadyn::io {
+namespace dermadyn::cases {
 namespace {
 
 using tensor::Vec3;
@@ -33,19 +33,19 @@ void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-/// The InputError message of `f`, or "no error".
+/// The io::InputError message of `f`, or "no error".
 template <typename F> std::string error_of(F f) {
   try {
     f();
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     return e.what();
   }
   return "no error";
 }
 
-const DeckKeyword& find(const DeckText& d, const std::string& name) {
+const io::DeckKeyword& find(const io::DeckText& d, const std::string& name) {
   const auto it = std::find_if(d.keywords.begin(), d.keywords.end(),
-                               [&](const DeckKeyword& k) { return k.name == name; });
+                               [&](const io::DeckKeyword& k) { return k.name == name; });
   EXPECT_NE(it, d.keywords.end()) << name;
   return *it;
 }
@@ -162,22 +162,22 @@ TEST(LsdynaKeywords, ReadsParametersIncludesLongAndFreeFormat) {
   write(dir / "main.k", "*KEYWORD\n$ a comment\n*PARAMETER\nR X0            4.25\n"
                         "*INCLUDE\nparts/nodes.k\n*SET_NODE_LIST_TITLE\nends\n         7\n"
                         "         1         2\n*END\nafter the end: not read\n");
-  const DeckText d = read_keywords(dir / "main.k");
+  const io::DeckText d = io::read_keywords(dir / "main.k");
   ASSERT_EQ(d.files.size(), 2u);
-  const DeckKeyword& node = find(d, "NODE");
+  const io::DeckKeyword& node = find(d, "NODE");
   EXPECT_TRUE(node.long_format);
   ASSERT_EQ(node.cards.size(), 2u);
-  const CardFields a(d, node, 0, kNodeWidths);
+  const io::CardFields a(d, node, 0, io::kNodeWidths);
   EXPECT_EQ(a.integer(0, "NID"), 1);
   EXPECT_EQ(a.real(1, "X"), 0.5);
   EXPECT_EQ(a.real(3, "Z"), -2.5);
-  const CardFields b(d, node, 1, kNodeWidths);
+  const io::CardFields b(d, node, 1, io::kNodeWidths);
   EXPECT_EQ(b.real(1, "X"), 4.25);
   EXPECT_EQ(b.real(2, "Y"), -4.25);
   EXPECT_EQ(b.real(3, "Z"), 0.1);
   EXPECT_EQ(b.integer(4, "TC", 3), 3); // blank: the default
   EXPECT_EQ(d.where(node.cards[1]), (dir / "parts" / "nodes.k").string() + ":4");
-  const DeckKeyword& set = find(d, "SET_NODE_LIST_TITLE");
+  const io::DeckKeyword& set = find(d, "SET_NODE_LIST_TITLE");
   EXPECT_EQ(set.cards.size(), 3u);
 }
 
@@ -185,7 +185,7 @@ TEST(LsdynaKeywords, BadDecksNameFileLineKeywordAndField) {
   const auto dir = scratch("bad");
   const auto deck = [&](const std::string& body) {
     write(dir / "d.k", "*KEYWORD\n" + body);
-    return error_of([&] { (void)import_lsdyna(dir / "d.k", deck_units("mm-ms-g-N-MPa")); });
+    return error_of([&] { (void)import_lsdyna(dir / "d.k", io::deck_units("mm-ms-g-N-MPa")); });
   };
   const std::string file = (dir / "d.k").string();
   EXPECT_NE(deck("*NODE\n       1     0.0\n").find(file + ":3: key '*END'"), std::string::npos)
@@ -211,10 +211,10 @@ TEST(LsdynaKeywords, BadDecksNameFileLineKeywordAndField) {
             std::string::npos)
       << short_line;
   write(dir / "d.k", "1, 2, 3\n*KEYWORD\n*END\n");
-  EXPECT_NE(error_of([&] { (void)read_keywords(dir / "d.k"); }).find(file + ":1:"),
+  EXPECT_NE(error_of([&] { (void)io::read_keywords(dir / "d.k"); }).find(file + ":1:"),
             std::string::npos);
   write(dir / "loop.k", "*KEYWORD\n*INCLUDE\nloop.k\n*END\n");
-  EXPECT_NE(error_of([&] { (void)read_keywords(dir / "loop.k"); }).find("an include loop"),
+  EXPECT_NE(error_of([&] { (void)io::read_keywords(dir / "loop.k"); }).find("an include loop"),
             std::string::npos);
 }
 
@@ -224,7 +224,7 @@ TEST(LsdynaImport, RefusesUnsupportedMechanicsListsTheRest) {
   d.insert(d.find("*END"), "*DATABASE_NODOUT\n      0.01\n*MAT_ADD_EROSION\n         1\n"
                            "*MAT_ADD_EROSION\n         2\n");
   write(dir / "d.k", d);
-  const ImportedDeck imported = import_lsdyna(dir / "d.k", deck_units("mm-ms-g-N-MPa"));
+  const ImportedDeck imported = import_lsdyna(dir / "d.k", io::deck_units("mm-ms-g-N-MPa"));
   const std::vector<std::string> lines = unsupported_lines(imported);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_NE(lines[0].find("*DATABASE_NODOUT: 1 time(s)"), std::string::npos) << lines[0];
@@ -240,7 +240,7 @@ TEST(LsdynaImport, RefusesUnsupportedMechanicsListsTheRest) {
 TEST(LsdynaImport, CubeDeckBuildsTheModel) {
   const auto dir = scratch("cube");
   write(dir / "d.k", cube_deck(1, 1, 1, false));
-  const ImportedDeck d = import_lsdyna(dir / "d.k", deck_units("mm-ms-g-N-MPa"));
+  const ImportedDeck d = import_lsdyna(dir / "d.k", io::deck_units("mm-ms-g-N-MPa"));
   const solver::Model& m = d.model;
   EXPECT_EQ(d.title, "cube under a sphere");
   ASSERT_EQ(m.mesh.node_count(), 27);
@@ -358,7 +358,7 @@ TEST(LsdynaImport, RoundTripGivesTheDirectRunsHistory) {
       continue;
     }
     write(dir / "deck.k", lsdyna_deck(direct, {"round trip", "case.yaml", 0.0, true}));
-    const ImportedDeck imported = import_lsdyna(dir / "deck.k", deck_units("mm-ms-g-N-MPa"));
+    const ImportedDeck imported = import_lsdyna(dir / "deck.k", io::deck_units("mm-ms-g-N-MPa"));
     EXPECT_NO_THROW(refuse_unsupported(imported));
     const solver::Model& back = imported.model;
     ASSERT_EQ(back.mesh.node_count(), direct.mesh.node_count());
@@ -390,7 +390,7 @@ TEST(LsdynaImport, UnitSystemsAndFreeFormatGiveOneModel) {
   const auto dir = scratch("units");
   write(dir / "mm.k", cube_deck(1, 1, 1, false));
   const auto reference =
-      history(import_lsdyna(dir / "mm.k", deck_units("mm-ms-g-N-MPa")).model, 400);
+      history(import_lsdyna(dir / "mm.k", io::deck_units("mm-ms-g-N-MPa")).model, 400);
   struct System {
     const char* name;
     double l, t, m;
@@ -399,10 +399,10 @@ TEST(LsdynaImport, UnitSystemsAndFreeFormatGiveOneModel) {
                          System{"m-s-kg-N-Pa", 1e3, 1e3, 1e3}}) {
     SCOPED_TRACE(u.name);
     write(dir / "other.k", cube_deck(u.l, u.t, u.m, true));
-    const auto other = history(import_lsdyna(dir / "other.k", deck_units(u.name)).model, 400);
+    const auto other = history(import_lsdyna(dir / "other.k", io::deck_units(u.name)).model, 400);
     EXPECT_LE(worst_relative(reference, other), 1e-9);
   }
-  EXPECT_THROW((void)deck_units("cm-g-s"), std::invalid_argument);
+  EXPECT_THROW((void)io::deck_units("cm-g-s"), std::invalid_argument);
 }
 
 TEST(LsdynaImport, ShapeTagsReadBack) {
@@ -424,4 +424,4 @@ TEST(LsdynaImport, ShapeTagsReadBack) {
 }
 
 } // namespace
-} // namespace dermadyn::io
+} // namespace dermadyn::cases

@@ -1,7 +1,7 @@
 // The sub-system pieces: the decoupled Ogden volumetric form, the impactor-force filter and
 // the layered body-region mesh.
 
-#include "fit/muscle_fit.hpp"
+#include "calibrate/muscle_fit.hpp"
 #include "material/ogden_prony.hpp"
 #include "mesh/layered_cylinder.hpp"
 #include "point/driver.hpp"
@@ -87,32 +87,32 @@ TEST(OgdenDecoupled, BuiltInMuscleMeetsItsMaterialPointTarget) {
   const auto& muscle = std::get<material::OgdenProny>(law).parameters();
   EXPECT_EQ(muscle.volumetric, material::Volumetric::decoupled);
   EXPECT_EQ(muscle.ogden.poisson_ratio, 0.49999);
-  EXPECT_NEAR(fit::point_compression_stress(muscle, 0.5, 183.0), -0.06, 1e-9);
+  EXPECT_NEAR(calibrate::point_compression_stress(muscle, 0.5, 183.0), -0.06, 1e-9);
 }
 
 TEST(MuscleFit, StiffeningTermMeetsThePointTargetAndStaysDruckerStable) {
   // The second term of negative exponent carries `share` of the point stress at 50 %, the
   // point target is met exactly, each term has mu alpha > 0, and the law is Drucker-stable in
   // uniaxial compression to 70 % and tension to 1.5.
-  fit::MuscleFitSpec spec;
+  calibrate::MuscleFitSpec spec;
   const auto start = std::get<material::OgdenProny>(material::builtin("muscle")).parameters();
-  const material::OgdenPronyParameters p = fit::stiffened_to_point(start, -20.0, 0.01, spec);
+  const material::OgdenPronyParameters p = calibrate::stiffened_to_point(start, -20.0, 0.01, spec);
   ASSERT_EQ(p.ogden.terms.size(), 2U);
   EXPECT_EQ(p.ogden.terms[0].alpha, start.ogden.terms[0].alpha);
   for (const material::OgdenTerm& t : p.ogden.terms) {
     EXPECT_GT(t.mu_MPa * t.alpha, 0.0);
   }
-  EXPECT_NEAR(fit::point_compression_stress(p, 0.5, 183.0), -0.06, 1e-12);
+  EXPECT_NEAR(calibrate::point_compression_stress(p, 0.5, 183.0), -0.06, 1e-12);
   // The first term alone (its bulk modulus is the pair's to 1e-7) carries the rest at 50 %;
   // the second is negligible at 30 % and dominant at 65 % compression.
   material::OgdenPronyParameters first = p;
   first.ogden.terms = {p.ogden.terms[0]};
-  EXPECT_NEAR(fit::point_compression_stress(first, 0.5, 183.0) / -0.06, 0.99, 1e-6);
-  EXPECT_NEAR(fit::point_compression_stress(p, 0.3, 183.0) /
-                  fit::point_compression_stress(first, 0.3, 183.0),
+  EXPECT_NEAR(calibrate::point_compression_stress(first, 0.5, 183.0) / -0.06, 0.99, 1e-6);
+  EXPECT_NEAR(calibrate::point_compression_stress(p, 0.3, 183.0) /
+                  calibrate::point_compression_stress(first, 0.3, 183.0),
               1.0, 1e-3);
-  EXPECT_GT(fit::point_compression_stress(p, 0.65, 183.0) /
-                fit::point_compression_stress(first, 0.65, 183.0),
+  EXPECT_GT(calibrate::point_compression_stress(p, 0.65, 183.0) /
+                calibrate::point_compression_stress(first, 0.65, 183.0),
             3.0);
   const material::OgdenProny law(p);
   for (const double end : {0.3, 1.5}) {
@@ -121,11 +121,11 @@ TEST(MuscleFit, StiffeningTermMeetsThePointTargetAndStaysDruckerStable) {
     ASSERT_TRUE(run.error.empty()) << run.error;
     EXPECT_FALSE(run.first_unstable_stretch.has_value()) << end;
   }
-  fit::MuscleFitSpec bad;
-  bad.form = fit::MuscleForm::stiffening;
+  calibrate::MuscleFitSpec bad;
+  bad.form = calibrate::MuscleForm::stiffening;
   bad.stiffening_alpha = 5.0;
   bad.start = start;
-  EXPECT_THROW((void)fit::fit_muscle(bad, std::cout), std::invalid_argument);
+  EXPECT_THROW((void)calibrate::fit_muscle(bad, std::cout), std::invalid_argument);
 }
 
 TEST(ImpactorForce, MassTimesDecelerationAndTheFilterResponse) {

@@ -1,8 +1,8 @@
 // The validation scoreboard's pieces: the source's 1-D tension curve (against the closed form
 // and the point driver), the banding of rows, the relaxation rows, a bad case and a failed row
 // reported without throwing, and a run stopped on a numerical failure reporting no figures.
-#include "io/case_file.hpp"
-#include "io/case_runner.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_runner.hpp"
 #include "material/material.hpp"
 #include "mesh/block_generator.hpp"
 #include "point/driver.hpp"
@@ -189,8 +189,8 @@ TEST(CaseRunner, ARunStoppedOnANumericalFailureWritesNoSetUpFigures) {
   // A one-element muscle block whose corner is driven through the opposite face: the run stops
   // on an inverted element; the set-up's peak must not be reported as a result.
   const auto dir = scratch("numerical");
-  std::ofstream(dir / "case.yaml") << io::case_yaml(setups::find_setup("single-element"), {});
-  io::LoadedCase loaded = io::load_case((dir / "case.yaml").string());
+  std::ofstream(dir / "case.yaml") << cases::case_yaml(setups::find_setup("single-element"), {});
+  cases::LoadedCase loaded = cases::load_case((dir / "case.yaml").string());
   solver::Model& m = loaded.run.model;
   m = solver::Model{};
   m.mesh = mesh::block_mesh({tensor::Vec3::Zero(), tensor::Vec3(1, 1, 1), {1, 1, 1}, 0, "block"});
@@ -218,7 +218,7 @@ TEST(CaseRunner, ARunStoppedOnANumericalFailureWritesNoSetUpFigures) {
   loaded.run.profile.reset();
   loaded.run.tables = nullptr;
   std::ostringstream progress;
-  const io::CaseOutcome o = io::run_case(loaded, dir / "out", 1, progress);
+  const cases::CaseOutcome o = cases::run_case(loaded, dir / "out", 1, progress);
   ASSERT_EQ(o.end.reason, solver::RunEnd::Reason::failed);
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);

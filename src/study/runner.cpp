@@ -1,7 +1,7 @@
 #include "study/runner.hpp"
 
-#include "io/case_file.hpp"
-#include "io/case_runner.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_runner.hpp"
 #include "io/output_file.hpp"
 #include "mesh/size_limit.hpp"
 #include "study/analysis.hpp"
@@ -77,15 +77,15 @@ CaseResult result_from_json(const nlohmann::json& j) {
   r.ok = j.value("ok", true);
   r.message = j.value("message", "");
   r.end = j.value("end", "");
-  r.failed = io::summary_number(j, "failed") > 0.5;
-  r.max_damage = io::summary_number(j, "max_damage");
-  r.failure_time_ms = io::summary_number(j, "failure_time_ms");
-  r.max_skin_displacement_mm = io::summary_number(j, "max_skin_displacement_mm");
-  r.edge_max_stretch = io::summary_number(j, "edge_max_stretch");
-  r.peak_force_N = io::summary_number(j, "peak_force_N");
-  r.impactor_rebound_m_s = io::summary_number(j, "impactor_rebound_m_s");
-  r.hourglass_to_internal = io::summary_number(j, "hourglass_to_internal");
-  r.energy_balance_error = io::summary_number(j, "energy_balance_error_max");
+  r.failed = cases::summary_number(j, "failed") > 0.5;
+  r.max_damage = cases::summary_number(j, "max_damage");
+  r.failure_time_ms = cases::summary_number(j, "failure_time_ms");
+  r.max_skin_displacement_mm = cases::summary_number(j, "max_skin_displacement_mm");
+  r.edge_max_stretch = cases::summary_number(j, "edge_max_stretch");
+  r.peak_force_N = cases::summary_number(j, "peak_force_N");
+  r.impactor_rebound_m_s = cases::summary_number(j, "impactor_rebound_m_s");
+  r.hourglass_to_internal = cases::summary_number(j, "hourglass_to_internal");
+  r.energy_balance_error = cases::summary_number(j, "energy_balance_error_max");
   r.cycles = j.value("cycles", 0L);
   r.elements = j.value("elements", 0L);
   r.wall_s = j.value("wall_s", 0.0);
@@ -99,9 +99,9 @@ CaseResult run_task(const std::filesystem::path& out, const Task& task) {
   try {
     std::filesystem::create_directories(dir);
     io::write_file(file, task.case_yaml);
-    io::LoadedCase loaded = io::load_case(file.string());
+    cases::LoadedCase loaded = cases::load_case(file.string());
     std::ostream quiet(nullptr);
-    const io::CaseOutcome o = io::run_case(loaded, dir, 1, quiet);
+    const cases::CaseOutcome o = cases::run_case(loaded, dir, 1, quiet);
     r = result_from_json(o.summary);
     r.ok = o.end.reason != solver::RunEnd::Reason::failed;
   } catch (const std::exception& e) {
@@ -204,7 +204,7 @@ std::vector<ConfigurationCost> check_configurations(const StudyDefinition& study
     std::ofstream(file) << case_file_text(study,
                                           {k, study.masses_g.front(), study.velocity_min_m_s});
     try {
-      const io::LoadedCase loaded = io::load_case(file.string());
+      const cases::LoadedCase loaded = cases::load_case(file.string());
       const solver::Model& model = loaded.run.model;
       costs.push_back({study.configurations[std::size_t(k)].name, solver::estimate_run(model),
                        solver::first_step_ms(model), model.controls.end_time_ms});

@@ -1,6 +1,6 @@
 #include "study/study_file.hpp"
 
-#include "io/case_file.hpp"
+#include "cases/case_file.hpp"
 #include "io/yaml_reader.hpp"
 #include "setups/setup.hpp"
 
@@ -234,7 +234,7 @@ std::string case_file_text(const StudyDefinition& study, const CaseSpec& c) {
   overrides.insert(overrides.end(), config.case_keys.begin(), config.case_keys.end());
   overrides.emplace_back("impactor_mass_g", fmt::format("{}", c.mass_g));
   overrides.emplace_back("velocity_m_s", fmt::format("{}", c.velocity_m_s));
-  return io::case_yaml(impact_setup(), overrides);
+  return cases::case_yaml(impact_setup(), overrides);
 }
 
 namespace {

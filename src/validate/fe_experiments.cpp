@@ -1,7 +1,7 @@
 #include "validate/fe_experiments.hpp"
 
-#include "io/case_file.hpp"
-#include "io/case_runner.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_runner.hpp"
 #include "setups/setup.hpp"
 #include "validate/reference.hpp"
 
@@ -49,11 +49,11 @@ std::vector<Row> indentation(const FeOptions& o, const std::string& variant) {
   if (!run.ok) {
     return {failed(force, run), failed(disp, run), failed(box, run)};
   }
-  if (io::summary_number(run.summary, "failed") != 1.0) {
+  if (cases::summary_number(run.summary, "failed") != 1.0) {
     force.note = disp.note = "the skin did not fail";
   }
-  force.value = io::summary_number(run.summary, "failure_force_per_thickness_N_mm");
-  disp.value = io::summary_number(run.summary, "failure_displacement_mm");
+  force.value = cases::summary_number(run.summary, "failure_force_per_thickness_N_mm");
+  disp.value = cases::summary_number(run.summary, "failure_displacement_mm");
   force = banded(force);
   disp = banded(disp);
   const bool inside = force.verdict == Verdict::inside && disp.verdict == Verdict::inside;
@@ -95,17 +95,17 @@ std::vector<Row> tube(const FeOptions& o) {
     return {failed(peak, run), failed(relaxed, run), failed(hourglass, run),
             failed(base_row(o, experiment, "skin_failed"), run)};
   }
-  peak.value = io::summary_number(run.summary, "peak_force_N");
-  relaxed.value = io::summary_number(run.summary, "relaxed_fraction");
-  hourglass.value = io::summary_number(run.summary, "hourglass_to_internal");
+  peak.value = cases::summary_number(run.summary, "peak_force_N");
+  relaxed.value = cases::summary_number(run.summary, "relaxed_fraction");
+  hourglass.value = cases::summary_number(run.summary, "hourglass_to_internal");
   Row skin = base_row(o, experiment, "skin_failed");
   skin.experiment_text = "no tear reported";
-  skin.value = io::summary_number(run.summary, "skin_failed");
+  skin.value = cases::summary_number(run.summary, "skin_failed");
   peak = banded(peak);
   if (skin.value == 1.0) {
     const std::string at = fmt::format("skin eroded at {:.3f} ms (ramp ends at {:.3f} ms)",
-                                       io::summary_number(run.summary, "skin_failure_time_ms"),
-                                       io::summary_number(run.summary, "ramp_time_ms"));
+                                       cases::summary_number(run.summary, "skin_failure_time_ms"),
+                                       cases::summary_number(run.summary, "ramp_time_ms"));
     skin.note = at;
     peak.note += "; peak of the intact block, before the skin eroded";
     relaxed.note = "the hold did not run intact: " + at;
@@ -169,17 +169,17 @@ std::vector<Row> impact(const FeOptions& o, const std::string& region, const std
     return {failed(peak, run), failed(travel, run), failed(edge, run), failed(size_force, run),
             failed(size_travel, run)};
   }
-  peak.value = io::summary_number(run.summary, "peak_force_N");
-  travel.value = io::summary_number(run.summary, "max_impactor_displacement_mm");
-  edge.value = io::summary_number(run.summary, "edge_max_stretch");
+  peak.value = cases::summary_number(run.summary, "peak_force_N");
+  travel.value = cases::summary_number(run.summary, "max_impactor_displacement_mm");
+  edge.value = cases::summary_number(run.summary, "edge_max_stretch");
   rows = {peak, travel, banded(edge)};
   if (!big.ok) {
     rows.push_back(failed(size_force, big));
     rows.push_back(failed(size_travel, big));
     return rows;
   }
-  const double big_peak = io::summary_number(big.summary, "peak_force_N");
-  const double big_travel = io::summary_number(big.summary, "max_impactor_displacement_mm");
+  const double big_peak = cases::summary_number(big.summary, "peak_force_N");
+  const double big_travel = cases::summary_number(big.summary, "max_impactor_displacement_mm");
   size_force.value = peak.value / big_peak - 1.0;
   size_force.note = fmt::format("{:.4g} N at 120 mm", big_peak);
   size_travel.value = travel.value / big_travel - 1.0;
@@ -199,13 +199,13 @@ RunResult run_setup(const std::string& setup, const Overrides& overrides,
     const std::filesystem::path case_path = dir / "case.yaml";
     {
       std::ofstream f(case_path);
-      if (!(f << io::case_yaml(setups::find_setup(setup), overrides)) || !f.flush()) {
+      if (!(f << cases::case_yaml(setups::find_setup(setup), overrides)) || !f.flush()) {
         throw std::runtime_error(case_path.string() + ": cannot write");
       }
     }
-    io::LoadedCase loaded = io::load_case(case_path.string());
+    cases::LoadedCase loaded = cases::load_case(case_path.string());
     std::ofstream log(dir / "run.log");
-    const io::CaseOutcome o = io::run_case(loaded, dir, threads, log);
+    const cases::CaseOutcome o = cases::run_case(loaded, dir, threads, log);
     out.summary = o.summary;
     out.ok = o.end.reason != solver::RunEnd::Reason::failed;
     out.message = out.ok ? "" : "numerical failure: " + o.end.message;
