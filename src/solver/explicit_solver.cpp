@@ -1,6 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include "material/law_lanes.hpp"
+#include "solver/element_physics.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -617,15 +618,9 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
   const bool compressing = compressing_beyond_rest(divergence, wave, g.volume_mm3, bb);
   const double length = compressing ? characteristic_length(x, g.volume_mm3) : 0.0;
   const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
-  double q = 0.0;
-  double q_speed = 0.0;
-  if (compressing) {
-    q = rho * length *
-        (c.bulk_viscosity_quadratic * length * divergence * divergence -
-         c.bulk_viscosity_linear * wave * divergence);
-    q_speed =
-        c.bulk_viscosity_linear * wave + c.bulk_viscosity_quadratic * length * std::abs(divergence);
-  }
+  const BulkViscosity bulk = bulk_viscosity(compressing, rho, length, divergence, wave,
+                                            c.bulk_viscosity_linear, c.bulk_viscosity_quadratic);
+  const double q = bulk.q;
   // Forces accumulate in registers and are stored once (the element's entries alias).
   std::array<Vec3, 8> force;
   double stress_power = 0.0;
@@ -640,12 +635,9 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
   if (ref.quadrature < 0) {
     const std::array<Nodal8, 4> gamma = hourglass_shapes(x, g);
     const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
-    const double hg_wave =
-        r.hourglass_wave_speed_mm_per_ms > 0.0 ? r.hourglass_wave_speed_mm_per_ms : wave;
-    const double coefficient = viscous_form ? c.hourglass_coefficient * rho * hg_wave *
-                                                  std::cbrt(g.volume_mm3 * g.volume_mm3) / 4.0
-                                            : c.hourglass_coefficient * rho * hg_wave * hg_wave *
-                                                  bb / (8.0 * g.volume_mm3) * material_dt_ms;
+    const double coefficient = hourglass_coefficient(
+        viscous_form, c.hourglass_coefficient, rho, r.hourglass_wave_speed_mm_per_ms, wave,
+        std::cbrt(g.volume_mm3 * g.volume_mm3), bb, g.volume_mm3, material_dt_ms);
     double hourglass_power = 0.0;
     for (std::size_t m = 0; m < 4; ++m) {
       Vec3 modal = Vec3::Zero();
@@ -680,12 +672,7 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
     element_force_[e].fill(Vec3::Zero());
     return std::nullopt;
   }
-  // Stable step from the element's own eigenvalue bound (FB 1981 eq. 55:
-  // omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2), i.e. the length V / sqrt(2 sum|b_a|^2): 1/sqrt(3)
-  // of the edge of a cube. LS-DYNA's V / (largest face area) overestimates it by sqrt(3) and
-  // lets free corners of a mesh go unstable (tests/solver_test.cpp, colliding blocks).
-  const double step_length = g.volume_mm3 / std::sqrt(2.0 * bb);
-  stable = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
+  stable = stable_step(g.volume_mm3, bb, bulk.speed, wave); // element_physics.hpp
   return std::nullopt;
 }
 

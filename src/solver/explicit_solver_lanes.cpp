@@ -5,6 +5,7 @@
 // reference and the fallback.
 
 #include "material/law_lanes.hpp"
+#include "solver/element_physics.hpp"
 #include "solver/explicit_solver.hpp"
 #include "tensor/fast_math.hpp"
 
@@ -192,7 +193,7 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   // Controls as locals: a load under a condition would need a masked load.
   const double linear = c.bulk_viscosity_linear;
   const double quadratic = c.bulk_viscosity_quadratic;
-  const double hourglass_coefficient = c.hourglass_coefficient;
+  const double hourglass_coefficient_c = c.hourglass_coefficient;
   Lanes density;
   for (std::size_t l = 0; l < kLanes; ++l) {
     density[l] = density_[first + l];
@@ -202,12 +203,12 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
     volume_two_thirds[l] = tensor::exp_in_range(2.0 / 3.0 * tensor::log_in_range(volume[l]));
-    largest_area[l] = std::max(tensor::max3(face_area_squared_times_4(x, l, 0, 1, 2, 3),
-                                            face_area_squared_times_4(x, l, 4, 5, 6, 7),
-                                            face_area_squared_times_4(x, l, 0, 1, 5, 4)),
-                               tensor::max3(face_area_squared_times_4(x, l, 1, 2, 6, 5),
-                                            face_area_squared_times_4(x, l, 2, 3, 7, 6),
-                                            face_area_squared_times_4(x, l, 3, 0, 4, 7)));
+    const auto area = [&](std::size_t f) {
+      const auto& n = kHexFaces[f];
+      return face_area_squared_times_4(x, l, n[0], n[1], n[2], n[3]);
+    };
+    largest_area[l] =
+        std::max(tensor::max3(area(0), area(1), area(2)), tensor::max3(area(3), area(4), area(5)));
   }
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -218,19 +219,14 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     const bool compressing = compressing_beyond_rest(div, wave, V, bb[l]);
     const double length = compressing ? V / (0.5 * std::sqrt(largest)) : 0.0;
     const double rho = density[l] * volume0[l] / V;
-    const double q =
-        compressing ? rho * length * (quadratic * length * div * div - linear * wave * div) : 0.0;
-    const double q_speed = compressing ? linear * wave + quadratic * length * std::abs(div) : 0.0;
-    bulk_q[l] = q;
-    bulk_power[l] = q * -div * V;
-    const double hg = r.hourglass_wave_speed_mm_per_ms[l];
-    const double hg_wave = hg > 0.0 ? hg : wave;
-    coefficient[l] =
-        viscous_form
-            ? hourglass_coefficient * rho * hg_wave * volume_two_thirds[l] / 4.0
-            : hourglass_coefficient * rho * hg_wave * hg_wave * bb[l] / (8.0 * V) * material_dt_ms;
-    const double step_length = V / std::sqrt(2.0 * bb[l]);
-    step[l] = step_length / (q_speed + std::sqrt(q_speed * q_speed + wave * wave));
+    const BulkViscosity bulk =
+        bulk_viscosity(compressing, rho, length, div, wave, linear, quadratic);
+    bulk_q[l] = bulk.q;
+    bulk_power[l] = bulk.q * -div * V;
+    coefficient[l] = hourglass_coefficient(viscous_form, hourglass_coefficient_c, rho,
+                                           r.hourglass_wave_speed_mm_per_ms[l], wave,
+                                           volume_two_thirds[l], bb[l], V, material_dt_ms);
+    step[l] = stable_step(V, bb[l], bulk.speed, wave);
   }
   for (std::size_t n = 0; n < 8; ++n) {
     for (std::size_t i = 0; i < 3; ++i) {

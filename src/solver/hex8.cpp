@@ -1,5 +1,7 @@
 #include "solver/hex8.hpp"
 
+#include "solver/element_physics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -270,12 +272,14 @@ tensor::Vec3 layer_normal(const Nodes8& x) {
 double characteristic_length(const Nodes8& x, double volume_mm3) {
   // One square root, of the largest: sqrt is monotone and correctly rounded, so this is the
   // largest of the six areas to the bit.
-  const double largest =
-      0.5 *
-      std::sqrt(std::max(
-          {face_area_squared_times_4(x, 0, 1, 2, 3), face_area_squared_times_4(x, 4, 5, 6, 7),
-           face_area_squared_times_4(x, 0, 1, 5, 4), face_area_squared_times_4(x, 1, 2, 6, 5),
-           face_area_squared_times_4(x, 2, 3, 7, 6), face_area_squared_times_4(x, 3, 0, 4, 7)}));
+  double largest_squared = 0.0;
+  for (const auto& f : kHexFaces) {
+    largest_squared =
+        std::max(largest_squared,
+                 face_area_squared_times_4(x, static_cast<int>(f[0]), static_cast<int>(f[1]),
+                                           static_cast<int>(f[2]), static_cast<int>(f[3])));
+  }
+  const double largest = 0.5 * std::sqrt(largest_squared);
   return volume_mm3 / largest;
 }
 
