@@ -1,3 +1,4 @@
 add_library(dermadyn_solver STATIC hex8.cpp model.cpp rigid_surface.cpp contact.cpp explicit_solver.cpp
-            explicit_solver_lanes.cpp run_estimate.cpp)
+            explicit_solver_lanes.cpp run_estimate.cpp element_states.cpp
+            rigid_bodies.cpp)
 target_link_libraries(dermadyn_solver PUBLIC dermadyn_mesh dermadyn_material fmt::fmt OpenMP::OpenMP_CXX)

@@ -141,62 +141,12 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   mass_.assign(static_cast<std::size_t>(nodes), 0.0);
   force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
   reaction_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
-  contact_force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
   for (const InitialVelocity& iv : model_.initial_velocities) {
     for (const int n : m.node_set(iv.node_set).nodes) {
       v_[static_cast<std::size_t>(n)] = iv.velocity_mm_per_ms;
     }
   }
-  for (const RigidBody& b : model_.bodies) {
-    validate(b.shape, b.name);
-    if (!(b.mass_g >= 0.0)) {
-      throw std::invalid_argument(
-          fmt::format("rigid body {}: expected a mass >= 0 g, found {}", b.name, b.mass_g));
-    }
-    for (int d = 0; d < 3; ++d) {
-      if (b.fixed_dofs[static_cast<std::size_t>(d)] && b.initial_velocity_mm_per_ms(d) != 0.0) {
-        throw std::invalid_argument(fmt::format(
-            "rigid body {}: expected no initial velocity along fixed direction {}, found {} mm/ms",
-            b.name, d, b.initial_velocity_mm_per_ms(d)));
-      }
-    }
-    if (b.mass_g == 0.0 && b.motions.empty() && b.initial_velocity_mm_per_ms != Vec3::Zero()) {
-      throw std::invalid_argument(fmt::format(
-          "rigid body {}: expected no initial velocity for a held body (mass 0, no motion), "
-          "found ({}, {}, {}) mm/ms",
-          b.name, b.initial_velocity_mm_per_ms(0), b.initial_velocity_mm_per_ms(1),
-          b.initial_velocity_mm_per_ms(2)));
-    }
-    for (const RigidBody::Motion& motion : b.motions) {
-      if (motion.dof < 0 || motion.dof > 2 ||
-          b.fixed_dofs[static_cast<std::size_t>(std::clamp(motion.dof, 0, 2))]) {
-        throw std::invalid_argument(
-            fmt::format("rigid body {}: expected a motion along a free dof 0, 1 or 2, found {}",
-                        b.name, motion.dof));
-      }
-    }
-    body_u_.push_back(Vec3::Zero());
-    body_v_.push_back(b.initial_velocity_mm_per_ms);
-    body_free_.push_back(b.mass_g > 0.0 && b.motions.empty());
-  }
-  if (const Controls::BodyEnd& end = model_.controls.end_at_body;
-      end.when != Controls::BodyEnd::When::never) {
-    if (end.body < 0 || end.body >= static_cast<int>(model_.bodies.size()) ||
-        model_.bodies[static_cast<std::size_t>(end.body)].initial_velocity_mm_per_ms ==
-            Vec3::Zero()) {
-      throw std::invalid_argument(
-          fmt::format("end at body {}: expected a body index in [0, {}) with an initial velocity",
-                      end.body, model_.bodies.size()));
-    }
-  }
-  for (const Contact& c : model_.contacts) {
-    if (c.body < 0 || c.body >= static_cast<int>(model_.bodies.size())) {
-      throw std::invalid_argument(fmt::format("contact on {}: body index {} out of range [0, {})",
-                                              c.node_set, c.body, model_.bodies.size()));
-    }
-    pairs_.emplace_back(c, model_.bodies[static_cast<std::size_t>(c.body)], m);
-  }
-  pair_results_.resize(pairs_.size());
+  bodies_ = RigidBodies(model_);
   element_force_.resize(ne);
   element_hourglass_power_.assign(ne, 0.0);
   element_hourglass_energy_.assign(ne, 0.0);
@@ -212,7 +162,6 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   // and the layer normals when a law needs a normal and the model gives none.
   const bool normals_wanted = needs_normals(model_);
   const bool layer_normals = normals_wanted && model_.material_normals.empty();
-  std::size_t offset = 0;
   for (std::size_t e = 0; e < ne; ++e) {
     const material::Material& mat =
         model_.materials[static_cast<std::size_t>(elements_[e].material)];
@@ -256,49 +205,14 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
         }
       }
     }
-    state_offset_.push_back(offset);
-    offset += material::state_layout(mat).size() * (elements_[e].quadrature >= 0 ? 8 : 1);
   }
-  state_old_.resize(offset);
-  // Packed batches: kLanes one-point elements of one block in a row whose law has a packed
-  // kernel (their states then sit one after the other); the rest one by one.
-  const auto packable = [&](std::size_t e) {
-    return controls.packed_elements && elements_[e].quadrature < 0 &&
-           material::has_lanes(model_.materials[static_cast<std::size_t>(elements_[e].material)]);
-  };
-  for (std::size_t e = 0; e < ne;) {
-    bool batch = e + tensor::kLanes <= ne;
-    for (std::size_t l = 0; batch && l < tensor::kLanes; ++l) {
-      batch = packable(e + l) && elements_[e + l].block == elements_[e].block;
-    }
-    work_.push_back({e, batch});
-    e += batch ? tensor::kLanes : 1;
+  std::vector<ElementStates::Element> layout;
+  for (const ElementRef& e : elements_) {
+    const material::Material& law = model_.materials[static_cast<std::size_t>(e.material)];
+    layout.push_back({material::state_layout(law).size(), e.quadrature >= 0 ? 8 : 1, e.block,
+                      material::has_lanes(law)});
   }
-  // Estimated cost of each item, in packed one-point element updates (bench_solver: an element
-  // by itself costs about two, a selective element about eight): the element loop gives each
-  // thread a contiguous run of items of about equal cost.
-  work_cost_start_.assign(1, 0);
-  for (const WorkItem& item : work_) {
-    const long cost = item.packed                             ? static_cast<long>(tensor::kLanes)
-                      : elements_[item.first].quadrature >= 0 ? 8
-                                                              : 2;
-    work_cost_start_.push_back(work_cost_start_.back() + cost);
-  }
-  // The states the packed law reads as one group are interleaved (material::lane_state_index):
-  // a batch's elements, and the points of a selective element whose law has a packed kernel.
-  state_lane_.assign(ne, kContiguousState);
-  for (const WorkItem& item : work_) {
-    for (std::size_t l = 0; item.packed && l < tensor::kLanes; ++l) {
-      state_lane_[item.first + l] = static_cast<std::int8_t>(l);
-      state_offset_[item.first + l] = state_offset_[item.first];
-    }
-  }
-  for (std::size_t e = 0; e < ne; ++e) {
-    if (elements_[e].quadrature >= 0 && controls.packed_elements &&
-        material::has_lanes(model_.materials[static_cast<std::size_t>(elements_[e].material)])) {
-      state_lane_[e] = kPointLanes;
-    }
-  }
+  states_ = ElementStates(layout, controls.packed_elements);
   if (normals_wanted && !model_.material_normals.empty()) {
     normals_ = given_normals(model_);
   }
@@ -313,10 +227,10 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       std::copy_n(normals[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
     }
     for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
-      set_state(state_old_, e, p, initial);
+      states_.set(states_.old_states(), e, p, initial);
     }
   }
-  state_new_ = state_old_;
+  states_.start();
 
   // Node-to-element incidence in element order: the fixed order of the force gather.
   std::vector<int> count(static_cast<std::size_t>(nodes) + 1, 0);
@@ -380,10 +294,10 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   // velocities and element forces stay in its own cache.
   long packed = 0;
 #pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
-  for (std::size_t i = work_begin(omp_get_thread_num(), omp_get_num_threads()),
-                   end = work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
+  for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
+                   end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
        i < end; ++i) {
-    const WorkItem& item = work_[i];
+    const ElementStates::WorkItem& item = states_.work()[i];
     double item_stable = kInf;
     if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
       stable = std::min(stable, item_stable);
@@ -420,43 +334,6 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   return stable;
 }
 
-std::size_t ExplicitSolver::work_begin(int thread, int threads) const {
-  // The first item whose cost starts at or past thread/threads of the total.
-  const long target = work_cost_start_.back() * thread / threads;
-  return static_cast<std::size_t>(
-      std::lower_bound(work_cost_start_.begin(), work_cost_start_.end() - 1, target) -
-      work_cost_start_.begin());
-}
-
-std::size_t ExplicitSolver::contiguous_state_offset(std::size_t e, int point,
-                                                    std::size_t size) const {
-  return state_offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
-}
-
-void ExplicitSolver::get_state(const std::vector<double>& states, std::size_t e, int point,
-                               std::span<double> out) const {
-  const std::int8_t lane = state_lane_[e];
-  if (lane == kContiguousState) {
-    const auto at = static_cast<std::ptrdiff_t>(contiguous_state_offset(e, point, out.size()));
-    std::copy_n(states.begin() + at, out.size(), out.begin());
-  } else {
-    material::lane_state_get(states.data() + state_offset_[e],
-                             static_cast<std::size_t>(lane == kPointLanes ? point : lane), out);
-  }
-}
-
-void ExplicitSolver::set_state(std::vector<double>& states, std::size_t e, int point,
-                               std::span<const double> in) {
-  const std::int8_t lane = state_lane_[e];
-  if (lane == kContiguousState) {
-    const auto at = static_cast<std::ptrdiff_t>(contiguous_state_offset(e, point, in.size()));
-    std::copy(in.begin(), in.end(), states.begin() + at);
-  } else {
-    material::lane_state_set(states.data() + state_offset_[e],
-                             static_cast<std::size_t>(lane == kPointLanes ? point : lane), in);
-  }
-}
-
 std::vector<double> ExplicitSolver::point_state(std::size_t e, int point) const {
   const material::Material& mat =
       model_.materials[static_cast<std::size_t>(elements_.at(e).material)];
@@ -464,7 +341,7 @@ std::vector<double> ExplicitSolver::point_state(std::size_t e, int point) const 
     throw std::out_of_range(fmt::format("element {} has no point {}", e, point));
   }
   std::vector<double> out(material::state_layout(mat).size());
-  get_state(state_old_, e, elements_[e].quadrature >= 0 ? point : -1, out);
+  states_.get(states_.old_states(), e, elements_[e].quadrature >= 0 ? point : -1, out);
   return out;
 }
 
@@ -479,20 +356,20 @@ std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, 
   };
   try {
     const material::StepFactors& factors = step_factors_[static_cast<std::size_t>(ref.material)];
-    if (state_lane_[e] == kContiguousState) {
-      const std::size_t offset = contiguous_state_offset(e, point, size);
+    if (states_.storage(e) == ElementStates::Storage::own) {
+      const std::size_t offset = states_.own_offset(e, point, size);
       r = material::update(mat, F, factors,
-                           std::span<const double>(state_old_).subspan(offset, size),
-                           std::span<double>(state_new_).subspan(offset, size));
+                           std::span<const double>(states_.old_states()).subspan(offset, size),
+                           std::span<double>(states_.new_states()).subspan(offset, size));
     } else { // a lane of an interleaved group: through copies (the packed law's fallback)
       thread_local std::vector<double> old_state;
       thread_local std::vector<double> new_state;
       old_state.resize(size);
       new_state.resize(size);
-      get_state(state_old_, e, point, old_state);
-      get_state(state_new_, e, point, new_state);
+      states_.get(states_.old_states(), e, point, old_state);
+      states_.get(states_.new_states(), e, point, new_state);
       r = material::update(mat, F, factors, old_state, new_state);
-      set_state(state_new_, e, point, new_state);
+      states_.set(states_.new_states(), e, point, new_state);
     }
   } catch (const std::domain_error& err) {
     return fmt::format("{}: {} at t = {:.6g} ms", where(), err.what(), t_);
@@ -528,7 +405,7 @@ std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const
 std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const Nodes8& x,
                                                             const Hex8Gradient& g,
                                                             StressForces& out) {
-  if (state_lane_[e] == kPointLanes && packed_selective(e, x, g, out)) {
+  if (states_.storage(e) == ElementStates::Storage::point_lanes && packed_selective(e, x, g, out)) {
     return std::nullopt;
   }
   const ElementRef& ref = elements_[e];
@@ -676,50 +553,6 @@ std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double m
   return std::nullopt;
 }
 
-void ExplicitSolver::contact_forces(double dt_ms) {
-  if (pairs_.empty()) {
-    return; // contact_force_ stays zero
-  }
-  for (Vec3& f : contact_force_) {
-    f = Vec3::Zero();
-  }
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const auto b = static_cast<std::size_t>(pairs_[p].body());
-    pair_results_[p] = pairs_[p].add_forces(x_, v_, dt_ms, body_u_[b], body_v_[b], contact_force_);
-  }
-}
-
-Vec3 ExplicitSolver::body_force(std::size_t b) const {
-  Vec3 f = Vec3::Zero();
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    if (static_cast<std::size_t>(pairs_[p].body()) == b) {
-      f -= pair_results_[p].force_on_nodes_N;
-    }
-  }
-  return f;
-}
-
-void ExplicitSolver::advance_bodies(double dt_n, double dt_half) {
-  const Vec3& g = model_.controls.gravity_mm_per_ms2;
-  for (std::size_t b = 0; b < model_.bodies.size(); ++b) {
-    const RigidBody& body = model_.bodies[b];
-    if (body_free_[b]) {
-      body_v_[b] += dt_n * (body_force(b) / body.mass_g + g);
-    }
-    for (int d = 0; d < 3; ++d) {
-      if (body.fixed_dofs[static_cast<std::size_t>(d)]) {
-        body_v_[b](d) = 0.0;
-      }
-    }
-    for (const RigidBody::Motion& motion : body.motions) {
-      body_v_[b](motion.dof) =
-          motion.kind == RigidBody::Motion::Kind::velocity
-              ? motion.curve.at(t_ + 0.5 * dt_half)
-              : (motion.curve.at(t_ + dt_half) - body_u_[b](motion.dof)) / dt_half;
-    }
-  }
-}
-
 void ExplicitSolver::gather_forces() {
   const auto count = static_cast<std::ptrdiff_t>(force_.size());
 #pragma omp parallel for schedule(static) if (count >= kParallelMinimum)
@@ -768,10 +601,11 @@ HistoryRow ExplicitSolver::history_row() const {
   for (const DisplacementBc& bc : model_.displacements) {
     row.reaction_N.push_back(sum(bc.node_set));
   }
-  for (std::size_t b = 0; b < model_.bodies.size(); ++b) {
-    row.bodies.push_back({body_u_[b], body_v_[b], body_force(b)});
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    row.bodies.push_back(
+        {bodies_.displacement_mm(b), bodies_.velocity_mm_per_ms(b), bodies_.force_N(b)});
   }
-  for (const PairResult& p : pair_results_) {
+  for (const PairResult& p : bodies_.pair_results()) {
     row.contact_force_N.push_back(-p.force_on_nodes_N);
     row.contact_nodes.push_back(p.nodes_in_contact);
   }
@@ -788,19 +622,15 @@ std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
     return std::nullopt;
   }
   const auto b = static_cast<std::size_t>(end.body);
-  const double along = body_v_[b].dot(model_.bodies[b].initial_velocity_mm_per_ms);
+  const double along =
+      bodies_.velocity_mm_per_ms(b).dot(model_.bodies[b].initial_velocity_mm_per_ms);
   if (!(along <= 0.0)) {
     return std::nullopt;
   }
   if (end.when == Controls::BodyEnd::When::stops) {
     return RunEnd::Reason::body_stopped;
   }
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    if (static_cast<std::size_t>(pairs_[p].body()) == b && pair_results_[p].nodes_in_contact > 0) {
-      return std::nullopt;
-    }
-  }
-  return RunEnd::Reason::body_left;
+  return bodies_.touching(b) ? std::nullopt : std::optional(RunEnd::Reason::body_left);
 }
 
 RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history,
@@ -811,41 +641,27 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
   if (failure_) {
     return fail();
   }
-  state_old_.swap(state_new_);
+  states_.swap();
   gather_forces();
   double dt_half = c.time_step_safety * stable;
   double dt_previous = 0.0;
   dt_ = dt_half;
-  // Penalty springs of omega^2 dt0^2 = s on top of the elements' (omega dt)^2 <= (2 f)^2 stay
-  // inside the central-difference limit 4 while dt <= dt0 sqrt(4 (1 - f^2) / s): the cap.
-  double step_cap = kInf;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const auto b = static_cast<std::size_t>(pairs_[p].body());
-    pairs_[p].set_stiffness(mass_, body_free_[b] ? model_.bodies[b].mass_g : 0.0, dt_half);
-    const double s = model_.contacts[p].penalty_scale;
-    const double f = std::min(c.time_step_safety, 0.99);
-    step_cap = std::min(step_cap, dt_half * std::sqrt(4.0 * (1.0 - f * f) / s));
-  }
-  contact_forces(0.0);
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    energy_.contact += pair_results_[p].spring_energy_mJ;
-  }
+  const double step_cap = bodies_.set_stiffness(mass_, dt_half, c.time_step_safety);
+  bodies_.contact_forces(x_, v_, 0.0);
+  energy_.contact += bodies_.spring_energy_mJ();
+  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
   for (std::size_t n = 0; n < force_.size(); ++n) { // at rest: R = f_int - f_contact - m g
     reaction_[n] = Vec3::Zero();
     for (int d = 0; d < 3; ++d) {
       if (constrained_[n][static_cast<std::size_t>(d)]) {
-        reaction_[n](d) = force_[n](d) - contact_force_[n](d) - mass_[n] * c.gravity_mm_per_ms2(d);
+        reaction_[n](d) = force_[n](d) - contact_force[n](d) - mass_[n] * c.gravity_mm_per_ms2(d);
       }
     }
   }
   for (std::size_t n = 0; n < v_.size(); ++n) {
     energy_.kinetic += 0.5 * mass_[n] * v_[n].squaredNorm();
   }
-  for (std::size_t b = 0; b < body_v_.size(); ++b) {
-    if (body_free_[b]) {
-      energy_.kinetic += 0.5 * model_.bodies[b].mass_g * body_v_[b].squaredNorm();
-    }
-  }
+  bodies_.add_kinetic_energy(energy_.kinetic);
   energy_.external_work = energy_.kinetic; // the initial kinetic energy counts as work done
   on_history(history_row());
   double next_history = c.history_interval_ms;
@@ -869,13 +685,12 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     //    conditions; the rigid bodies likewise.
     const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
     const Vec3 gravity = c.gravity_mm_per_ms2;
-    body_v_before_ = body_v_; // keeps its capacity: no allocation per cycle
-    advance_bodies(dt_n, dt_half);
+    bodies_.advance(t_, dt_n, dt_half, gravity);
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
     for (std::ptrdiff_t i = 0; i < node_count; ++i) {
       const auto n = static_cast<std::size_t>(i);
       v_before[n] = v_[n];
-      v_[n] += (dt_n / mass_[n]) * (contact_force_[n] - force_[n]) + dt_n * gravity;
+      v_[n] += (dt_n / mass_[n]) * (contact_force[n] - force_[n]) + dt_n * gravity;
       for (int d = 0; d < 3; ++d) {
         if (constrained_[n][static_cast<std::size_t>(d)]) {
           v_[n](d) = 0.0;
@@ -904,7 +719,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
           for (int d = 0; d < 3; ++d) {
             if (constrained_[n][static_cast<std::size_t>(d)]) {
               reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
-                                force_[n](d) - contact_force_[n](d);
+                                force_[n](d) - contact_force[n](d);
             }
           }
           const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
@@ -915,17 +730,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     double kinetic = node_sums[0];
     const double internal_power = node_sums[1];
     double external_power = node_sums[2];
-    for (std::size_t b = 0; b < body_v_.size(); ++b) {
-      const Vec3 v_mean = 0.5 * (body_v_before_[b] + body_v_[b]);
-      const Vec3 force = body_force(b);
-      if (body_free_[b]) {
-        const double mass = model_.bodies[b].mass_g;
-        kinetic += 0.5 * mass * v_mean.squaredNorm();
-        external_power += mass * gravity.dot(v_mean);
-      } else {
-        external_power -= force.dot(v_mean); // the driver holds the body against the nodes
-      }
-    }
+    bodies_.add_step_energy(gravity, kinetic, external_power);
     const std::array<double, 2> element_sums =
         chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
                        [&](std::size_t e, std::array<double, 2>& sum) {
@@ -936,16 +741,8 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     const double hourglass_power = element_sums[0];
     const double bulk_power = element_sums[1];
     energy_.kinetic = kinetic;
-    energy_.contact = 0.0; // at t(n), with the kinetic energy
-    for (const PairResult& p : pair_results_) {
-      energy_.contact += p.spring_energy_mJ;
-    }
-    double friction_power = 0.0;
-    for (std::size_t p = 0; p < pairs_.size(); ++p) {
-      const auto b = static_cast<std::size_t>(pairs_[p].body());
-      friction_power +=
-          pairs_[p].friction_power(v_before, v_, 0.5 * (body_v_before_[b] + body_v_[b]));
-    }
+    energy_.contact = bodies_.spring_energy_mJ(); // at t(n), with the kinetic energy
+    const double friction_power = bodies_.friction_power_W(v_before, v_);
     energy_.friction -= dt_n * friction_power; // dissipated (and held in the slip springs)
     element_work_ += dt_n * internal_power;
     energy_.external_work += dt_n * external_power;
@@ -958,9 +755,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       u_[n] += dt_half * v_[n];
       x_[n] = model_.mesh.coordinates_mm[n] + u_[n];
     }
-    for (std::size_t b = 0; b < body_u_.size(); ++b) {
-      body_u_[b] += dt_half * body_v_[b];
-    }
+    bodies_.move(dt_half);
     t_ += dt_half;
     dt_previous = dt_half;
     ++cycle_;
@@ -971,9 +766,9 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       on_history(history_row());
       return fail();
     }
-    state_old_.swap(state_new_);
+    states_.swap();
     gather_forces();
-    contact_forces(dt_half);
+    bodies_.contact_forces(x_, v_, dt_half);
     dt_half = std::min(c.time_step_safety * stable, step_cap);
     dt_ = dt_half;
     emitted = false;

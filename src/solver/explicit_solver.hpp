@@ -7,8 +7,10 @@
 /// incidence), so results do not depend on how the element loop is split.
 
 #include "solver/contact.hpp"
+#include "solver/element_states.hpp"
 #include "solver/hex8.hpp"
 #include "solver/model.hpp"
+#include "solver/rigid_bodies.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -120,7 +122,9 @@ public:
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
   /// Displacement of each rigid body (Model::bodies order), mm.
-  [[nodiscard]] const std::vector<tensor::Vec3>& body_displacement_mm() const { return body_u_; }
+  [[nodiscard]] const std::vector<tensor::Vec3>& body_displacement_mm() const {
+    return bodies_.displacements_mm();
+  }
   [[nodiscard]] double time_ms() const { return t_; }
   [[nodiscard]] long cycles() const { return cycle_; }
   /// Element updates (elements times force evaluations) done by a packed kernel so far: the
@@ -190,16 +194,7 @@ private:
 
   Model model_;
   std::vector<ElementRef> elements_;
-  /// The element loop's work: the first element of a packed batch, or a single element.
-  struct WorkItem {
-    std::size_t first;
-    bool packed;
-  };
-  std::vector<WorkItem> work_;
-  /// Cumulative estimated cost of work_ (one more entry than items), for the threads' split.
-  std::vector<long> work_cost_start_;
-  /// The first work item of `thread` of `threads`; thread = threads gives work_.size().
-  [[nodiscard]] std::size_t work_begin(int thread, int threads) const;
+  ElementStates states_; ///< the material states and the element loop's work split
   std::vector<Hex8Gradient> reference_;
   std::vector<Hex8Quadrature> quadrature_;
   /// quadrature_ with the eight points as lanes: dN/dX as [node][direction][point] and the
@@ -210,24 +205,7 @@ private:
   };
   std::vector<LaneQuadrature> quadrature_lanes_;
   std::vector<double> density_;
-  /// Where element e's state starts: its own (points one after the other), or the start of
-  /// the interleaved group it is a lane of (state_lane_).
-  std::vector<std::size_t> state_offset_;
-  static constexpr std::int8_t kContiguousState = -1; ///< the element's own state(s)
-  static constexpr std::int8_t kPointLanes = -2;      ///< point p is lane p of the element's group
-  /// Per element: kContiguousState, kPointLanes, or its lane in its packed batch's group.
-  std::vector<std::int8_t> state_lane_;
-  /// Where point `point` (-1: the one point) of a kContiguousState element's states of
-  /// `size` doubles starts.
-  [[nodiscard]] std::size_t contiguous_state_offset(std::size_t e, int point,
-                                                    std::size_t size) const;
-  /// Point `point` (-1: the one point) of element e's state in `states`, out and in.
-  void get_state(const std::vector<double>& states, std::size_t e, int point,
-                 std::span<double> out) const;
-  void set_state(std::vector<double>& states, std::size_t e, int point, std::span<const double> in);
   std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
-  std::vector<double> state_old_;
-  std::vector<double> state_new_;
   std::vector<tensor::Vec3> x_;
   std::vector<tensor::Vec3> u_;
   std::vector<tensor::Vec3> v_;
@@ -250,19 +228,7 @@ private:
   std::vector<double> erosion_stretch_;
   long first_eroded_ = -1;
   std::vector<tensor::Vec3> reaction_;
-  std::vector<tensor::Vec3> contact_force_; ///< sum over the pairs, per node
-  std::vector<ContactPair> pairs_;
-  std::vector<PairResult> pair_results_; ///< at the current positions
-  std::vector<tensor::Vec3> body_u_;
-  std::vector<tensor::Vec3> body_v_;
-  std::vector<tensor::Vec3> body_v_before_; ///< body_v_ at the start of the cycle
-  std::vector<bool> body_free_;             ///< mass > 0 and no prescribed motion
-  /// Contact forces of every pair at the current positions, after a step of dt_ms.
-  void contact_forces(double dt_ms);
-  /// Half-step velocities of the rigid bodies over a step; t_mid the step's mid time.
-  void advance_bodies(double dt_n, double dt_half);
-  /// The force the nodes exert on body b (N), from this cycle's pair results.
-  [[nodiscard]] tensor::Vec3 body_force(std::size_t b) const;
+  RigidBodies bodies_;        ///< the rigid bodies and their contact pairs
   Energy energy_;             ///< all but `internal`, which history_row() derives
   double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
   double t_ = 0.0;

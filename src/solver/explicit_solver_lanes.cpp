@@ -64,8 +64,8 @@ bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
   // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
   const auto material = static_cast<std::size_t>(elements_[e].material);
   return material::update_lanes(model_.materials[material], step_factors_[material].prony, F,
-                                state_old_.data() + state_offset_[e],
-                                state_new_.data() + state_offset_[e], r);
+                                states_.old_states().data() + states_.offset(e),
+                                states_.new_states().data() + states_.offset(e), r);
 }
 
 bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
@@ -82,8 +82,10 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   const std::size_t next = first + kLanes;
   if (next + kLanes <= elements_.size()) {
     const std::size_t size = material::state_layout(model_.materials[material]).size();
-    prefetch_lines(state_old_.data() + state_offset_[next], kLanes * size * sizeof(double), false);
-    prefetch_lines(state_new_.data() + state_offset_[next], kLanes * size * sizeof(double), true);
+    prefetch_lines(states_.old_states().data() + states_.offset(next),
+                   kLanes * size * sizeof(double), false);
+    prefetch_lines(states_.new_states().data() + states_.offset(next),
+                   kLanes * size * sizeof(double), true);
     prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
     prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
   }

@@ -1,0 +1,92 @@
+#include "solver/element_states.hpp"
+
+#include "material/law_lanes.hpp"
+#include "tensor/lanes.hpp"
+
+#include <algorithm>
+
+namespace dermadyn::solver {
+
+ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
+  const std::size_t ne = elements.size();
+  std::size_t offset = 0;
+  for (const Element& e : elements) {
+    offset_.push_back(offset);
+    offset += e.state_size * static_cast<std::size_t>(e.points);
+  }
+  old_.resize(offset);
+  // Packed batches: kLanes one-point elements of one block in a row whose law has a packed
+  // kernel (their states then sit one after the other); the rest one by one.
+  const auto packable = [&](std::size_t e) {
+    return packed && elements[e].points == 1 && elements[e].has_lanes;
+  };
+  for (std::size_t e = 0; e < ne;) {
+    bool batch = e + tensor::kLanes <= ne;
+    for (std::size_t l = 0; batch && l < tensor::kLanes; ++l) {
+      batch = packable(e + l) && elements[e + l].block == elements[e].block;
+    }
+    work_.push_back({e, batch});
+    e += batch ? tensor::kLanes : 1;
+  }
+  work_cost_start_.assign(1, 0);
+  for (const WorkItem& item : work_) {
+    const long cost = item.packed                       ? static_cast<long>(tensor::kLanes)
+                      : elements[item.first].points > 1 ? 8
+                                                        : 2;
+    work_cost_start_.push_back(work_cost_start_.back() + cost);
+  }
+  // The states the packed law reads as one group are interleaved: a batch's elements, and the
+  // points of a selective element whose law has a packed kernel.
+  storage_.assign(ne, Storage::own);
+  lane_.assign(ne, 0);
+  for (const WorkItem& item : work_) {
+    for (std::size_t l = 0; item.packed && l < tensor::kLanes; ++l) {
+      storage_[item.first + l] = Storage::batch_lane;
+      lane_[item.first + l] = static_cast<std::uint8_t>(l);
+      offset_[item.first + l] = offset_[item.first];
+    }
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (elements[e].points > 1 && packed && elements[e].has_lanes) {
+      storage_[e] = Storage::point_lanes;
+    }
+  }
+}
+
+std::size_t ElementStates::own_offset(std::size_t e, int point, std::size_t size) const {
+  return offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
+}
+
+void ElementStates::get(const std::vector<double>& states, std::size_t e, int point,
+                        std::span<double> out) const {
+  if (storage_[e] == Storage::own) {
+    const auto at = static_cast<std::ptrdiff_t>(own_offset(e, point, out.size()));
+    std::copy_n(states.begin() + at, out.size(), out.begin());
+  } else {
+    material::lane_state_get(
+        states.data() + offset_[e],
+        storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e], out);
+  }
+}
+
+void ElementStates::set(std::vector<double>& states, std::size_t e, int point,
+                        std::span<const double> in) const {
+  if (storage_[e] == Storage::own) {
+    const auto at = static_cast<std::ptrdiff_t>(own_offset(e, point, in.size()));
+    std::copy(in.begin(), in.end(), states.begin() + at);
+  } else {
+    material::lane_state_set(
+        states.data() + offset_[e],
+        storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e], in);
+  }
+}
+
+std::size_t ElementStates::work_begin(int thread, int threads) const {
+  // The first item whose cost starts at or past thread/threads of the total.
+  const long target = work_cost_start_.back() * thread / threads;
+  return static_cast<std::size_t>(
+      std::lower_bound(work_cost_start_.begin(), work_cost_start_.end() - 1, target) -
+      work_cost_start_.begin());
+}
+
+} // namespace dermadyn::solver
