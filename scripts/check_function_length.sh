@@ -7,11 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=100
 declare -A allowed=(
-  ["src/solver/explicit_solver.cpp ExplicitSolver"]=268
-  ["src/solver/explicit_solver_lanes.cpp packed_forces"]=260
-  ["src/solver/explicit_solver.cpp run"]=206
+  ["src/solver/explicit_solver_lanes.cpp packed_forces"]=257
   ["src/solver/explicit_solver_lanes.cpp packed_selective"]=153
-  ["src/solver/explicit_solver.cpp element_force"]=114
 )
 failed=0
 count=0

@@ -21,6 +21,23 @@ bool needs_normals(const Model& model) {
   });
 }
 
+/// Refuses a formulation block name that is not a block of the mesh.
+void check_formulation_blocks(const Model& model) {
+  const mesh::Mesh& m = model.mesh;
+  for (const std::string& name : model.controls.formulation_blocks) {
+    if (std::none_of(m.blocks.begin(), m.blocks.end(),
+                     [&](const mesh::ElementBlock& b) { return b.name == name; })) {
+      std::vector<std::string> names;
+      for (const mesh::ElementBlock& b : m.blocks) {
+        names.push_back(b.name);
+      }
+      throw std::invalid_argument(
+          fmt::format("element formulation blocks: expected one of {}, found '{}'",
+                      fmt::join(names, ", "), name));
+    }
+  }
+}
+
 /// The model's given material normals (one for every element, or one each), unit and checked.
 std::vector<tensor::Vec3> given_normals(const Model& model) {
   const auto ne = static_cast<std::size_t>(model.mesh.element_count());
@@ -96,26 +113,20 @@ double Energy::balance_error() const {
 }
 
 ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
+  model_.mesh.validate();
+  check_formulation_blocks(model_);
+  list_elements();
+  start_nodes();
+  bodies_ = RigidBodies(model_);
+  start_elements();
+  reference_geometry();
+  start_states();
+  build_incidence();
+  conditions_ = BoundaryConditions(model_);
+}
+
+void ExplicitSolver::list_elements() {
   const mesh::Mesh& m = model_.mesh;
-  m.validate();
-  const int nodes = m.node_count();
-  const Controls& controls = model_.controls;
-  for (const std::string& name : controls.formulation_blocks) {
-    if (std::none_of(m.blocks.begin(), m.blocks.end(),
-                     [&](const mesh::ElementBlock& b) { return b.name == name; })) {
-      std::vector<std::string> names;
-      for (const mesh::ElementBlock& b : m.blocks) {
-        names.push_back(b.name);
-      }
-      throw std::invalid_argument(
-          fmt::format("element formulation blocks: expected one of {}, found '{}'",
-                      fmt::join(names, ", "), name));
-    }
-  }
-  std::vector<bool> selective_block;
-  for (const mesh::ElementBlock& block : m.blocks) {
-    selective_block.push_back(controls.selective(block.name));
-  }
   for (std::size_t b = 0; b < m.blocks.size(); ++b) {
     const mesh::ElementBlock& block = m.blocks[b];
     if (block.material < 0 || block.material >= static_cast<int>(model_.materials.size())) {
@@ -126,27 +137,32 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
       elements_.push_back({static_cast<int>(b), block.material, e});
     }
   }
-  const std::size_t ne = elements_.size();
-  std::vector<bool> one_point(ne, false);
-  for (const std::size_t e : controls.one_point_elements) {
-    if (e >= ne) {
-      throw std::invalid_argument(
-          fmt::format("one-point elements: expected element indices below {}, found {}", ne, e));
+  for (const std::size_t e : model_.controls.one_point_elements) {
+    if (e >= elements_.size()) {
+      throw std::invalid_argument(fmt::format(
+          "one-point elements: expected element indices below {}, found {}", elements_.size(), e));
     }
-    one_point[e] = true;
   }
+}
+
+void ExplicitSolver::start_nodes() {
+  const mesh::Mesh& m = model_.mesh;
+  const auto nodes = static_cast<std::size_t>(m.node_count());
   x_ = m.coordinates_mm;
-  u_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
-  v_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
-  mass_.assign(static_cast<std::size_t>(nodes), 0.0);
-  force_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
-  reaction_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  u_.assign(nodes, Vec3::Zero());
+  v_.assign(nodes, Vec3::Zero());
+  mass_.assign(nodes, 0.0);
+  force_.assign(nodes, Vec3::Zero());
+  reaction_.assign(nodes, Vec3::Zero());
   for (const InitialVelocity& iv : model_.initial_velocities) {
     for (const int n : m.node_set(iv.node_set).nodes) {
       v_[static_cast<std::size_t>(n)] = iv.velocity_mm_per_ms;
     }
   }
-  bodies_ = RigidBodies(model_);
+}
+
+void ExplicitSolver::start_elements() {
+  const std::size_t ne = elements_.size();
   element_force_.resize(ne);
   element_hourglass_power_.assign(ne, 0.0);
   element_hourglass_energy_.assign(ne, 0.0);
@@ -157,14 +173,23 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   damage_.assign(ne, 0.0);
   max_stretch_.assign(ne, 1.0);
   eroded_.assign(ne, 0);
+}
 
-  // Reference gradients, lumped mass (an eighth of the element mass per node), state offsets,
-  // and the layer normals when a law needs a normal and the model gives none.
-  const bool normals_wanted = needs_normals(model_);
-  const bool layer_normals = normals_wanted && model_.material_normals.empty();
-  for (std::size_t e = 0; e < ne; ++e) {
+void ExplicitSolver::reference_geometry() {
+  // Reference gradients, lumped mass (an eighth of the element mass per node), the Gauss
+  // points of the selective elements, and the layer normals when a law needs a normal and the
+  // model gives none.
+  const mesh::Mesh& m = model_.mesh;
+  const Controls& controls = model_.controls;
+  std::vector<bool> one_point(elements_.size(), false);
+  for (const std::size_t e : controls.one_point_elements) {
+    one_point[e] = true;
+  }
+  const bool layer_normals = needs_normals(model_) && model_.material_normals.empty();
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
     const material::Material& mat =
         model_.materials[static_cast<std::size_t>(elements_[e].material)];
+    const std::string& block = m.blocks[static_cast<std::size_t>(elements_[e].block)].name;
     Nodes8 x;
     for (std::size_t a = 0; a < 8; ++a) {
       x[a] = x_[static_cast<std::size_t>(elements_[e].nodes[a])];
@@ -176,7 +201,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
         throw std::invalid_argument(
             fmt::format("element {} (block {}): expected a hex8 whose mid-surface has a normal "
                         "(for the skin's material normal), found parallel tangents",
-                        e + 1, m.blocks[static_cast<std::size_t>(elements_[e].block)].name));
+                        e + 1, block));
       }
       normals_.push_back(n.normalized());
     }
@@ -185,54 +210,62 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
     for (const int n : elements_[e].nodes) {
       mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
     }
-    if (selective_block[static_cast<std::size_t>(elements_[e].block)] && !one_point[e]) {
-      elements_[e].quadrature = static_cast<int>(quadrature_.size());
-      quadrature_.push_back(hex8_quadrature(x));
-      LaneQuadrature& lanes = quadrature_lanes_.emplace_back();
-      for (std::size_t p = 0; p < 8; ++p) {
-        for (std::size_t a = 0; a < 8; ++a) {
-          for (std::size_t j = 0; j < 3; ++j) {
-            lanes.dN_dX[a][j][p] = quadrature_.back().dN_dX[p][a](static_cast<int>(j));
-          }
-        }
-        lanes.volume_mm3[p] = quadrature_.back().volume_mm3[p];
-      }
-      for (const double w : quadrature_.back().volume_mm3) {
-        if (!(w > 0.0)) {
-          throw std::invalid_argument(
-              fmt::format("element {} (block {}): inverted at a Gauss point of the reference mesh",
-                          e, m.blocks[static_cast<std::size_t>(elements_[e].block)].name));
-        }
-      }
+    if (controls.selective(block) && !one_point[e]) {
+      add_quadrature(e, x, block);
     }
   }
+}
+
+void ExplicitSolver::add_quadrature(std::size_t e, const Nodes8& x, const std::string& block) {
+  elements_[e].quadrature = static_cast<int>(quadrature_.size());
+  quadrature_.push_back(hex8_quadrature(x));
+  LaneQuadrature& lanes = quadrature_lanes_.emplace_back();
+  for (std::size_t p = 0; p < 8; ++p) {
+    for (std::size_t a = 0; a < 8; ++a) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        lanes.dN_dX[a][j][p] = quadrature_.back().dN_dX[p][a](static_cast<int>(j));
+      }
+    }
+    lanes.volume_mm3[p] = quadrature_.back().volume_mm3[p];
+  }
+  for (const double w : quadrature_.back().volume_mm3) {
+    if (!(w > 0.0)) {
+      throw std::invalid_argument(fmt::format(
+          "element {} (block {}): inverted at a Gauss point of the reference mesh", e, block));
+    }
+  }
+}
+
+void ExplicitSolver::start_states() {
   std::vector<ElementStates::Element> layout;
   for (const ElementRef& e : elements_) {
     const material::Material& law = model_.materials[static_cast<std::size_t>(e.material)];
     layout.push_back({material::state_layout(law).size(), e.quadrature >= 0 ? 8 : 1, e.block,
                       material::has_lanes(law)});
   }
-  states_ = ElementStates(layout, controls.packed_elements);
-  if (normals_wanted && !model_.material_normals.empty()) {
+  states_ = ElementStates(layout, model_.controls.packed_elements);
+  if (needs_normals(model_) && !model_.material_normals.empty()) {
     normals_ = given_normals(model_);
   }
-  const std::vector<tensor::Vec3>& normals = normals_;
-  for (std::size_t e = 0; e < ne; ++e) {
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
     const material::Material& law =
         model_.materials[static_cast<std::size_t>(elements_[e].material)];
-    const auto& layout = material::state_layout(law);
-    std::vector<double> initial(layout.size());
-    layout.initialise(initial);
+    const auto& state = material::state_layout(law);
+    std::vector<double> initial(state.size());
+    state.initialise(initial);
     if (const std::size_t at = material::normal_offset(law); at != material::kNoNormal) {
-      std::copy_n(normals[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
+      std::copy_n(normals_[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
     }
     for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
       states_.set(states_.old_states(), e, p, initial);
     }
   }
   states_.start();
+}
 
+void ExplicitSolver::build_incidence() {
   // Node-to-element incidence in element order: the fixed order of the force gather.
+  const int nodes = model_.mesh.node_count();
   std::vector<int> count(static_cast<std::size_t>(nodes) + 1, 0);
   for (const ElementRef& e : elements_) {
     for (const int n : e.nodes) {
@@ -245,36 +278,11 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   incidence_start_ = count;
   incidence_.resize(static_cast<std::size_t>(count.back()));
   std::vector<int> fill(count.begin(), count.end() - 1);
-  for (std::size_t e = 0; e < ne; ++e) {
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
     for (int a = 0; a < 8; ++a) {
       const auto n = static_cast<std::size_t>(elements_[e].nodes[static_cast<std::size_t>(a)]);
       incidence_[static_cast<std::size_t>(fill[n]++)] = {static_cast<int>(e), a};
     }
-  }
-
-  constrained_.assign(static_cast<std::size_t>(nodes), {false, false, false});
-  for (const FixedBc& bc : model_.fixed) {
-    for (const int n : m.node_set(bc.node_set).nodes) {
-      for (int d = 0; d < 3; ++d) {
-        constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(d)] |=
-            bc.dofs[static_cast<std::size_t>(d)];
-      }
-    }
-  }
-  const auto constrain = [&](const char* kind, const std::string& set, int dof) {
-    if (dof < 0 || dof > 2) {
-      throw std::invalid_argument(
-          fmt::format("{} on {}: expected dof 0, 1 or 2, found {}", kind, set, dof));
-    }
-    for (const int n : m.node_set(set).nodes) {
-      constrained_[static_cast<std::size_t>(n)][static_cast<std::size_t>(dof)] = true;
-    }
-  };
-  for (const DisplacementBc& bc : model_.displacements) {
-    constrain("displacement", bc.node_set, bc.dof);
-  }
-  for (const VelocityBc& bc : model_.velocities) {
-    constrain("velocity", bc.node_set, bc.dof);
   }
 }
 
@@ -585,22 +593,7 @@ HistoryRow ExplicitSolver::history_row() const {
   // Work of the element forces, less what hourglass control, bulk viscosity and eroded
   // elements took.
   row.energy.internal = element_work_ - energy_.hourglass - energy_.bulk_viscous - energy_.eroded;
-  const auto sum = [&](const std::string& set) {
-    Vec3 total = Vec3::Zero();
-    for (const int n : model_.mesh.node_set(set).nodes) {
-      total += reaction_[static_cast<std::size_t>(n)];
-    }
-    return total;
-  };
-  for (const FixedBc& bc : model_.fixed) {
-    row.reaction_N.push_back(sum(bc.node_set));
-  }
-  for (const VelocityBc& bc : model_.velocities) {
-    row.reaction_N.push_back(sum(bc.node_set));
-  }
-  for (const DisplacementBc& bc : model_.displacements) {
-    row.reaction_N.push_back(sum(bc.node_set));
-  }
+  row.reaction_N = conditions_.reaction_sums(reaction_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     row.bodies.push_back(
         {bodies_.displacement_mm(b), bodies_.velocity_mm_per_ms(b), bodies_.force_N(b)});
@@ -633,27 +626,28 @@ std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
   return bodies_.touching(b) ? std::nullopt : std::optional(RunEnd::Reason::body_left);
 }
 
-RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history,
-                           const std::atomic<bool>* stop) {
+long ExplicitSolver::eroded_count() const {
+  return std::count(eroded_.begin(), eroded_.end(), std::uint8_t{1});
+}
+
+bool ExplicitSolver::start_run(Stepping& s) {
   const Controls& c = model_.controls;
-  const auto fail = [&] { return RunEnd{RunEnd::Reason::failed, *failure_}; };
-  double stable = element_forces(0.0);
+  const double stable = element_forces(0.0);
   if (failure_) {
-    return fail();
+    return false;
   }
   states_.swap();
   gather_forces();
-  double dt_half = c.time_step_safety * stable;
-  double dt_previous = 0.0;
-  dt_ = dt_half;
-  const double step_cap = bodies_.set_stiffness(mass_, dt_half, c.time_step_safety);
+  s.dt_half = c.time_step_safety * stable;
+  dt_ = s.dt_half;
+  s.step_cap = bodies_.set_stiffness(mass_, s.dt_half, c.time_step_safety);
   bodies_.contact_forces(x_, v_, 0.0);
   energy_.contact += bodies_.spring_energy_mJ();
   const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
   for (std::size_t n = 0; n < force_.size(); ++n) { // at rest: R = f_int - f_contact - m g
     reaction_[n] = Vec3::Zero();
     for (int d = 0; d < 3; ++d) {
-      if (constrained_[n][static_cast<std::size_t>(d)]) {
+      if (conditions_.held(n, d)) {
         reaction_[n](d) = force_[n](d) - contact_force[n](d) - mass_[n] * c.gravity_mm_per_ms2(d);
       }
     }
@@ -663,143 +657,161 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
   }
   bodies_.add_kinetic_energy(energy_.kinetic);
   energy_.external_work = energy_.kinetic; // the initial kinetic energy counts as work done
-  on_history(history_row());
-  double next_history = c.history_interval_ms;
-  const auto eroded_count = [&] {
-    return std::count(eroded_.begin(), eroded_.end(), std::uint8_t{1});
-  };
+  s.next_history = c.history_interval_ms;
+  s.v_before.resize(v_.size());
+  return true;
+}
 
-  std::vector<Vec3> v_before(v_.size());
-  bool emitted = true;
-  while (t_ < c.end_time_ms * (1.0 - 1.0e-12) && (c.end_cycle == 0 || cycle_ < c.end_cycle)) {
-    if (!(dt_half >= c.min_time_step_ms)) {
-      failure_ = fmt::format("stable time step {:.3g} ms below the floor {:.3g} ms at t = {:.6g} "
-                             "ms (cycle {}); hint: a badly distorted or nearly failed element",
-                             dt_half, c.min_time_step_ms, t_, cycle_);
-      on_history(history_row());
-      return fail();
-    }
-    dt_half = std::min(dt_half, c.end_time_ms - t_);
-    const double dt_n = cycle_ == 0 ? 0.5 * dt_half : 0.5 * (dt_previous + dt_half);
-    // 1. v(n+1/2) = v(n-1/2) + dt(n) (f_contact - f_int + m g) / m, then the boundary
-    //    conditions; the rigid bodies likewise.
-    const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
-    const Vec3 gravity = c.gravity_mm_per_ms2;
-    bodies_.advance(t_, dt_n, dt_half, gravity);
+void ExplicitSolver::advance_velocities(double dt_n, double dt_half, std::vector<Vec3>& v_before) {
+  const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
+  const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
+  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
+  bodies_.advance(t_, dt_n, dt_half, gravity);
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
-    for (std::ptrdiff_t i = 0; i < node_count; ++i) {
-      const auto n = static_cast<std::size_t>(i);
-      v_before[n] = v_[n];
-      v_[n] += (dt_n / mass_[n]) * (contact_force[n] - force_[n]) + dt_n * gravity;
-      for (int d = 0; d < 3; ++d) {
-        if (constrained_[n][static_cast<std::size_t>(d)]) {
-          v_[n](d) = 0.0;
-        }
-      }
-    }
-    for (const VelocityBc& bc : model_.velocities) {
-      const double value = bc.velocity_mm_per_ms.at(t_ + 0.5 * dt_half);
-      for (const int n : model_.mesh.node_set(bc.node_set).nodes) {
-        v_[static_cast<std::size_t>(n)](bc.dof) = value;
-      }
-    }
-    for (const DisplacementBc& bc : model_.displacements) {
-      const double target = bc.displacement_mm.at(t_ + dt_half);
-      for (const int n : model_.mesh.node_set(bc.node_set).nodes) {
-        const auto i = static_cast<std::size_t>(n);
-        v_[i](bc.dof) = (target - u_[i](bc.dof)) / dt_half;
-      }
-    }
-    // 2. Reactions R = m a + f_int on constrained dofs; energies at t(n) with v(n) the mean of
-    //    the two half-step velocities (trapezoidal work, second order). Chunked sums: one
-    //    order whatever the thread count.
-    const std::array<double, 3> node_sums =
-        chunked_sum<3>(node_count, [&](std::size_t n, std::array<double, 3>& sum) {
-          reaction_[n] = Vec3::Zero();
-          for (int d = 0; d < 3; ++d) {
-            if (constrained_[n][static_cast<std::size_t>(d)]) {
-              reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
-                                force_[n](d) - contact_force[n](d);
-            }
+  for (std::ptrdiff_t i = 0; i < node_count; ++i) {
+    const auto n = static_cast<std::size_t>(i);
+    v_before[n] = v_[n];
+    v_[n] += (dt_n / mass_[n]) * (contact_force[n] - force_[n]) + dt_n * gravity;
+    conditions_.hold(n, v_[n]);
+  }
+  conditions_.drive(t_, dt_half, u_, v_);
+}
+
+void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_before) {
+  const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
+  const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
+  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
+  const std::array<double, 3> node_sums =
+      chunked_sum<3>(node_count, [&](std::size_t n, std::array<double, 3>& sum) {
+        reaction_[n] = Vec3::Zero();
+        for (int d = 0; d < 3; ++d) {
+          if (conditions_.held(n, d)) {
+            reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
+                              force_[n](d) - contact_force[n](d);
           }
-          const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
-          sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
-          sum[1] += force_[n].dot(v_mean);
-          sum[2] += (reaction_[n] + mass_[n] * gravity).dot(v_mean);
-        });
-    double kinetic = node_sums[0];
-    const double internal_power = node_sums[1];
-    double external_power = node_sums[2];
-    bodies_.add_step_energy(gravity, kinetic, external_power);
-    const std::array<double, 2> element_sums =
-        chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
-                       [&](std::size_t e, std::array<double, 2>& sum) {
-                         sum[0] += element_hourglass_power_[e];
-                         sum[1] += element_bulk_power_[e];
-                         element_hourglass_energy_[e] += dt_n * element_hourglass_power_[e];
-                       });
-    const double hourglass_power = element_sums[0];
-    const double bulk_power = element_sums[1];
-    energy_.kinetic = kinetic;
-    energy_.contact = bodies_.spring_energy_mJ(); // at t(n), with the kinetic energy
-    const double friction_power = bodies_.friction_power_W(v_before, v_);
-    energy_.friction -= dt_n * friction_power; // dissipated (and held in the slip springs)
-    element_work_ += dt_n * internal_power;
-    energy_.external_work += dt_n * external_power;
-    energy_.hourglass += dt_n * hourglass_power;
-    energy_.bulk_viscous += dt_n * bulk_power;
-    // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2).
+        }
+        const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
+        sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
+        sum[1] += force_[n].dot(v_mean);
+        sum[2] += (reaction_[n] + mass_[n] * gravity).dot(v_mean);
+      });
+  double kinetic = node_sums[0];
+  const double internal_power = node_sums[1];
+  double external_power = node_sums[2];
+  bodies_.add_step_energy(gravity, kinetic, external_power);
+  const std::array<double, 2> element_sums =
+      chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
+                     [&](std::size_t e, std::array<double, 2>& sum) {
+                       sum[0] += element_hourglass_power_[e];
+                       sum[1] += element_bulk_power_[e];
+                       element_hourglass_energy_[e] += dt_n * element_hourglass_power_[e];
+                     });
+  energy_.kinetic = kinetic;
+  energy_.contact = bodies_.spring_energy_mJ(); // at t(n), with the kinetic energy
+  const double friction_power = bodies_.friction_power_W(v_before, v_);
+  energy_.friction -= dt_n * friction_power; // dissipated (and held in the slip springs)
+  element_work_ += dt_n * internal_power;
+  energy_.external_work += dt_n * external_power;
+  energy_.hourglass += dt_n * element_sums[0];
+  energy_.bulk_viscous += dt_n * element_sums[1];
+}
+
+void ExplicitSolver::advance_positions(double dt_half) {
+  const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
-    for (std::ptrdiff_t i = 0; i < node_count; ++i) {
-      const auto n = static_cast<std::size_t>(i);
-      u_[n] += dt_half * v_[n];
-      x_[n] = model_.mesh.coordinates_mm[n] + u_[n];
-    }
-    bodies_.move(dt_half);
-    t_ += dt_half;
-    dt_previous = dt_half;
-    ++cycle_;
-    // 4. Forces at t(n+1) and the next stable step.
-    const long eroded_before = eroded_count();
-    stable = element_forces(dt_half);
-    if (failure_) {
-      on_history(history_row());
-      return fail();
-    }
-    states_.swap();
-    gather_forces();
-    bodies_.contact_forces(x_, v_, dt_half);
-    dt_half = std::min(c.time_step_safety * stable, step_cap);
-    dt_ = dt_half;
-    emitted = false;
-    if (t_ >= next_history * (1.0 - 1.0e-12)) {
-      on_history(history_row());
-      emitted = true;
-      while (next_history <= t_ * (1.0 + 1.0e-12)) {
-        next_history += c.history_interval_ms;
-      }
-    }
-    if (c.end_at_first_erosion && eroded_count() > eroded_before) {
-      if (!emitted) {
-        on_history(history_row());
-      }
-      return {RunEnd::Reason::first_erosion, {}};
-    }
-    if (const auto reason = body_end(); reason) {
-      if (!emitted) {
-        on_history(history_row());
-      }
-      return {*reason, {}};
-    }
-    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      if (!emitted) {
-        on_history(history_row());
-      }
-      return {RunEnd::Reason::interrupted,
-              fmt::format("interrupted at t = {:.6g} ms (cycle {})", t_, cycle_)};
+  for (std::ptrdiff_t i = 0; i < node_count; ++i) {
+    const auto n = static_cast<std::size_t>(i);
+    u_[n] += dt_half * v_[n];
+    x_[n] = model_.mesh.coordinates_mm[n] + u_[n];
+  }
+  bodies_.move(dt_half);
+  t_ += dt_half;
+  ++cycle_;
+}
+
+bool ExplicitSolver::next_forces(Stepping& s) {
+  const double stable = element_forces(s.dt_half);
+  if (failure_) {
+    return false;
+  }
+  states_.swap();
+  gather_forces();
+  bodies_.contact_forces(x_, v_, s.dt_half);
+  s.dt_previous = s.dt_half;
+  s.dt_half = std::min(model_.controls.time_step_safety * stable, s.step_cap);
+  dt_ = s.dt_half;
+  return true;
+}
+
+std::optional<RunEnd>
+ExplicitSolver::after_cycle(Stepping& s, long eroded_before,
+                            const std::function<void(const HistoryRow&)>& on_history,
+                            const std::atomic<bool>* stop) {
+  const Controls& c = model_.controls;
+  s.emitted = false;
+  if (t_ >= s.next_history * (1.0 - 1.0e-12)) {
+    on_history(history_row());
+    s.emitted = true;
+    while (s.next_history <= t_ * (1.0 + 1.0e-12)) {
+      s.next_history += c.history_interval_ms;
     }
   }
-  if (!emitted) {
+  std::optional<RunEnd> end;
+  if (c.end_at_first_erosion && eroded_count() > eroded_before) {
+    end = RunEnd{RunEnd::Reason::first_erosion, {}};
+  } else if (const auto reason = body_end(); reason) {
+    end = RunEnd{*reason, {}};
+  } else if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+    end = RunEnd{RunEnd::Reason::interrupted,
+                 fmt::format("interrupted at t = {:.6g} ms (cycle {})", t_, cycle_)};
+  }
+  if (end && !s.emitted) {
+    on_history(history_row());
+  }
+  return end;
+}
+
+RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_history,
+                           const std::atomic<bool>* stop) {
+  const Controls& c = model_.controls;
+  const auto fail = [&] { return RunEnd{RunEnd::Reason::failed, *failure_}; };
+  Stepping s;
+  // 0. Forces, contact, reactions and energies at t = 0, and the first stable step.
+  if (!start_run(s)) {
+    return fail();
+  }
+  on_history(history_row());
+  while (t_ < c.end_time_ms * (1.0 - 1.0e-12) && (c.end_cycle == 0 || cycle_ < c.end_cycle)) {
+    if (!(s.dt_half >= c.min_time_step_ms)) {
+      failure_ = fmt::format("stable time step {:.3g} ms below the floor {:.3g} ms at t = {:.6g} "
+                             "ms (cycle {}); hint: a badly distorted or nearly failed element",
+                             s.dt_half, c.min_time_step_ms, t_, cycle_);
+      on_history(history_row());
+      return fail();
+    }
+    s.dt_half = std::min(s.dt_half, c.end_time_ms - t_);
+    const double dt_n = cycle_ == 0 ? 0.5 * s.dt_half : 0.5 * (s.dt_previous + s.dt_half);
+    // 1. v(n+1/2) = v(n-1/2) + dt(n) (f_contact - f_int + m g) / m, then the boundary
+    //    conditions; the rigid bodies likewise.
+    advance_velocities(dt_n, s.dt_half, s.v_before);
+    // 2. Reactions R = m a + f_int on held dofs; energies at t(n) with v(n) the mean of the
+    //    two half-step velocities (trapezoidal work, second order). Chunked sums: one order
+    //    whatever the thread count.
+    book_energies(dt_n, s.v_before);
+    // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2); t(n+1).
+    advance_positions(s.dt_half);
+    // 4. Forces at t(n+1) and the next stable step.
+    const long eroded_before = eroded_count();
+    if (!next_forces(s)) {
+      on_history(history_row());
+      return fail();
+    }
+    // 5. History rows, and the ends: first erosion, the body's end, a stop request.
+    if (std::optional<RunEnd> end = after_cycle(s, eroded_before, on_history, stop)) {
+      return *end;
+    }
+  }
+  if (!s.emitted) {
     on_history(history_row());
   }
   return {RunEnd::Reason::end_time, {}};

@@ -6,6 +6,7 @@
 /// and an energy balance. Element forces are gathered to nodes in a fixed order (node-to-element
 /// incidence), so results do not depend on how the element loop is split.
 
+#include "solver/boundary_conditions.hpp"
 #include "solver/contact.hpp"
 #include "solver/element_states.hpp"
 #include "solver/hex8.hpp"
@@ -136,6 +137,50 @@ public:
   [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const;
 
 private:
+  // The constructor's steps, in order.
+  /// elements_ from the blocks (material indices and one-point element indices checked).
+  void list_elements();
+  /// Positions, zero displacements, the initial velocities, zeroed masses, forces, reactions.
+  void start_nodes();
+  /// The per-element arrays of forces, energies, stresses and damage.
+  void start_elements();
+  /// Reference gradients, densities, erosion stretches, lumped masses, the selective
+  /// elements' Gauss points and the layer normals.
+  void reference_geometry();
+  /// Element e's eight Gauss points (std::invalid_argument for one inverted).
+  void add_quadrature(std::size_t e, const Nodes8& x, const std::string& block);
+  /// The states' layout, the given normals and every point's initial state.
+  void start_states();
+  /// The node-to-element incidence, the fixed order of the force gather.
+  void build_incidence();
+
+  // run's steps (the central-difference box, Belytschko et al. 2014, box 6.1).
+  /// What the steps carry from one cycle to the next.
+  struct Stepping {
+    double dt_half = 0.0;     ///< the next step, dt(n+1/2)
+    double dt_previous = 0.0; ///< the step before it
+    double step_cap = 0.0;    ///< the contact springs' limit (RigidBodies::set_stiffness)
+    double next_history = 0.0;
+    bool emitted = true;                ///< a history row was written at the current time
+    std::vector<tensor::Vec3> v_before; ///< v(n-1/2) during the step
+  };
+  /// 0: forces, contact, reactions and energies at t = 0, the first step; false on a failure.
+  bool start_run(Stepping& s);
+  /// 1: the half-step velocities of the nodes and bodies, the boundary conditions.
+  void advance_velocities(double dt_n, double dt_half, std::vector<tensor::Vec3>& v_before);
+  /// 2: the reactions and the energies of the step.
+  void book_energies(double dt_n, const std::vector<tensor::Vec3>& v_before);
+  /// 3: positions at t(n+1).
+  void advance_positions(double dt_half);
+  /// 4: element and contact forces at t(n+1), the next stable step; false on a failure.
+  bool next_forces(Stepping& s);
+  /// 5: the history row when due, and the run's end when one is met (with a row).
+  std::optional<RunEnd> after_cycle(Stepping& s, long eroded_before,
+                                    const std::function<void(const HistoryRow&)>& on_history,
+                                    const std::atomic<bool>* stop);
+  /// Elements eroded so far.
+  [[nodiscard]] long eroded_count() const;
+
   /// Controls::end_at_body met after this cycle (nullopt: go on).
   [[nodiscard]] std::optional<RunEnd::Reason> body_end() const;
   struct ElementRef {
@@ -219,7 +264,7 @@ private:
   std::vector<std::array<double, 12>> hourglass_stress_;
   std::vector<int> incidence_start_;
   std::vector<std::pair<int, int>> incidence_; ///< (element, local node), by node
-  std::vector<std::array<bool, 3>> constrained_;
+  BoundaryConditions conditions_;
   std::vector<tensor::Mat3> stress_;
   std::vector<double> damage_;
   std::vector<double> max_stretch_;
