@@ -7,7 +7,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=100
 declare -A allowed=(
-  ["src/solver/explicit_solver_lanes.cpp packed_forces"]=257
   ["src/solver/explicit_solver_lanes.cpp packed_selective"]=153
 )
 failed=0

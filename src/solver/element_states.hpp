@@ -56,6 +56,7 @@ public:
   [[nodiscard]] std::vector<double>& old_states() { return old_; }
   [[nodiscard]] const std::vector<double>& old_states() const { return old_; }
   [[nodiscard]] std::vector<double>& new_states() { return new_; }
+  [[nodiscard]] const std::vector<double>& new_states() const { return new_; }
   /// After the initial states are set in old_states(): the step's copy starts equal.
   void start() { new_ = old_; }
   /// The step's states become the next step's start.

@@ -10,6 +10,7 @@
 #include "solver/contact.hpp"
 #include "solver/element_states.hpp"
 #include "solver/hex8.hpp"
+#include "solver/lane_batch.hpp"
 #include "solver/model.hpp"
 #include "solver/rigid_bodies.hpp"
 
@@ -231,6 +232,10 @@ private:
   /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
   /// stress): the caller then runs element_force on each element of the batch.
   bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
+  /// packed_forces' stages that read the solver's arrays: the cache lines of the batch at
+  /// `next` asked for, and the batch's nodes gathered into lanes.
+  void prefetch_batch(std::size_t next, std::size_t material) const;
+  void gather_batch(std::size_t first, BatchNodes& n) const;
   /// The packed law (material::update_lanes) of element e's material on lanes whose states
   /// follow one another from state_offset_[e]; false: a lane needs the point law.
   bool packed_lanes(std::size_t e, const tensor::LaneMatrix& F, material::LaneResponse& r);

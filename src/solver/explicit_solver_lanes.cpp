@@ -57,69 +57,15 @@ Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
   return m;
 }
 
-} // namespace
-
-bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
-                                  material::LaneResponse& r) {
-  // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
-  const auto material = static_cast<std::size_t>(elements_[e].material);
-  return material::update_lanes(model_.materials[material], step_factors_[material].prony, F,
-                                states_.old_states().data() + states_.offset(e),
-                                states_.new_states().data() + states_.offset(e), r);
-}
-
-bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
-  const Controls& c = model_.controls;
-  const auto material = static_cast<std::size_t>(elements_[first].material);
-
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    if (eroded_[first + l] != 0) {
-      return false;
-    }
-  }
-  // The next batch's state, forces and stresses, streams the hardware prefetcher loses among
-  // the dozen the element loop walks: asked for a batch ahead.
-  const std::size_t next = first + kLanes;
-  if (next + kLanes <= elements_.size()) {
-    const std::size_t size = material::state_layout(model_.materials[material]).size();
-    prefetch_lines(states_.old_states().data() + states_.offset(next),
-                   kLanes * size * sizeof(double), false);
-    prefetch_lines(states_.new_states().data() + states_.offset(next),
-                   kLanes * size * sizeof(double), true);
-    prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
-    prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
-  }
-  // Current and reference coordinates and velocities of the nodes, lane by lane. The
-  // reference gradient is recomputed from the reference nodes (the same bits as reference_,
-  // hex8_gradient_lanes being hex8_gradient lane by lane): cached node reads instead of a
-  // 200-byte stream per element.
-  const std::vector<Vec3>& x_reference = model_.mesh.coordinates_mm;
-  LaneNodes x;
-  LaneNodes v;
-  LaneNodes X;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    const ElementRef& ref = elements_[first + l];
-    for (std::size_t a = 0; a < 8; ++a) {
-      const auto node = static_cast<std::size_t>(ref.nodes[a]);
-      for (std::size_t d = 0; d < 3; ++d) {
-        x[a][d][l] = x_[node](static_cast<int>(d));
-        v[a][d][l] = v_[node](static_cast<int>(d));
-        X[a][d][l] = x_reference[node](static_cast<int>(d));
-      }
-    }
-  }
-  LaneNodes b0;
-  Lanes volume0;
-  hex8_gradient_lanes(X, b0, volume0);
-  LaneNodes b;
-  Lanes volume;
-  hex8_gradient_lanes(x, b, volume);
+/// Stage 2 of packed_forces: the reference and current gradients and volumes, and
+/// F = sum_a x_a b0_a^T / V0; false if a lane is inverted.
+[[gnu::always_inline]] inline bool batch_kinematics(const BatchNodes& n, BatchKinematics& k) {
+  hex8_gradient_lanes(n.X, k.b0, k.volume0);
+  hex8_gradient_lanes(n.x, k.b, k.volume);
   int inverted = 0;
-  tensor::LaneMatrix F;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-    inverted += volume[l] > 0.0 ? 0 : 1;
-    // deformation_gradient: F = sum_a x_a b0_a^T / V0.
+    inverted += k.volume[l] > 0.0 ? 0 : 1;
 #pragma GCC unroll 24
     for (std::size_t i = 0; i < 3; ++i) {
 #pragma GCC unroll 24
@@ -127,27 +73,21 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
         double f = 0.0;
 #pragma GCC unroll 24
         for (std::size_t a = 0; a < 8; ++a) {
-          f += x[a][i][l] * b0[a][j][l];
+          f += n.x[a][i][l] * k.b0[a][j][l];
         }
-        F[3 * i + j][l] = f / volume0[l];
+        k.F[3 * i + j][l] = f / k.volume0[l];
       }
     }
   }
-  if (inverted > 0) {
-    return false;
-  }
-  material::LaneResponse r;
-  if (!packed_lanes(first, F, r)) {
-    return false;
-  }
+  return inverted == 0;
+}
 
-  // Stress forces, bulk viscosity, FB hourglass control and the stable step, lane by lane as
-  // in element_force. Intermediate values live in lane arrays between short loops: what the
-  // vectoriser handles.
-  std::array<std::array<Lanes, 3>, 8> force;
-  Lanes stress_power;
-  Lanes divergence;
-  Lanes bb;
+/// Stage 4: the stress forces sigma b_a, the stress power, div v and sum |b_a|^2, lane by
+/// lane; false if a lane's stress is not finite. Intermediate values live in lane arrays
+/// between short loops: what the vectoriser handles.
+[[gnu::always_inline]] inline bool stress_forces(const material::LaneResponse& r,
+                                                 const BatchNodes& n, const BatchKinematics& k,
+                                                 BatchForces& f) {
   int non_finite = 0;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -163,94 +103,86 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
     double squares = 0.0;
     double power = 0.0;
 #pragma GCC unroll 8
-    for (std::size_t n = 0; n < 8; ++n) {
-      const double b0 = b[n][0][l];
-      const double b1 = b[n][1][l];
-      const double b2 = b[n][2][l];
+    for (std::size_t a = 0; a < 8; ++a) {
+      const double b0 = k.b[a][0][l];
+      const double b1 = k.b[a][1][l];
+      const double b2 = k.b[a][2][l];
       const double f0 = sxx * b0 + sxy * b1 + sxz * b2;
       const double f1 = sxy * b0 + syy * b1 + syz * b2;
       const double f2 = sxz * b0 + syz * b1 + szz * b2;
-      force[n][0][l] = f0;
-      force[n][1][l] = f1;
-      force[n][2][l] = f2;
-      div += v[n][0][l] * b0 + v[n][1][l] * b1 + v[n][2][l] * b2;
+      f.force[a][0][l] = f0;
+      f.force[a][1][l] = f1;
+      f.force[a][2][l] = f2;
+      div += n.v[a][0][l] * b0 + n.v[a][1][l] * b1 + n.v[a][2][l] * b2;
       squares += b0 * b0 + b1 * b1 + b2 * b2;
-      power += v[n][0][l] * f0 + v[n][1][l] * f1 + v[n][2][l] * f2;
+      power += n.v[a][0][l] * f0 + n.v[a][1][l] * f1 + n.v[a][2][l] * f2;
     }
-    stress_power[l] = power;
-    divergence[l] = div / volume[l];
-    bb[l] = squares;
+    f.stress_power[l] = power;
+    f.divergence[l] = div / k.volume[l];
+    f.bb[l] = squares;
   }
-  if (non_finite > 0) {
-    return false; // element_force reports the element
-  }
+  return non_finite == 0;
+}
 
-  // Linear + quadratic bulk viscosity on compression, the hourglass coefficient and the
-  // stable step.
-  Lanes bulk_q;
-  Lanes bulk_power;
-  Lanes coefficient;
-  Lanes step;
-  const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
+/// Stage 5: the linear + quadratic bulk viscosity on compression (its forces -q b_a added),
+/// the hourglass coefficient and the stable step (element_physics.hpp).
+[[gnu::always_inline]] inline void bulk_and_step(const Controls& c, bool viscous,
+                                                 double material_dt_ms, const BatchNodes& n,
+                                                 const BatchKinematics& k,
+                                                 const material::LaneResponse& r,
+                                                 const Lanes& density, BatchForces& f) {
   // Controls as locals: a load under a condition would need a masked load.
   const double linear = c.bulk_viscosity_linear;
   const double quadratic = c.bulk_viscosity_quadratic;
   const double hourglass_coefficient_c = c.hourglass_coefficient;
-  Lanes density;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    density[l] = density_[first + l];
-  }
   Lanes largest_area;      // the largest face area squared times 4
   Lanes volume_two_thirds; // V^(2/3) as exp(2/3 ln V), for the viscous hourglass coefficient
+  Lanes bulk_q;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-    volume_two_thirds[l] = tensor::exp_in_range(2.0 / 3.0 * tensor::log_in_range(volume[l]));
-    const auto area = [&](std::size_t f) {
-      const auto& n = kHexFaces[f];
-      return face_area_squared_times_4(x, l, n[0], n[1], n[2], n[3]);
+    volume_two_thirds[l] = tensor::exp_in_range(2.0 / 3.0 * tensor::log_in_range(k.volume[l]));
+    const auto area = [&](std::size_t face) {
+      const auto& q = kHexFaces[face];
+      return face_area_squared_times_4(n.x, l, q[0], q[1], q[2], q[3]);
     };
     largest_area[l] =
         std::max(tensor::max3(area(0), area(1), area(2)), tensor::max3(area(3), area(4), area(5)));
   }
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-    const double V = volume[l];
-    const double largest = largest_area[l];
-    const double div = divergence[l];
+    const double V = k.volume[l];
+    const double div = f.divergence[l];
     const double wave = r.wave_speed_mm_per_ms[l];
-    const bool compressing = compressing_beyond_rest(div, wave, V, bb[l]);
-    const double length = compressing ? V / (0.5 * std::sqrt(largest)) : 0.0;
-    const double rho = density[l] * volume0[l] / V;
+    const bool compressing = compressing_beyond_rest(div, wave, V, f.bb[l]);
+    const double length = compressing ? V / (0.5 * std::sqrt(largest_area[l])) : 0.0;
+    const double rho = density[l] * k.volume0[l] / V;
     const BulkViscosity bulk =
         bulk_viscosity(compressing, rho, length, div, wave, linear, quadratic);
     bulk_q[l] = bulk.q;
-    bulk_power[l] = bulk.q * -div * V;
-    coefficient[l] = hourglass_coefficient(viscous_form, hourglass_coefficient_c, rho,
-                                           r.hourglass_wave_speed_mm_per_ms[l], wave,
-                                           volume_two_thirds[l], bb[l], V, material_dt_ms);
-    step[l] = stable_step(V, bb[l], bulk.speed, wave);
+    f.bulk_power[l] = bulk.q * -div * V;
+    f.coefficient[l] = hourglass_coefficient(viscous, hourglass_coefficient_c, rho,
+                                             r.hourglass_wave_speed_mm_per_ms[l], wave,
+                                             volume_two_thirds[l], f.bb[l], V, material_dt_ms);
+    f.step[l] = stable_step(V, f.bb[l], bulk.speed, wave);
   }
-  for (std::size_t n = 0; n < 8; ++n) {
+  for (std::size_t a = 0; a < 8; ++a) {
     for (std::size_t i = 0; i < 3; ++i) {
 #pragma GCC ivdep
       for (std::size_t l = 0; l < kLanes; ++l) {
-        force[n][i][l] -= bulk_q[l] * b[n][i][l];
+        f.force[a][i][l] -= bulk_q[l] * k.b[a][i][l];
       }
     }
   }
+}
 
-  // FB hourglass control, mode by mode: gamma_m = Gamma_m - (Gamma_m . x) . b / V, modal
-  // velocities q_m = v . gamma_m, resisting forces Q_m (viscous: c q_m; stiffness: the sum of
-  // c q_m over the steps). The stiffness form's stresses are committed with the rest.
-  std::array<Lanes, 12> hourglass{};
-  if (!viscous_form) {
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      for (std::size_t k = 0; k < 12; ++k) {
-        hourglass[k][l] = hourglass_stress_[first + l][k];
-      }
-    }
-  }
-  Lanes hourglass_power{};
+/// Stage 6: FB hourglass control, mode by mode: gamma_m = Gamma_m - (Gamma_m . x) . b / V,
+/// modal velocities q_m = v . gamma_m, resisting forces Q_m (viscous: c q_m; stiffness: the
+/// sum of c q_m over the steps, `hourglass` carrying it).
+[[gnu::always_inline]] inline void hourglass_forces(bool viscous, const BatchNodes& n,
+                                                    const BatchKinematics& k,
+                                                    std::array<Lanes, 12>& hourglass,
+                                                    BatchForces& f) {
+  f.hourglass_power = Lanes{};
   for (std::size_t m = 0; m < 4; ++m) {
     const Nodal8& G = kGamma[m];
 #pragma GCC ivdep
@@ -259,60 +191,117 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
       double gx1 = 0.0;
       double gx2 = 0.0;
 #pragma GCC unroll 8
-      for (std::size_t n = 0; n < 8; ++n) {
-        gx0 += G[n] * x[n][0][l];
-        gx1 += G[n] * x[n][1][l];
-        gx2 += G[n] * x[n][2][l];
+      for (std::size_t a = 0; a < 8; ++a) {
+        gx0 += G[a] * n.x[a][0][l];
+        gx1 += G[a] * n.x[a][1][l];
+        gx2 += G[a] * n.x[a][2][l];
       }
-      const double inverse_volume = 1.0 / volume[l];
+      const double inverse_volume = 1.0 / k.volume[l];
       double q0 = 0.0;
       double q1 = 0.0;
       double q2 = 0.0;
 #pragma GCC unroll 8
-      for (std::size_t n = 0; n < 8; ++n) {
+      for (std::size_t a = 0; a < 8; ++a) {
         const double gamma =
-            G[n] - (gx0 * b[n][0][l] + gx1 * b[n][1][l] + gx2 * b[n][2][l]) * inverse_volume;
-        q0 += gamma * v[n][0][l];
-        q1 += gamma * v[n][1][l];
-        q2 += gamma * v[n][2][l];
+            G[a] - (gx0 * k.b[a][0][l] + gx1 * k.b[a][1][l] + gx2 * k.b[a][2][l]) * inverse_volume;
+        q0 += gamma * n.v[a][0][l];
+        q1 += gamma * n.v[a][1][l];
+        q2 += gamma * n.v[a][2][l];
       }
-      const double k = coefficient[l];
-      const double h0 = hourglass[3 * m][l] + k * q0;
-      const double h1 = hourglass[3 * m + 1][l] + k * q1;
-      const double h2 = hourglass[3 * m + 2][l] + k * q2;
+      const double c = f.coefficient[l];
+      const double h0 = hourglass[3 * m][l] + c * q0;
+      const double h1 = hourglass[3 * m + 1][l] + c * q1;
+      const double h2 = hourglass[3 * m + 2][l] + c * q2;
       hourglass[3 * m][l] = h0;
       hourglass[3 * m + 1][l] = h1;
       hourglass[3 * m + 2][l] = h2;
-      const double r0 = viscous_form ? k * q0 : h0;
-      const double r1 = viscous_form ? k * q1 : h1;
-      const double r2 = viscous_form ? k * q2 : h2;
-      hourglass_power[l] += q0 * r0 + q1 * r1 + q2 * r2;
+      const double r0 = viscous ? c * q0 : h0;
+      const double r1 = viscous ? c * q1 : h1;
+      const double r2 = viscous ? c * q2 : h2;
+      f.hourglass_power[l] += q0 * r0 + q1 * r1 + q2 * r2;
 #pragma GCC unroll 8
-      for (std::size_t n = 0; n < 8; ++n) {
+      for (std::size_t a = 0; a < 8; ++a) {
         const double gamma =
-            G[n] - (gx0 * b[n][0][l] + gx1 * b[n][1][l] + gx2 * b[n][2][l]) * inverse_volume;
-        force[n][0][l] += gamma * r0;
-        force[n][1][l] += gamma * r1;
-        force[n][2][l] += gamma * r2;
+            G[a] - (gx0 * k.b[a][0][l] + gx1 * k.b[a][1][l] + gx2 * k.b[a][2][l]) * inverse_volume;
+        f.force[a][0][l] += gamma * r0;
+        f.force[a][1][l] += gamma * r1;
+        f.force[a][2][l] += gamma * r2;
       }
     }
   }
-  if (!viscous_form) {
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      for (std::size_t k = 0; k < 12; ++k) {
-        hourglass_stress_[first + l][k] = hourglass[k][l];
-      }
-    }
-  }
+}
 
+} // namespace
+
+bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
+                                  material::LaneResponse& r) {
+  // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
+  const auto material = static_cast<std::size_t>(elements_[e].material);
+  return material::update_lanes(model_.materials[material], step_factors_[material].prony, F,
+                                states_.old_states().data() + states_.offset(e),
+                                states_.new_states().data() + states_.offset(e), r);
+}
+
+bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
+  const Controls& c = model_.controls;
+  const auto material = static_cast<std::size_t>(elements_[first].material);
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    if (eroded_[first + l] != 0) {
+      return false;
+    }
+  }
+  prefetch_batch(first + kLanes, material);
+  // 1. The nodes' current and reference coordinates and velocities, lane by lane.
+  BatchNodes n;
+  gather_batch(first, n);
+  // 2. Gradients, volumes and F; a lane inverted goes to element_force.
+  BatchKinematics k;
+  if (!batch_kinematics(n, k)) {
+    return false;
+  }
+  // 3. The packed law.
+  material::LaneResponse r;
+  if (!packed_lanes(first, k.F, r)) {
+    return false;
+  }
+  // 4. Stress forces, divergence and sum |b_a|^2; a non-finite stress goes to element_force.
+  BatchForces f;
+  if (!stress_forces(r, n, k, f)) {
+    return false;
+  }
+  // 5. Bulk viscosity, the hourglass coefficient and the stable step.
+  Lanes density;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    density[l] = density_[first + l];
+  }
+  const bool viscous = c.hourglass_form == HourglassForm::viscous;
+  bulk_and_step(c, viscous, material_dt_ms, n, k, r, density, f);
+  // 6. FB hourglass control (the stiffness form's stresses carried in hourglass_stress_).
+  std::array<Lanes, 12> hourglass{};
+  if (!viscous) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      for (std::size_t m = 0; m < 12; ++m) {
+        hourglass[m][l] = hourglass_stress_[first + l][m];
+      }
+    }
+  }
+  hourglass_forces(viscous, n, k, hourglass, f);
+  if (!viscous) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      for (std::size_t m = 0; m < 12; ++m) {
+        hourglass_stress_[first + l][m] = hourglass[m][l];
+      }
+    }
+  }
+  // 7. Each element's forces, energies, stress and damage; erosion; the stable step.
   for (std::size_t l = 0; l < kLanes; ++l) {
     const std::size_t e = first + l;
     for (std::size_t a = 0; a < 8; ++a) {
-      element_force_[e][a] = Vec3(force[a][0][l], force[a][1][l], force[a][2][l]);
+      element_force_[e][a] = Vec3(f.force[a][0][l], f.force[a][1][l], f.force[a][2][l]);
     }
-    element_energy_[e] += material_dt_ms * stress_power[l];
-    element_bulk_power_[e] = bulk_power[l];
-    element_hourglass_power_[e] = hourglass_power[l];
+    element_energy_[e] += material_dt_ms * f.stress_power[l];
+    element_bulk_power_[e] = f.bulk_power[l];
+    element_hourglass_power_[e] = f.hourglass_power[l];
     stress_[e] = lane_tensor(r.cauchy_MPa, l);
     damage_[e] = r.damage[l];
     max_stretch_[e] = r.max_stretch[l];
@@ -321,9 +310,41 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
       element_force_[e].fill(Vec3::Zero());
       continue;
     }
-    stable = std::min(stable, step[l]);
+    stable = std::min(stable, f.step[l]);
   }
   return true;
+}
+
+void ExplicitSolver::prefetch_batch(std::size_t next, std::size_t material) const {
+  // The next batch's state, forces and stresses, streams the hardware prefetcher loses among
+  // the dozen the element loop walks: asked for a batch ahead.
+  if (next + kLanes <= elements_.size()) {
+    const std::size_t size = material::state_layout(model_.materials[material]).size();
+    prefetch_lines(states_.old_states().data() + states_.offset(next),
+                   kLanes * size * sizeof(double), false);
+    prefetch_lines(states_.new_states().data() + states_.offset(next),
+                   kLanes * size * sizeof(double), true);
+    prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
+    prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
+  }
+}
+
+void ExplicitSolver::gather_batch(std::size_t first, BatchNodes& n) const {
+  // The reference gradient is recomputed from the reference nodes (the same bits as
+  // reference_, hex8_gradient_lanes being hex8_gradient lane by lane): cached node reads
+  // instead of a 200-byte stream per element.
+  const std::vector<Vec3>& x_reference = model_.mesh.coordinates_mm;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const ElementRef& ref = elements_[first + l];
+    for (std::size_t a = 0; a < 8; ++a) {
+      const auto node = static_cast<std::size_t>(ref.nodes[a]);
+      for (std::size_t d = 0; d < 3; ++d) {
+        n.x[a][d][l] = x_[node](static_cast<int>(d));
+        n.v[a][d][l] = v_[node](static_cast<int>(d));
+        n.X[a][d][l] = x_reference[node](static_cast<int>(d));
+      }
+    }
+  }
 }
 
 bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
