@@ -1,14 +1,12 @@
 #!/usr/bin/env bash
 # check_function_length.sh — no function in src/ over 100 lines (issue 26, point 7), measured
-# by universal-ctags (definition line to closing brace). The functions still over it are listed
-# below with their length now: they may shrink, never grow, and none may join them. The list
-# goes as the solver's split (issue 26, point 1) lands.
+# by universal-ctags (definition line to closing brace). `allowed` lists any function let stay
+# over it, with its length: it may shrink, never grow (empty since the solver's split, issue 26
+# point 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=100
-declare -A allowed=(
-  ["src/solver/explicit_solver_lanes.cpp packed_selective"]=153
-)
+declare -A allowed=()
 failed=0
 count=0
 while read -r length file name; do

@@ -231,6 +231,159 @@ Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
   }
 }
 
+/// packed_selective's stage 1: F at each point, summed over the nodes in order
+/// (point_deformation_gradients); dN[a][j][p] the points' shape-function gradients.
+[[gnu::always_inline]] inline tensor::LaneMatrix point_gradients(const Nodes8& x,
+                                                                 const LaneNodes& dN) {
+  tensor::LaneMatrix F{};
+  for (std::size_t a = 0; a < 8; ++a) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double xi = x[a](static_cast<int>(i));
+      for (std::size_t j = 0; j < 3; ++j) {
+#pragma GCC ivdep
+        for (std::size_t p = 0; p < kLanes; ++p) {
+          F[3 * i + j][p] += xi * dN[a][j][p];
+        }
+      }
+    }
+  }
+  return F;
+}
+
+/// Stage 2: F-bar (selective_stress), (J_bar / det F_p)^(1/3) F_p, and F_p^-T = cofactor /
+/// det for the forces; false if a point is inverted. The cube root as selective_stress's
+/// tensor::fast_cbrt: the near-one iteration in lanes, std::cbrt for a point outside
+/// [1/2, 2].
+[[gnu::always_inline]] inline bool f_bar(const tensor::LaneMatrix& F, double j_bar,
+                                         tensor::LaneMatrix& F_bar,
+                                         tensor::LaneMatrix& inverse_transpose) {
+  Lanes dilatation; // J_bar / det F_p, then its cube root
+  int inverted = 0;
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    const auto f = [&F, p](std::size_t k) { return F[k][p]; };
+    const double c00 = f(4) * f(8) - f(5) * f(7);
+    const double c01 = f(5) * f(6) - f(3) * f(8);
+    const double c02 = f(3) * f(7) - f(4) * f(6);
+    const double det = f(0) * c00 + f(1) * c01 + f(2) * c02;
+    inverted += det > 0.0 ? 0 : 1;
+    const double safe_det = det > 0.0 ? det : 1.0;
+    const double inv = 1.0 / safe_det;
+    inverse_transpose[0][p] = c00 * inv;
+    inverse_transpose[1][p] = c01 * inv;
+    inverse_transpose[2][p] = c02 * inv;
+    inverse_transpose[3][p] = (f(2) * f(7) - f(1) * f(8)) * inv;
+    inverse_transpose[4][p] = (f(0) * f(8) - f(2) * f(6)) * inv;
+    inverse_transpose[5][p] = (f(1) * f(6) - f(0) * f(7)) * inv;
+    inverse_transpose[6][p] = (f(1) * f(5) - f(2) * f(4)) * inv;
+    inverse_transpose[7][p] = (f(2) * f(3) - f(0) * f(5)) * inv;
+    inverse_transpose[8][p] = (f(0) * f(4) - f(1) * f(3)) * inv;
+    dilatation[p] = j_bar / safe_det;
+  }
+  if (inverted != 0) {
+    return false; // selective_stress names the point
+  }
+  Lanes root;
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    root[p] = tensor::cube_root_near_one(dilatation[p]);
+  }
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    dilatation[p] =
+        tensor::near_one_for_cube_root(dilatation[p]) ? root[p] : std::cbrt(dilatation[p]);
+  }
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+#pragma GCC unroll 9
+    for (std::size_t k = 0; k < 9; ++k) {
+      F_bar[k][p] = dilatation[p] * F[k][p];
+    }
+  }
+  return true;
+}
+
+/// Stage 4: the nodal forces of the points' deviatoric stresses dev(sigma_p) F_p^-T J_bar dV0_p
+/// (selective_forces) and of their volume-mean pressure on the element's b_a.
+[[gnu::always_inline]] inline void
+selective_forces_lanes(const material::LaneResponse& r, const tensor::LaneMatrix& inverse_transpose,
+                       double j_bar, const Lanes& volume0, const LaneNodes& dN,
+                       const Hex8Gradient& g, std::array<Vec3, 8>& force) {
+  tensor::LaneMatrix W;
+  Lanes pressure_volume;
+#pragma GCC ivdep
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    const auto sigma = [&r, p](std::size_t i, std::size_t k) {
+      return r.cauchy_MPa[material::kVoigtIndex[i][k]][p];
+    };
+    const double pressure = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) / 3.0;
+    const double volume = j_bar * volume0[p];
+#pragma GCC unroll 3
+    for (std::size_t i = 0; i < 3; ++i) {
+#pragma GCC unroll 3
+      for (std::size_t j = 0; j < 3; ++j) {
+        double w = 0.0;
+#pragma GCC unroll 3
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double dev = sigma(i, k) - (i == k ? pressure : 0.0);
+          w += dev * inverse_transpose[3 * k + j][p];
+        }
+        W[3 * i + j][p] = volume * w;
+      }
+    }
+    pressure_volume[p] = pressure * volume;
+  }
+  double pressure_sum = 0.0;
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    pressure_sum += pressure_volume[p];
+  }
+  const double mean_pressure = pressure_sum / g.volume_mm3;
+  for (std::size_t a = 0; a < 8; ++a) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      Lanes t;
+#pragma GCC ivdep
+      for (std::size_t p = 0; p < kLanes; ++p) {
+        t[p] = W[3 * i][p] * dN[a][0][p] + W[3 * i + 1][p] * dN[a][1][p] +
+               W[3 * i + 2][p] * dN[a][2][p];
+      }
+      double f = 0.0;
+      for (std::size_t p = 0; p < kLanes; ++p) {
+        f += t[p];
+      }
+      force[a](static_cast<int>(i)) = f + mean_pressure * g.b[a](static_cast<int>(i));
+    }
+  }
+}
+
+/// Stage 5: what the element reports of its points: the volume-mean stress, the largest
+/// damage, stretch and wave speed, whether any failed.
+struct PointSummary {
+  Mat3 cauchy_MPa;
+  double damage = 0.0;
+  double max_stretch = 0.0;
+  bool failed = false;
+  double wave_speed_mm_per_ms = 0.0;
+};
+
+[[gnu::always_inline]] inline PointSummary
+summarise_points(const material::LaneResponse& r, const Lanes& volume0, double volume_mm3) {
+  PointSummary out;
+  std::array<double, 6> mean{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t p = 0; p < kLanes; ++p) {
+      mean[k] += volume0[p] * r.cauchy_MPa[k][p];
+    }
+  }
+  out.cauchy_MPa << mean[0], mean[5], mean[4], mean[5], mean[1], mean[3], mean[4], mean[3], mean[2];
+  out.cauchy_MPa /= volume_mm3;
+  for (std::size_t p = 0; p < kLanes; ++p) {
+    out.damage = std::max(out.damage, r.damage[p]);
+    out.max_stretch = std::max(out.max_stretch, r.max_stretch[p]);
+    out.failed = out.failed || r.failed[p];
+    out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms[p]);
+  }
+  return out;
+}
+
 } // namespace
 
 bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
@@ -351,7 +504,7 @@ bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8
                                       StressForces& out) {
   static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
   const auto q = static_cast<std::size_t>(elements_[e].quadrature);
-  const auto& dN = quadrature_lanes_[q].dN_dX; // dN[a][j][p]
+  const LaneNodes& dN = quadrature_lanes_[q].dN_dX; // dN[a][j][p]
   const Lanes& volume0 = quadrature_lanes_[q].volume_mm3;
   // The next selective element's quadrature and states (the loop's next work item), streams
   // the hardware prefetcher loses among those the element loop walks.
@@ -359,68 +512,15 @@ bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8
     prefetch_lines(&quadrature_lanes_[q + 1], sizeof(LaneQuadrature), false);
     prefetch_lines(&reference_[e + 1], sizeof(Hex8Gradient), false);
   }
-  // F at each point, summed over the nodes in order (point_deformation_gradients).
-  tensor::LaneMatrix F{};
-  for (std::size_t a = 0; a < 8; ++a) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double xi = x[a](static_cast<int>(i));
-      for (std::size_t j = 0; j < 3; ++j) {
-#pragma GCC ivdep
-        for (std::size_t p = 0; p < kLanes; ++p) {
-          F[3 * i + j][p] += xi * dN[a][j][p];
-        }
-      }
-    }
-  }
-  // F-bar (selective_stress): (J_bar / det F_p)^(1/3) F_p, and F_p^-T = cofactor / det for the
-  // forces.
+  // 1. F at each point; 2. F-bar and F^-T (an inverted point goes to selective_stress).
+  const tensor::LaneMatrix F = point_gradients(x, dN);
   const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
   tensor::LaneMatrix F_bar;
   tensor::LaneMatrix inverse_transpose;
-  Lanes dilatation; // J_bar / det F_p, then its cube root
-  int inverted = 0;
-#pragma GCC ivdep
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    const auto f = [&F, p](std::size_t k) { return F[k][p]; };
-    const double c00 = f(4) * f(8) - f(5) * f(7);
-    const double c01 = f(5) * f(6) - f(3) * f(8);
-    const double c02 = f(3) * f(7) - f(4) * f(6);
-    const double det = f(0) * c00 + f(1) * c01 + f(2) * c02;
-    inverted += det > 0.0 ? 0 : 1;
-    const double safe_det = det > 0.0 ? det : 1.0;
-    const double inv = 1.0 / safe_det;
-    inverse_transpose[0][p] = c00 * inv;
-    inverse_transpose[1][p] = c01 * inv;
-    inverse_transpose[2][p] = c02 * inv;
-    inverse_transpose[3][p] = (f(2) * f(7) - f(1) * f(8)) * inv;
-    inverse_transpose[4][p] = (f(0) * f(8) - f(2) * f(6)) * inv;
-    inverse_transpose[5][p] = (f(1) * f(6) - f(0) * f(7)) * inv;
-    inverse_transpose[6][p] = (f(1) * f(5) - f(2) * f(4)) * inv;
-    inverse_transpose[7][p] = (f(2) * f(3) - f(0) * f(5)) * inv;
-    inverse_transpose[8][p] = (f(0) * f(4) - f(1) * f(3)) * inv;
-    dilatation[p] = j_bar / safe_det;
+  if (!f_bar(F, j_bar, F_bar, inverse_transpose)) {
+    return false;
   }
-  if (inverted != 0) {
-    return false; // selective_stress names the point
-  }
-  // The cube root as selective_stress's tensor::fast_cbrt: the near-one iteration in lanes,
-  // std::cbrt for a point outside [1/2, 2].
-  Lanes root;
-#pragma GCC ivdep
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    root[p] = tensor::cube_root_near_one(dilatation[p]);
-  }
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    dilatation[p] =
-        tensor::near_one_for_cube_root(dilatation[p]) ? root[p] : std::cbrt(dilatation[p]);
-  }
-#pragma GCC ivdep
-  for (std::size_t p = 0; p < kLanes; ++p) {
-#pragma GCC unroll 9
-    for (std::size_t k = 0; k < 9; ++k) {
-      F_bar[k][p] = dilatation[p] * F[k][p];
-    }
-  }
+  // 3. The packed law at the eight points (a non-finite stress goes to law_update).
   material::LaneResponse r;
   if (!packed_lanes(e, F_bar, r)) {
     return false;
@@ -428,75 +528,19 @@ bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8
   for (std::size_t k = 0; k < 6; ++k) {
     for (std::size_t p = 0; p < kLanes; ++p) {
       if (!std::isfinite(r.cauchy_MPa[k][p])) {
-        return false; // law_update reports the point
+        return false;
       }
     }
   }
-  // dev(sigma_p) F_p^-T J_bar dV0_p (selective_forces), and the pressures.
-  tensor::LaneMatrix W;
-  Lanes pressure_volume;
-#pragma GCC ivdep
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    const auto sigma = [&r, p](std::size_t i, std::size_t k) {
-      return r.cauchy_MPa[material::kVoigtIndex[i][k]][p];
-    };
-    const double pressure = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) / 3.0;
-    const double volume = j_bar * volume0[p];
-#pragma GCC unroll 3
-    for (std::size_t i = 0; i < 3; ++i) {
-#pragma GCC unroll 3
-      for (std::size_t j = 0; j < 3; ++j) {
-        double w = 0.0;
-#pragma GCC unroll 3
-        for (std::size_t k = 0; k < 3; ++k) {
-          const double dev = sigma(i, k) - (i == k ? pressure : 0.0);
-          w += dev * inverse_transpose[3 * k + j][p];
-        }
-        W[3 * i + j][p] = volume * w;
-      }
-    }
-    pressure_volume[p] = pressure * volume;
-  }
-  double pressure_sum = 0.0;
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    pressure_sum += pressure_volume[p];
-  }
-  const double mean_pressure = pressure_sum / g.volume_mm3;
-  for (std::size_t a = 0; a < 8; ++a) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      Lanes t;
-#pragma GCC ivdep
-      for (std::size_t p = 0; p < kLanes; ++p) {
-        t[p] = W[3 * i][p] * dN[a][0][p] + W[3 * i + 1][p] * dN[a][1][p] +
-               W[3 * i + 2][p] * dN[a][2][p];
-      }
-      double f = 0.0;
-      for (std::size_t p = 0; p < kLanes; ++p) {
-        f += t[p];
-      }
-      out.force[a](static_cast<int>(i)) = f + mean_pressure * g.b[a](static_cast<int>(i));
-    }
-  }
-  // The volume-mean stress and the largest damage, stretch and wave speed of the points.
-  std::array<double, 6> mean{};
-  for (std::size_t k = 0; k < 6; ++k) {
-    for (std::size_t p = 0; p < kLanes; ++p) {
-      mean[k] += volume0[p] * r.cauchy_MPa[k][p];
-    }
-  }
-  out.cauchy_MPa << mean[0], mean[5], mean[4], mean[5], mean[1], mean[3], mean[4], mean[3], mean[2];
-  out.cauchy_MPa /= reference_[e].volume_mm3;
-  out.damage = 0.0;
-  out.max_stretch = 0.0;
-  out.failed = false;
-  out.wave_speed_mm_per_ms = 0.0;
+  // 4. The nodal forces; 5. the element's stress, damage, stretch and wave speed.
+  selective_forces_lanes(r, inverse_transpose, j_bar, volume0, dN, g, out.force);
+  const PointSummary s = summarise_points(r, volume0, reference_[e].volume_mm3);
+  out.cauchy_MPa = s.cauchy_MPa;
+  out.damage = s.damage;
+  out.max_stretch = s.max_stretch;
+  out.failed = s.failed;
+  out.wave_speed_mm_per_ms = s.wave_speed_mm_per_ms;
   out.hourglass_wave_speed_mm_per_ms = 0.0;
-  for (std::size_t p = 0; p < kLanes; ++p) {
-    out.damage = std::max(out.damage, r.damage[p]);
-    out.max_stretch = std::max(out.max_stretch, r.max_stretch[p]);
-    out.failed = out.failed || r.failed[p];
-    out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms[p]);
-  }
   out.packed = true;
   return true;
 }
