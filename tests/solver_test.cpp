@@ -285,7 +285,7 @@ Model sheared_skin_block(bool packed, HourglassForm form,
 }
 
 TEST(ExplicitSolver, PackedElementsFollowTheElementByElementPath) {
-  // The packed batches (explicit_solver_lanes.cpp) against element_force on the same model:
+  // The packed batches (element_set_lanes.cpp) against element_force on the same model:
   // histories and fields agree to rounding, erosion included.
   struct Variant {
     HourglassForm form;

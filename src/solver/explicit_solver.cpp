@@ -1,7 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include "material/law_lanes.hpp"
-#include "solver/element_physics.hpp"
+#include "solver/chunked_sum.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -13,13 +13,6 @@
 
 namespace dermadyn::solver {
 namespace {
-
-/// True when a law of the model has a material normal (the transversely isotropic skin).
-bool needs_normals(const Model& model) {
-  return std::any_of(model.materials.begin(), model.materials.end(), [](const auto& m) {
-    return material::normal_offset(m) != material::kNoNormal;
-  });
-}
 
 /// Refuses a formulation block name that is not a block of the mesh.
 void check_formulation_blocks(const Model& model) {
@@ -38,65 +31,12 @@ void check_formulation_blocks(const Model& model) {
   }
 }
 
-/// The model's given material normals (one for every element, or one each), unit and checked.
-std::vector<tensor::Vec3> given_normals(const Model& model) {
-  const auto ne = static_cast<std::size_t>(model.mesh.element_count());
-  const bool uniform = model.material_normals.size() == 1;
-  if (!uniform && model.material_normals.size() != ne) {
-    throw std::invalid_argument(fmt::format("material normals: expected one, or one per "
-                                            "element ({}), found {}",
-                                            ne, model.material_normals.size()));
-  }
-  std::vector<tensor::Vec3> unit;
-  for (std::size_t e = 0; e < ne; ++e) {
-    const tensor::Vec3& n = model.material_normals[uniform ? 0 : e];
-    if (!(n.allFinite() && n.norm() > 0.0)) {
-      throw std::invalid_argument(
-          fmt::format("material normal{}: expected a finite nonzero vector, found ({}, {}, {})",
-                      uniform ? "" : fmt::format(" of element {}", e + 1), n(0), n(1), n(2)));
-    }
-    unit.push_back(n.normalized());
-  }
-  return unit;
-}
-
 } // namespace
 
 namespace {
 
 using tensor::Mat3;
 using tensor::Vec3;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Loops shorter than this run on one thread: below it the fork-join costs more than it saves.
-constexpr std::ptrdiff_t kParallelMinimum = 512;
-
-/// Terms per chunk of a deterministic parallel sum.
-constexpr std::ptrdiff_t kSumChunk = 2048;
-
-/// sum_{i < count} of N-component terms: `add(i, sum)` adds term i. Each fixed chunk of
-/// kSumChunk terms is summed in index order, then the chunk sums in chunk order, so the bits
-/// do not depend on the thread count. `add` may also write entries of its own index.
-template <std::size_t N, class Add>
-std::array<double, N> chunked_sum(std::ptrdiff_t count, const Add& add) {
-  const std::ptrdiff_t chunks = (count + kSumChunk - 1) / kSumChunk;
-  std::vector<std::array<double, N>> partial(static_cast<std::size_t>(chunks));
-#pragma omp parallel for schedule(static) if (count >= kParallelMinimum)
-  for (std::ptrdiff_t k = 0; k < chunks; ++k) {
-    std::array<double, N> sum{};
-    for (std::ptrdiff_t i = k * kSumChunk; i < std::min(count, (k + 1) * kSumChunk); ++i) {
-      add(static_cast<std::size_t>(i), sum);
-    }
-    partial[static_cast<std::size_t>(k)] = sum;
-  }
-  std::array<double, N> total{};
-  for (const std::array<double, N>& p : partial) {
-    for (std::size_t c = 0; c < N; ++c) {
-      total[c] += p[c];
-    }
-  }
-  return total;
-}
 
 } // namespace
 
@@ -115,34 +55,10 @@ double Energy::balance_error() const {
 ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   model_.mesh.validate();
   check_formulation_blocks(model_);
-  list_elements();
   start_nodes();
   bodies_ = RigidBodies(model_);
-  start_elements();
-  reference_geometry();
-  start_states();
-  build_incidence();
+  elements_ = ElementSet(model_, mass_);
   conditions_ = BoundaryConditions(model_);
-}
-
-void ExplicitSolver::list_elements() {
-  const mesh::Mesh& m = model_.mesh;
-  for (std::size_t b = 0; b < m.blocks.size(); ++b) {
-    const mesh::ElementBlock& block = m.blocks[b];
-    if (block.material < 0 || block.material >= static_cast<int>(model_.materials.size())) {
-      throw std::invalid_argument(fmt::format("block {}: material index {} out of range [0, {})",
-                                              block.name, block.material, model_.materials.size()));
-    }
-    for (const mesh::Hex8& e : block.elements) {
-      elements_.push_back({static_cast<int>(b), block.material, e});
-    }
-  }
-  for (const std::size_t e : model_.controls.one_point_elements) {
-    if (e >= elements_.size()) {
-      throw std::invalid_argument(fmt::format(
-          "one-point elements: expected element indices below {}, found {}", elements_.size(), e));
-    }
-  }
 }
 
 void ExplicitSolver::start_nodes() {
@@ -161,433 +77,6 @@ void ExplicitSolver::start_nodes() {
   }
 }
 
-void ExplicitSolver::start_elements() {
-  const std::size_t ne = elements_.size();
-  element_force_.resize(ne);
-  element_hourglass_power_.assign(ne, 0.0);
-  element_hourglass_energy_.assign(ne, 0.0);
-  element_bulk_power_.assign(ne, 0.0);
-  element_energy_.assign(ne, 0.0);
-  hourglass_stress_.assign(ne, {});
-  stress_.assign(ne, Mat3::Zero());
-  damage_.assign(ne, 0.0);
-  max_stretch_.assign(ne, 1.0);
-  eroded_.assign(ne, 0);
-}
-
-void ExplicitSolver::reference_geometry() {
-  // Reference gradients, lumped mass (an eighth of the element mass per node), the Gauss
-  // points of the selective elements, and the layer normals when a law needs a normal and the
-  // model gives none.
-  const mesh::Mesh& m = model_.mesh;
-  const Controls& controls = model_.controls;
-  std::vector<bool> one_point(elements_.size(), false);
-  for (const std::size_t e : controls.one_point_elements) {
-    one_point[e] = true;
-  }
-  const bool layer_normals = needs_normals(model_) && model_.material_normals.empty();
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const material::Material& mat =
-        model_.materials[static_cast<std::size_t>(elements_[e].material)];
-    const std::string& block = m.blocks[static_cast<std::size_t>(elements_[e].block)].name;
-    Nodes8 x;
-    for (std::size_t a = 0; a < 8; ++a) {
-      x[a] = x_[static_cast<std::size_t>(elements_[e].nodes[a])];
-    }
-    reference_.push_back(hex8_gradient(x));
-    if (layer_normals) {
-      const Vec3 n = layer_normal(x);
-      if (n == Vec3::Zero()) {
-        throw std::invalid_argument(
-            fmt::format("element {} (block {}): expected a hex8 whose mid-surface has a normal "
-                        "(for the skin's material normal), found parallel tangents",
-                        e + 1, block));
-      }
-      normals_.push_back(n.normalized());
-    }
-    density_.push_back(material::density_g_per_mm3(mat));
-    erosion_stretch_.push_back(material::erosion_stretch(mat, std::cbrt(reference_[e].volume_mm3)));
-    for (const int n : elements_[e].nodes) {
-      mass_[static_cast<std::size_t>(n)] += 0.125 * density_[e] * reference_[e].volume_mm3;
-    }
-    if (controls.selective(block) && !one_point[e]) {
-      add_quadrature(e, x, block);
-    }
-  }
-}
-
-void ExplicitSolver::add_quadrature(std::size_t e, const Nodes8& x, const std::string& block) {
-  elements_[e].quadrature = static_cast<int>(quadrature_.size());
-  quadrature_.push_back(hex8_quadrature(x));
-  LaneQuadrature& lanes = quadrature_lanes_.emplace_back();
-  for (std::size_t p = 0; p < 8; ++p) {
-    for (std::size_t a = 0; a < 8; ++a) {
-      for (std::size_t j = 0; j < 3; ++j) {
-        lanes.dN_dX[a][j][p] = quadrature_.back().dN_dX[p][a](static_cast<int>(j));
-      }
-    }
-    lanes.volume_mm3[p] = quadrature_.back().volume_mm3[p];
-  }
-  for (const double w : quadrature_.back().volume_mm3) {
-    if (!(w > 0.0)) {
-      throw std::invalid_argument(fmt::format(
-          "element {} (block {}): inverted at a Gauss point of the reference mesh", e, block));
-    }
-  }
-}
-
-void ExplicitSolver::start_states() {
-  std::vector<ElementStates::Element> layout;
-  for (const ElementRef& e : elements_) {
-    const material::Material& law = model_.materials[static_cast<std::size_t>(e.material)];
-    layout.push_back({material::state_layout(law).size(), e.quadrature >= 0 ? 8 : 1, e.block,
-                      material::has_lanes(law)});
-  }
-  states_ = ElementStates(layout, model_.controls.packed_elements);
-  if (needs_normals(model_) && !model_.material_normals.empty()) {
-    normals_ = given_normals(model_);
-  }
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const material::Material& law =
-        model_.materials[static_cast<std::size_t>(elements_[e].material)];
-    const auto& state = material::state_layout(law);
-    std::vector<double> initial(state.size());
-    state.initialise(initial);
-    if (const std::size_t at = material::normal_offset(law); at != material::kNoNormal) {
-      std::copy_n(normals_[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
-    }
-    for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
-      states_.set(states_.old_states(), e, p, initial);
-    }
-  }
-  states_.start();
-}
-
-void ExplicitSolver::build_incidence() {
-  // Node-to-element incidence in element order: the fixed order of the force gather.
-  const int nodes = model_.mesh.node_count();
-  std::vector<int> count(static_cast<std::size_t>(nodes) + 1, 0);
-  for (const ElementRef& e : elements_) {
-    for (const int n : e.nodes) {
-      ++count[static_cast<std::size_t>(n) + 1];
-    }
-  }
-  for (int n = 0; n < nodes; ++n) {
-    count[static_cast<std::size_t>(n) + 1] += count[static_cast<std::size_t>(n)];
-  }
-  incidence_start_ = count;
-  incidence_.resize(static_cast<std::size_t>(count.back()));
-  std::vector<int> fill(count.begin(), count.end() - 1);
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    for (int a = 0; a < 8; ++a) {
-      const auto n = static_cast<std::size_t>(elements_[e].nodes[static_cast<std::size_t>(a)]);
-      incidence_[static_cast<std::size_t>(fill[n]++)] = {static_cast<int>(e), a};
-    }
-  }
-}
-
-double ExplicitSolver::element_forces(double material_dt_ms) {
-  const auto count = static_cast<std::ptrdiff_t>(elements_.size());
-  double stable = kInf;
-  std::ptrdiff_t first_bad = count;
-  std::string message;
-  step_factors_.clear();
-  for (const material::Material& m : model_.materials) {
-    step_factors_.push_back(material::step_factors(m, material_dt_ms));
-  }
-  // Every element writes only its own entries; the lowest failing element is reported. The
-  // work items are fixed at construction, so each element's arithmetic is the same on any
-  // number of threads. Each thread takes one contiguous run of items of about equal cost: the
-  // nodes of its elements are then mostly those the static node loops give it, so positions,
-  // velocities and element forces stay in its own cache.
-  long packed = 0;
-#pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
-  for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
-                   end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
-       i < end; ++i) {
-    const ElementStates::WorkItem& item = states_.work()[i];
-    double item_stable = kInf;
-    if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
-      stable = std::min(stable, item_stable);
-      packed += static_cast<long>(tensor::kLanes);
-      continue;
-    }
-    const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
-    for (std::size_t e = item.first; e < last; ++e) {
-      double element_stable = kInf;
-      std::optional<std::string> error = element_force(e, material_dt_ms, element_stable, packed);
-      if (error) {
-#pragma omp critical(dermadyn_element_error)
-        if (static_cast<std::ptrdiff_t>(e) < first_bad) {
-          first_bad = static_cast<std::ptrdiff_t>(e);
-          message = std::move(*error);
-        }
-      }
-      stable = std::min(stable, element_stable);
-    }
-  }
-  packed_element_cycles_ += packed;
-  if (first_bad < count) {
-    failure_ = message;
-    return 0.0;
-  }
-  // Energy of the elements that eroded in this cycle, summed in element order.
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (eroded_[e] == 2) {
-      eroded_[e] = 1;
-      energy_.eroded += element_energy_[e];
-      first_eroded_ = first_eroded_ < 0 ? static_cast<long>(e) : first_eroded_;
-    }
-  }
-  return stable;
-}
-
-std::vector<double> ExplicitSolver::point_state(std::size_t e, int point) const {
-  const material::Material& mat =
-      model_.materials[static_cast<std::size_t>(elements_.at(e).material)];
-  if (point < 0 || point >= (elements_[e].quadrature >= 0 ? 8 : 1)) {
-    throw std::out_of_range(fmt::format("element {} has no point {}", e, point));
-  }
-  std::vector<double> out(material::state_layout(mat).size());
-  states_.get(states_.old_states(), e, elements_[e].quadrature >= 0 ? point : -1, out);
-  return out;
-}
-
-std::optional<std::string> ExplicitSolver::law_update(std::size_t e, int point, const Mat3& F,
-                                                      material::Response& r) {
-  const ElementRef& ref = elements_[e];
-  const material::Material& mat = model_.materials[static_cast<std::size_t>(ref.material)];
-  const std::size_t size = material::state_layout(mat).size();
-  // Formatted only on an error: this runs for every element (point) every cycle.
-  const auto where = [&] {
-    return point < 0 ? fmt::format("element {}", e) : fmt::format("element {} point {}", e, point);
-  };
-  try {
-    const material::StepFactors& factors = step_factors_[static_cast<std::size_t>(ref.material)];
-    if (states_.storage(e) == ElementStates::Storage::own) {
-      const std::size_t offset = states_.own_offset(e, point, size);
-      r = material::update(mat, F, factors,
-                           std::span<const double>(states_.old_states()).subspan(offset, size),
-                           std::span<double>(states_.new_states()).subspan(offset, size));
-    } else { // a lane of an interleaved group: through copies (the packed law's fallback)
-      thread_local std::vector<double> old_state;
-      thread_local std::vector<double> new_state;
-      old_state.resize(size);
-      new_state.resize(size);
-      states_.get(states_.old_states(), e, point, old_state);
-      states_.get(states_.new_states(), e, point, new_state);
-      r = material::update(mat, F, factors, old_state, new_state);
-      states_.set(states_.new_states(), e, point, new_state);
-    }
-  } catch (const std::domain_error& err) {
-    return fmt::format("{}: {} at t = {:.6g} ms", where(), err.what(), t_);
-  }
-  if (!r.cauchy_MPa.allFinite()) {
-    return fmt::format("{}: non-finite stress at t = {:.6g} ms; hint: the time step may be too "
-                       "large for this material",
-                       where(), t_);
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> ExplicitSolver::one_point_stress(std::size_t e, const Nodes8& x,
-                                                            const Hex8Gradient& g,
-                                                            StressForces& out) {
-  material::Response r;
-  if (std::optional<std::string> error =
-          law_update(e, -1, deformation_gradient(x, reference_[e]), r)) {
-    return error;
-  }
-  for (std::size_t a = 0; a < 8; ++a) {
-    out.force[a] = r.cauchy_MPa * g.b[a];
-  }
-  out.cauchy_MPa = r.cauchy_MPa;
-  out.damage = r.damage;
-  out.max_stretch = r.max_stretch;
-  out.failed = r.failed;
-  out.wave_speed_mm_per_ms = r.wave_speed_mm_per_ms;
-  out.hourglass_wave_speed_mm_per_ms = r.hourglass_wave_speed_mm_per_ms;
-  return std::nullopt;
-}
-
-std::optional<std::string> ExplicitSolver::selective_stress(std::size_t e, const Nodes8& x,
-                                                            const Hex8Gradient& g,
-                                                            StressForces& out) {
-  if (states_.storage(e) == ElementStates::Storage::point_lanes && packed_selective(e, x, g, out)) {
-    return std::nullopt;
-  }
-  const ElementRef& ref = elements_[e];
-  const Hex8Quadrature& quadrature = quadrature_[static_cast<std::size_t>(ref.quadrature)];
-  // F-bar (hex8.hpp, selective_forces): each point keeps its isochoric part and takes the
-  // element's mean dilatation J_bar = V / V0.
-  const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
-  const std::array<Mat3, 8> F = point_deformation_gradients(x, quadrature);
-  std::array<Mat3, 8> cauchy;
-  out.cauchy_MPa = Mat3::Zero();
-  out.damage = 0.0;
-  out.max_stretch = 0.0;
-  out.failed = false;
-  out.wave_speed_mm_per_ms = 0.0;
-  out.hourglass_wave_speed_mm_per_ms = 0.0;
-  std::array<Mat3, 8> F_bar;
-  for (std::size_t p = 0; p < 8; ++p) {
-    const double J = F[p].determinant();
-    if (!(J > 0.0)) {
-      return fmt::format("element {} (block {}) inverted at Gauss point {} (det F {:.3g}) at "
-                         "t = {:.6g} ms; hint: refine the mesh or lower the time-step safety "
-                         "factor",
-                         e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name, p, J, t_);
-    }
-    F_bar[p] = tensor::fast_cbrt(j_bar / J) * F[p];
-  }
-  out.packed = false;
-  for (std::size_t p = 0; p < 8; ++p) {
-    material::Response r;
-    if (std::optional<std::string> error = law_update(e, static_cast<int>(p), F_bar[p], r)) {
-      return error;
-    }
-    cauchy[p] = r.cauchy_MPa;
-    out.damage = std::max(out.damage, r.damage);
-    out.max_stretch = std::max(out.max_stretch, r.max_stretch);
-    out.failed = out.failed || r.failed;
-    out.wave_speed_mm_per_ms = std::max(out.wave_speed_mm_per_ms, r.wave_speed_mm_per_ms);
-  }
-  for (std::size_t p = 0; p < 8; ++p) {
-    out.cauchy_MPa += quadrature.volume_mm3[p] * cauchy[p];
-  }
-  out.cauchy_MPa /= reference_[e].volume_mm3;
-  out.force = selective_forces(F, cauchy, quadrature, g, j_bar);
-  return std::nullopt;
-}
-
-std::optional<std::string> ExplicitSolver::element_force(std::size_t e, double material_dt_ms,
-                                                         double& stable, long& packed) {
-  const Controls& c = model_.controls;
-  element_hourglass_power_[e] = 0.0;
-  element_bulk_power_[e] = 0.0;
-  if (eroded_[e] != 0) {
-    return std::nullopt;
-  }
-  const ElementRef& ref = elements_[e];
-  Nodes8 x;
-  Nodes8 v;
-  for (std::size_t a = 0; a < 8; ++a) {
-    x[a] = x_[static_cast<std::size_t>(ref.nodes[a])];
-    v[a] = v_[static_cast<std::size_t>(ref.nodes[a])];
-  }
-  const Hex8Gradient g = hex8_gradient(x);
-  if (!(g.volume_mm3 > 0.0)) {
-    return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
-                       "hint: refine the mesh, raise the hourglass coefficient or lower the "
-                       "time-step safety factor",
-                       e, model_.mesh.blocks[static_cast<std::size_t>(ref.block)].name,
-                       g.volume_mm3, t_);
-  }
-  StressForces r;
-  if (std::optional<std::string> error =
-          ref.quadrature >= 0 ? selective_stress(e, x, g, r) : one_point_stress(e, x, g, r)) {
-    return error;
-  }
-  packed += r.packed ? 1 : 0;
-  // Linear + quadratic bulk viscosity on compression (LS-DYNA theory manual, section 18).
-  double divergence = 0.0;
-  for (std::size_t a = 0; a < 8; ++a) {
-    divergence += v[a].dot(g.b[a]);
-  }
-  divergence /= g.volume_mm3;
-  double bb = 0.0;
-  for (const Vec3& b : g.b) {
-    bb += b.squaredNorm();
-  }
-  const double wave = r.wave_speed_mm_per_ms;
-  const bool compressing = compressing_beyond_rest(divergence, wave, g.volume_mm3, bb);
-  const double length = compressing ? characteristic_length(x, g.volume_mm3) : 0.0;
-  const double rho = density_[e] * reference_[e].volume_mm3 / g.volume_mm3;
-  const BulkViscosity bulk = bulk_viscosity(compressing, rho, length, divergence, wave,
-                                            c.bulk_viscosity_linear, c.bulk_viscosity_quadratic);
-  const double q = bulk.q;
-  // Forces accumulate in registers and are stored once (the element's entries alias).
-  std::array<Vec3, 8> force;
-  double stress_power = 0.0;
-  for (std::size_t a = 0; a < 8; ++a) {
-    stress_power += v[a].dot(r.force[a]);
-    force[a] = r.force[a] - q * g.b[a];
-  }
-  element_bulk_power_[e] = q * -divergence * g.volume_mm3;
-
-  // Flanagan-Belytschko hourglass control on the modal velocities q_alpha = v . gamma_alpha
-  // (the fully integrated element has no hourglass modes).
-  if (ref.quadrature < 0) {
-    const std::array<Nodal8, 4> gamma = hourglass_shapes(x, g);
-    const bool viscous_form = c.hourglass_form == HourglassForm::viscous;
-    const double coefficient = hourglass_coefficient(
-        viscous_form, c.hourglass_coefficient, rho, r.hourglass_wave_speed_mm_per_ms, wave,
-        std::cbrt(g.volume_mm3 * g.volume_mm3), bb, g.volume_mm3, material_dt_ms);
-    double hourglass_power = 0.0;
-    for (std::size_t m = 0; m < 4; ++m) {
-      Vec3 modal = Vec3::Zero();
-      for (std::size_t a = 0; a < 8; ++a) {
-        modal += gamma[m][a] * v[a];
-      }
-      Vec3 resisting;
-      if (viscous_form) {
-        resisting = coefficient * modal;
-      } else {
-        for (int d = 0; d < 3; ++d) {
-          double& h = hourglass_stress_[e][3 * m + static_cast<std::size_t>(d)];
-          h += coefficient * modal(d);
-          resisting(d) = h;
-        }
-      }
-      // sum_a v_a . gamma_a resisting = modal . resisting
-      hourglass_power += modal.dot(resisting);
-      for (std::size_t a = 0; a < 8; ++a) {
-        force[a] += gamma[m][a] * resisting;
-      }
-    }
-    element_hourglass_power_[e] = hourglass_power;
-  }
-  element_force_[e] = force;
-  element_energy_[e] += material_dt_ms * stress_power;
-  stress_[e] = r.cauchy_MPa;
-  damage_[e] = r.damage;
-  max_stretch_[e] = r.max_stretch;
-  if (r.max_stretch >= erosion_stretch_[e]) { // the law's failure test at the element's size
-    eroded_[e] = 2; // eroded in this cycle: its energy is booked after the loop
-    element_force_[e].fill(Vec3::Zero());
-    return std::nullopt;
-  }
-  stable = stable_step(g.volume_mm3, bb, bulk.speed, wave); // element_physics.hpp
-  return std::nullopt;
-}
-
-void ExplicitSolver::gather_forces() {
-  const auto count = static_cast<std::ptrdiff_t>(force_.size());
-#pragma omp parallel for schedule(static) if (count >= kParallelMinimum)
-  for (std::ptrdiff_t i = 0; i < count; ++i) {
-    const auto n = static_cast<std::size_t>(i);
-    Vec3 f = Vec3::Zero();
-    for (int k = incidence_start_[n]; k < incidence_start_[n + 1]; ++k) {
-      const auto [e, a] = incidence_[static_cast<std::size_t>(k)];
-      f += element_force_[static_cast<std::size_t>(e)][static_cast<std::size_t>(a)];
-    }
-    force_[n] = f;
-  }
-}
-
-std::vector<ExplicitSolver::BlockEnergy> ExplicitSolver::block_energies() const {
-  std::vector<BlockEnergy> out;
-  for (const mesh::ElementBlock& b : model_.mesh.blocks) {
-    out.push_back({b.name, 0.0, 0.0});
-  }
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    BlockEnergy& b = out[static_cast<std::size_t>(elements_[e].block)];
-    b.stress_work_mJ += element_energy_[e];
-    b.hourglass_mJ += element_hourglass_energy_[e];
-  }
-  return out;
-}
-
 HistoryRow ExplicitSolver::history_row() const {
   HistoryRow row{t_, dt_, cycle_, energy_, {}, 0, 0.0, {}, {}, {}};
   // Work of the element forces, less what hourglass control, bulk viscosity and eroded
@@ -602,9 +91,11 @@ HistoryRow ExplicitSolver::history_row() const {
     row.contact_force_N.push_back(-p.force_on_nodes_N);
     row.contact_nodes.push_back(p.nodes_in_contact);
   }
-  for (std::size_t e = 0; e < eroded_.size(); ++e) {
-    row.eroded_elements += eroded_[e];
-    row.max_damage = std::max(row.max_damage, damage_[e]);
+  const std::vector<std::uint8_t>& eroded = elements_.eroded();
+  const std::vector<double>& damage = elements_.damage();
+  for (std::size_t e = 0; e < eroded.size(); ++e) {
+    row.eroded_elements += eroded[e];
+    row.max_damage = std::max(row.max_damage, damage[e]);
   }
   return row;
 }
@@ -626,8 +117,16 @@ std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
   return bodies_.touching(b) ? std::nullopt : std::optional(RunEnd::Reason::body_left);
 }
 
-long ExplicitSolver::eroded_count() const {
-  return std::count(eroded_.begin(), eroded_.end(), std::uint8_t{1});
+double ExplicitSolver::element_forces(double material_dt_ms) {
+  const double stable =
+      elements_.forces(x_, v_, model_.mesh.coordinates_mm, t_, material_dt_ms, energy_.eroded);
+  if (elements_.failure()) {
+    failure_ = elements_.failure();
+    return 0.0;
+  }
+  elements_.swap_states();
+  elements_.gather(force_);
+  return stable;
 }
 
 bool ExplicitSolver::start_run(Stepping& s) {
@@ -636,8 +135,6 @@ bool ExplicitSolver::start_run(Stepping& s) {
   if (failure_) {
     return false;
   }
-  states_.swap();
-  gather_forces();
   s.dt_half = c.time_step_safety * stable;
   dt_ = s.dt_half;
   s.step_cap = bodies_.set_stiffness(mass_, s.dt_half, c.time_step_safety);
@@ -699,13 +196,7 @@ void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_befor
   const double internal_power = node_sums[1];
   double external_power = node_sums[2];
   bodies_.add_step_energy(gravity, kinetic, external_power);
-  const std::array<double, 2> element_sums =
-      chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
-                     [&](std::size_t e, std::array<double, 2>& sum) {
-                       sum[0] += element_hourglass_power_[e];
-                       sum[1] += element_bulk_power_[e];
-                       element_hourglass_energy_[e] += dt_n * element_hourglass_power_[e];
-                     });
+  const std::array<double, 2> element_sums = elements_.step_powers(dt_n);
   energy_.kinetic = kinetic;
   energy_.contact = bodies_.spring_energy_mJ(); // at t(n), with the kinetic energy
   const double friction_power = bodies_.friction_power_W(v_before, v_);
@@ -734,8 +225,6 @@ bool ExplicitSolver::next_forces(Stepping& s) {
   if (failure_) {
     return false;
   }
-  states_.swap();
-  gather_forces();
   bodies_.contact_forces(x_, v_, s.dt_half);
   s.dt_previous = s.dt_half;
   s.dt_half = std::min(model_.controls.time_step_safety * stable, s.step_cap);
@@ -757,7 +246,7 @@ ExplicitSolver::after_cycle(Stepping& s, long eroded_before,
     }
   }
   std::optional<RunEnd> end;
-  if (c.end_at_first_erosion && eroded_count() > eroded_before) {
+  if (c.end_at_first_erosion && elements_.eroded_count() > eroded_before) {
     end = RunEnd{RunEnd::Reason::first_erosion, {}};
   } else if (const auto reason = body_end(); reason) {
     end = RunEnd{*reason, {}};
@@ -801,7 +290,7 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2); t(n+1).
     advance_positions(s.dt_half);
     // 4. Forces at t(n+1) and the next stable step.
-    const long eroded_before = eroded_count();
+    const long eroded_before = elements_.eroded_count();
     if (!next_forces(s)) {
       on_history(history_row());
       return fail();

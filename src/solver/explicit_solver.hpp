@@ -8,9 +8,8 @@
 
 #include "solver/boundary_conditions.hpp"
 #include "solver/contact.hpp"
-#include "solver/element_states.hpp"
+#include "solver/element_set.hpp"
 #include "solver/hex8.hpp"
-#include "solver/lane_batch.hpp"
 #include "solver/model.hpp"
 #include "solver/rigid_bodies.hpp"
 
@@ -96,32 +95,36 @@ public:
   [[nodiscard]] const Model& model() const { return model_; }
   [[nodiscard]] const std::vector<tensor::Vec3>& displacement_mm() const { return u_; }
   [[nodiscard]] const std::vector<tensor::Vec3>& velocity_mm_per_ms() const { return v_; }
-  [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
+  [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const {
+    return elements_.cauchy_MPa();
+  }
   /// Per element block, in block order: the stress work and the hourglass energy of its
   /// elements so far (mJ), summed in element order (LS-DYNA's MATSUM per part).
-  struct BlockEnergy {
-    std::string block;
-    double stress_work_mJ;
-    double hourglass_mJ;
-  };
-  [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
-  [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
-  [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
+  using BlockEnergy = solver::BlockEnergy;
+  [[nodiscard]] std::vector<BlockEnergy> block_energies() const {
+    return elements_.block_energies();
+  }
+  [[nodiscard]] const std::vector<double>& damage() const { return elements_.damage(); }
+  [[nodiscard]] const std::vector<double>& max_stretch() const { return elements_.max_stretch(); }
   /// The material normal N of each element (reference frame) for the laws that have one;
   /// empty when no law of the model has one (Model::material_normals).
-  [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const { return normals_; }
+  [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const {
+    return elements_.material_normals();
+  }
   /// The largest principal stretch at which each element erodes (material::erosion_stretch
   /// at the cube root of its reference volume); infinity where its law does not erode.
-  [[nodiscard]] const std::vector<double>& erosion_stretch() const { return erosion_stretch_; }
+  [[nodiscard]] const std::vector<double>& erosion_stretch() const {
+    return elements_.erosion_stretch();
+  }
   /// The first element that eroded (the lowest index of the first cycle with an erosion), or
   /// -1.
-  [[nodiscard]] long first_eroded_element() const { return first_eroded_; }
+  [[nodiscard]] long first_eroded_element() const { return elements_.first_eroded_element(); }
   /// Element e's reference volume, mm^3 (its characteristic size is the cube root).
   [[nodiscard]] double reference_volume_mm3(std::size_t e) const {
-    return reference_[e].volume_mm3;
+    return elements_.reference_volume_mm3(e);
   }
   /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
-  [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return elements_.eroded(); }
   [[nodiscard]] const std::vector<double>& nodal_mass_g() const { return mass_; }
   /// Displacement of each rigid body (Model::bodies order), mm.
   [[nodiscard]] const std::vector<tensor::Vec3>& body_displacement_mm() const {
@@ -131,29 +134,20 @@ public:
   [[nodiscard]] long cycles() const { return cycle_; }
   /// Element updates (elements times force evaluations) done by a packed kernel so far: the
   /// batches of one-point skin elements and the selective skin elements' eight points.
-  [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
+  [[nodiscard]] long packed_element_cycles() const { return elements_.packed_element_cycles(); }
   /// The material state of element e's point `point` (0-7 in a selective element, 0 in a
   /// one-point one) at the current time, in the law's layout (material::state_layout),
   /// wherever the solver keeps it.
-  [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const;
+  [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const {
+    return elements_.point_state(e, point);
+  }
 
 private:
-  // The constructor's steps, in order.
-  /// elements_ from the blocks (material indices and one-point element indices checked).
-  void list_elements();
   /// Positions, zero displacements, the initial velocities, zeroed masses, forces, reactions.
   void start_nodes();
-  /// The per-element arrays of forces, energies, stresses and damage.
-  void start_elements();
-  /// Reference gradients, densities, erosion stretches, lumped masses, the selective
-  /// elements' Gauss points and the layer normals.
-  void reference_geometry();
-  /// Element e's eight Gauss points (std::invalid_argument for one inverted).
-  void add_quadrature(std::size_t e, const Nodes8& x, const std::string& block);
-  /// The states' layout, the given normals and every point's initial state.
-  void start_states();
-  /// The node-to-element incidence, the fixed order of the force gather.
-  void build_incidence();
+  /// The elements' forces at the current positions and half-step velocities (their states
+  /// swapped, the nodal forces gathered): the stable step, or 0 with failure_ set.
+  double element_forces(double material_dt_ms);
 
   // run's steps (the central-difference box, Belytschko et al. 2014, box 6.1).
   /// What the steps carry from one cycle to the next.
@@ -179,111 +173,24 @@ private:
   std::optional<RunEnd> after_cycle(Stepping& s, long eroded_before,
                                     const std::function<void(const HistoryRow&)>& on_history,
                                     const std::atomic<bool>* stop);
-  /// Elements eroded so far.
-  [[nodiscard]] long eroded_count() const;
-
   /// Controls::end_at_body met after this cycle (nullopt: go on).
   [[nodiscard]] std::optional<RunEnd::Reason> body_end() const;
-  struct ElementRef {
-    int block;
-    int material;
-    mesh::Hex8 nodes;
-    int quadrature = -1; ///< index into quadrature_ for a selectively reduced element
-  };
-  /// The law's response of one element and the stress part of its nodal forces.
-  struct StressForces {
-    std::array<tensor::Vec3, 8> force;
-    tensor::Mat3 cauchy_MPa; ///< volume mean
-    double damage;           ///< largest of the element's points
-    double max_stretch;
-    bool failed; ///< at any point
-    double wave_speed_mm_per_ms;
-    double hourglass_wave_speed_mm_per_ms;
-    bool packed = false; ///< the law ran packed (the selective element's eight points)
-  };
-  /// The law of element e at F, with the state of `point` (-1: the one-point element's single
-  /// state); an error message for a failed update or a non-finite stress.
-  std::optional<std::string> law_update(std::size_t e, int point, const tensor::Mat3& F,
-                                        material::Response& r);
-  /// One-point: the law at the mean F, forces sigma b_a.
-  std::optional<std::string> one_point_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
-                                              StressForces& out);
-  /// Selectively reduced: the law at F-bar in each of the eight points; forces from each
-  /// point's deviatoric stress and the mean pressure.
-  std::optional<std::string> selective_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
-                                              StressForces& out);
-  /// Element forces at the current positions and half-step velocities; returns the stable
-  /// step, or sets `failure_` and returns 0.
-  double element_forces(double material_dt_ms);
-  /// One element's forces; sets `stable` to its stable step and adds 1 to `packed` if its law
-  /// ran packed; returns an error message for an inverted element, a failed material update or
-  /// a non-finite stress.
-  std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
-                                           long& packed);
-  /// selective_stress with the eight points as lanes (F, F-bar, the packed law, the forces),
-  /// for an element whose states are kPointLanes; false, having changed nothing but the
-  /// element's new states, where a point needs the point law (an inverted point, a law out of
-  /// the packed kernel's range, a non-finite stress): selective_stress then runs point by
-  /// point and reports the error.
-  bool packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g, StressForces& out);
-  /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
-  /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
-  /// Returns false, having changed nothing but the batch's new states, when a lane needs
-  /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
-  /// stress): the caller then runs element_force on each element of the batch.
-  bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
-  /// packed_forces' stages that read the solver's arrays: the cache lines of the batch at
-  /// `next` asked for, and the batch's nodes gathered into lanes.
-  void prefetch_batch(std::size_t next, std::size_t material) const;
-  void gather_batch(std::size_t first, BatchNodes& n) const;
-  /// The packed law (material::update_lanes) of element e's material on lanes whose states
-  /// follow one another from state_offset_[e]; false: a lane needs the point law.
-  bool packed_lanes(std::size_t e, const tensor::LaneMatrix& F, material::LaneResponse& r);
-  void gather_forces();
   [[nodiscard]] HistoryRow history_row() const;
 
   Model model_;
-  std::vector<ElementRef> elements_;
-  ElementStates states_; ///< the material states and the element loop's work split
-  std::vector<Hex8Gradient> reference_;
-  std::vector<Hex8Quadrature> quadrature_;
-  /// quadrature_ with the eight points as lanes: dN/dX as [node][direction][point] and the
-  /// points' reference volumes, in one block for packed_selective.
-  struct LaneQuadrature {
-    std::array<std::array<tensor::Lanes, 3>, 8> dN_dX;
-    tensor::Lanes volume_mm3;
-  };
-  std::vector<LaneQuadrature> quadrature_lanes_;
-  std::vector<double> density_;
-  std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
+  ElementSet elements_; ///< the elements, their states, forces and the element loop
   std::vector<tensor::Vec3> x_;
   std::vector<tensor::Vec3> u_;
   std::vector<tensor::Vec3> v_;
   std::vector<double> mass_;
   std::vector<tensor::Vec3> force_; ///< internal nodal forces (stress + hourglass + bulk)
-  std::vector<std::array<tensor::Vec3, 8>> element_force_;
-  std::vector<double> element_hourglass_power_;
-  std::vector<double> element_hourglass_energy_;
-  std::vector<double> element_bulk_power_;
-  std::vector<double> element_energy_;
-  std::vector<std::array<double, 12>> hourglass_stress_;
-  std::vector<int> incidence_start_;
-  std::vector<std::pair<int, int>> incidence_; ///< (element, local node), by node
   BoundaryConditions conditions_;
-  std::vector<tensor::Mat3> stress_;
-  std::vector<double> damage_;
-  std::vector<double> max_stretch_;
-  std::vector<tensor::Vec3> normals_;
-  std::vector<std::uint8_t> eroded_;
-  std::vector<double> erosion_stretch_;
-  long first_eroded_ = -1;
   std::vector<tensor::Vec3> reaction_;
   RigidBodies bodies_;        ///< the rigid bodies and their contact pairs
   Energy energy_;             ///< all but `internal`, which history_row() derives
   double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
   double t_ = 0.0;
   long cycle_ = 0;
-  long packed_element_cycles_ = 0;
   double dt_ = 0.0;
   std::optional<std::string> failure_;
 };

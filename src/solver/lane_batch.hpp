@@ -1,7 +1,7 @@
 #pragma once
 /// @file lane_batch.hpp
 /// The lane arrays of a packed batch of tensor::kLanes one-point elements as
-/// ExplicitSolver::packed_forces passes them from stage to stage (explicit_solver_lanes.cpp).
+/// ElementSet::packed_forces passes them from stage to stage (element_set_lanes.cpp).
 
 #include "solver/hex8.hpp"
 #include "tensor/lanes.hpp"

@@ -1,12 +1,12 @@
 // The packed kernels of the solver: tensor::kLanes consecutive one-point elements of one block
-// at once (ExplicitSolver::packed_forces), and the eight points of a selective element at once
+// at once (ElementSet::packed_forces), and the eight points of a selective element at once
 // with its kinematics (packed_selective), for the laws of material/law_lanes.hpp. The same
 // equations as element_force, one_point_stress and selective_stress in lane loops; those stay the
 // reference and the fallback.
 
 #include "material/law_lanes.hpp"
 #include "solver/element_physics.hpp"
-#include "solver/explicit_solver.hpp"
+#include "solver/element_set.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -386,17 +386,17 @@ summarise_points(const material::LaneResponse& r, const Lanes& volume0, double v
 
 } // namespace
 
-bool ExplicitSolver::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
-                                  material::LaneResponse& r) {
+bool ElementSet::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
+                              material::LaneResponse& r) {
   // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
   const auto material = static_cast<std::size_t>(elements_[e].material);
-  return material::update_lanes(model_.materials[material], step_factors_[material].prony, F,
+  return material::update_lanes(materials_[material], step_factors_[material].prony, F,
                                 states_.old_states().data() + states_.offset(e),
                                 states_.new_states().data() + states_.offset(e), r);
 }
 
-bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
-  const Controls& c = model_.controls;
+bool ElementSet::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
+  const Controls& c = controls_;
   const auto material = static_cast<std::size_t>(elements_[first].material);
   for (std::size_t l = 0; l < kLanes; ++l) {
     if (eroded_[first + l] != 0) {
@@ -468,11 +468,11 @@ bool ExplicitSolver::packed_forces(std::size_t first, double material_dt_ms, dou
   return true;
 }
 
-void ExplicitSolver::prefetch_batch(std::size_t next, std::size_t material) const {
+void ElementSet::prefetch_batch(std::size_t next, std::size_t material) const {
   // The next batch's state, forces and stresses, streams the hardware prefetcher loses among
   // the dozen the element loop walks: asked for a batch ahead.
   if (next + kLanes <= elements_.size()) {
-    const std::size_t size = material::state_layout(model_.materials[material]).size();
+    const std::size_t size = material::state_layout(materials_[material]).size();
     prefetch_lines(states_.old_states().data() + states_.offset(next),
                    kLanes * size * sizeof(double), false);
     prefetch_lines(states_.new_states().data() + states_.offset(next),
@@ -482,26 +482,28 @@ void ExplicitSolver::prefetch_batch(std::size_t next, std::size_t material) cons
   }
 }
 
-void ExplicitSolver::gather_batch(std::size_t first, BatchNodes& n) const {
+void ElementSet::gather_batch(std::size_t first, BatchNodes& n) const {
   // The reference gradient is recomputed from the reference nodes (the same bits as
   // reference_, hex8_gradient_lanes being hex8_gradient lane by lane): cached node reads
   // instead of a 200-byte stream per element.
-  const std::vector<Vec3>& x_reference = model_.mesh.coordinates_mm;
+  const Vec3* x_reference = x0_->data(); // the arrays' starts held once for the batch
+  const Vec3* x_now = x_->data();
+  const Vec3* v_now = v_->data();
   for (std::size_t l = 0; l < kLanes; ++l) {
     const ElementRef& ref = elements_[first + l];
     for (std::size_t a = 0; a < 8; ++a) {
       const auto node = static_cast<std::size_t>(ref.nodes[a]);
       for (std::size_t d = 0; d < 3; ++d) {
-        n.x[a][d][l] = x_[node](static_cast<int>(d));
-        n.v[a][d][l] = v_[node](static_cast<int>(d));
+        n.x[a][d][l] = x_now[node](static_cast<int>(d));
+        n.v[a][d][l] = v_now[node](static_cast<int>(d));
         n.X[a][d][l] = x_reference[node](static_cast<int>(d));
       }
     }
   }
 }
 
-bool ExplicitSolver::packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
-                                      StressForces& out) {
+bool ElementSet::packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                  StressForces& out) {
   static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
   const auto q = static_cast<std::size_t>(elements_[e].quadrature);
   const LaneNodes& dN = quadrature_lanes_[q].dN_dX; // dN[a][j][p]

@@ -1,0 +1,185 @@
+#pragma once
+/// @file element_set.hpp
+/// The model's elements and everything the solver keeps per element: their reference
+/// geometry (FB gradients, the selective elements' Gauss points), material states
+/// (element_states.hpp), forces, stresses, damage, energies and erosion, and the element loop
+/// that updates them each cycle: one-point hex8 with FB hourglass control or the selectively
+/// reduced 2x2x2 element (F-bar), packed batches of tensor::kLanes elements through the lane
+/// kernels (element_set_lanes.cpp), the rest element by element (element_set.cpp).
+
+#include "material/law_lanes.hpp"
+#include "solver/element_states.hpp"
+#include "solver/hex8.hpp"
+#include "solver/lane_batch.hpp"
+#include "solver/model.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dermadyn::solver {
+
+/// Per element block: the stress work and the hourglass energy of its elements so far (mJ),
+/// summed in element order (LS-DYNA's MATSUM per part).
+struct BlockEnergy {
+  std::string block;
+  double stress_work_mJ;
+  double hourglass_mJ;
+};
+
+class ElementSet {
+public:
+  ElementSet() = default;
+  /// The elements of `model`'s blocks in block order (std::invalid_argument for a material
+  /// or one-point index out of range, an inverted Gauss point, a missing layer normal); adds
+  /// each element's lumped mass (an eighth per node) to `nodal_mass_g`.
+  ElementSet(const Model& model, std::vector<double>& nodal_mass_g);
+
+  [[nodiscard]] std::size_t size() const { return elements_.size(); }
+  /// The element forces at positions x and half-step velocities v (x0: the reference
+  /// positions) at t_ms, after a step of material_dt_ms (0 at the start); the energy of the
+  /// elements that erode is added to `eroded_mJ` in element order. Returns the stable step,
+  /// or 0 with failure() set (the lowest failing element, with a hint).
+  double forces(const std::vector<tensor::Vec3>& x, const std::vector<tensor::Vec3>& v,
+                const std::vector<tensor::Vec3>& x0, double t_ms, double material_dt_ms,
+                double& eroded_mJ);
+  [[nodiscard]] const std::optional<std::string>& failure() const { return failure_; }
+  /// The step's material states become the next step's start.
+  void swap_states() { states_.swap(); }
+  /// The nodal internal forces: each node's element forces summed in element order.
+  void gather(std::vector<tensor::Vec3>& force) const;
+  /// The step's hourglass and bulk viscosity powers (W), summed in element order; books each
+  /// element's hourglass energy over dt_n.
+  [[nodiscard]] std::array<double, 2> step_powers(double dt_n);
+
+  [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
+  [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
+  [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
+  [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
+  [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const { return normals_; }
+  [[nodiscard]] const std::vector<double>& erosion_stretch() const { return erosion_stretch_; }
+  [[nodiscard]] long first_eroded_element() const { return first_eroded_; }
+  [[nodiscard]] double reference_volume_mm3(std::size_t e) const {
+    return reference_[e].volume_mm3;
+  }
+  /// 1 for an eroded element (2 inside a cycle, until its energy is booked).
+  [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
+  [[nodiscard]] long eroded_count() const;
+  [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
+  /// The material state of element e's point `point` now (ExplicitSolver::point_state).
+  [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const;
+
+private:
+  // The constructor's steps, in order.
+  /// elements_ from the blocks (material indices and one-point element indices checked).
+  void list_elements(const Model& model);
+  /// The per-element arrays of forces, energies, stresses and damage.
+  void start_elements();
+  /// Reference gradients, densities, erosion stretches, lumped masses, the selective
+  /// elements' Gauss points and the layer normals.
+  void reference_geometry(const Model& model, std::vector<double>& mass);
+  /// Element e's eight Gauss points (std::invalid_argument for one inverted).
+  void add_quadrature(std::size_t e, const Nodes8& x, const std::string& block);
+  /// The states' layout, the given normals and every point's initial state.
+  void start_states(const Model& model);
+  /// The node-to-element incidence, the fixed order of the force gather.
+  void build_incidence(const Model& model);
+
+  struct ElementRef {
+    int block;
+    int material;
+    mesh::Hex8 nodes;
+    int quadrature = -1; ///< index into quadrature_ for a selectively reduced element
+  };
+  /// The law's response of one element and the stress part of its nodal forces.
+  struct StressForces {
+    std::array<tensor::Vec3, 8> force;
+    tensor::Mat3 cauchy_MPa; ///< volume mean
+    double damage;           ///< largest of the element's points
+    double max_stretch;
+    bool failed; ///< at any point
+    double wave_speed_mm_per_ms;
+    double hourglass_wave_speed_mm_per_ms;
+    bool packed = false; ///< the law ran packed (the selective element's eight points)
+  };
+  /// The loop over the work items (forces()).
+  double element_forces(double material_dt_ms);
+  /// The law of element e at F, with the state of `point` (-1: the one-point element's single
+  /// state); an error message for a failed update or a non-finite stress.
+  std::optional<std::string> law_update(std::size_t e, int point, const tensor::Mat3& F,
+                                        material::Response& r);
+  /// One-point: the law at the mean F, forces sigma b_a.
+  std::optional<std::string> one_point_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                              StressForces& out);
+  /// Selectively reduced: the law at F-bar in each of the eight points; forces from each
+  /// point's deviatoric stress and the mean pressure.
+  std::optional<std::string> selective_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                              StressForces& out);
+  /// One element's forces; sets `stable` to its stable step and adds 1 to `packed` if its law
+  /// ran packed; returns an error message for an inverted element, a failed material update or
+  /// a non-finite stress.
+  std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
+                                           long& packed);
+  /// selective_stress with the eight points as lanes (F, F-bar, the packed law, the forces),
+  /// for an element whose states are Storage::point_lanes; false, having changed nothing but
+  /// the element's new states, where a point needs the point law (an inverted point, a law out
+  /// of the packed kernel's range, a non-finite stress): selective_stress then runs point by
+  /// point and reports the error.
+  bool packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g, StressForces& out);
+  /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
+  /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
+  /// Returns false, having changed nothing but the batch's new states, when a lane needs
+  /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
+  /// stress): the caller then runs element_force on each element of the batch.
+  bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
+  /// packed_forces' stages that read the arrays: the cache lines of the batch at `next`
+  /// asked for, and the batch's nodes gathered into lanes.
+  void prefetch_batch(std::size_t next, std::size_t material) const;
+  void gather_batch(std::size_t first, BatchNodes& n) const;
+  /// The packed law (material::update_lanes) of element e's material on lanes whose states
+  /// follow one another from states_.offset(e); false: a lane needs the point law.
+  bool packed_lanes(std::size_t e, const tensor::LaneMatrix& F, material::LaneResponse& r);
+
+  std::vector<material::Material> materials_;
+  Controls controls_;
+  std::vector<std::string> block_names_;
+  std::vector<ElementRef> elements_;
+  ElementStates states_; ///< the material states and the element loop's work split
+  std::vector<Hex8Gradient> reference_;
+  std::vector<Hex8Quadrature> quadrature_;
+  /// quadrature_ with the eight points as lanes: dN/dX as [node][direction][point] and the
+  /// points' reference volumes, in one block for packed_selective.
+  struct LaneQuadrature {
+    std::array<std::array<tensor::Lanes, 3>, 8> dN_dX;
+    tensor::Lanes volume_mm3;
+  };
+  std::vector<LaneQuadrature> quadrature_lanes_;
+  std::vector<double> density_;
+  std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
+  std::vector<std::array<tensor::Vec3, 8>> element_force_;
+  std::vector<double> element_hourglass_power_;
+  std::vector<double> element_hourglass_energy_;
+  std::vector<double> element_bulk_power_;
+  std::vector<double> element_energy_;
+  std::vector<std::array<double, 12>> hourglass_stress_;
+  std::vector<int> incidence_start_;
+  std::vector<std::pair<int, int>> incidence_; ///< (element, local node), by node
+  std::vector<tensor::Mat3> stress_;
+  std::vector<double> damage_;
+  std::vector<double> max_stretch_;
+  std::vector<tensor::Vec3> normals_;
+  std::vector<std::uint8_t> eroded_;
+  std::vector<double> erosion_stretch_;
+  long first_eroded_ = -1;
+  long packed_element_cycles_ = 0;
+  std::optional<std::string> failure_;
+  /// What forces() was given, for the loop's functions.
+  const std::vector<tensor::Vec3>* x_ = nullptr;
+  const std::vector<tensor::Vec3>* v_ = nullptr;
+  const std::vector<tensor::Vec3>* x0_ = nullptr;
+  double t_ = 0.0;
+  double* eroded_mJ_ = nullptr;
+};
+
+} // namespace dermadyn::solver
