@@ -6,7 +6,8 @@
 # scoreboard: 2-20 minutes each under the
 # sanitizers; their code paths run under ASan in shorter tests), and three study checks (MPI
 # ranks, which OpenMPI's own allocations keep out of ASan; workers and threshold, 3 min each
-# there: the threads, store and scheduler run under ASan in the resume and report checks). `--all` also runs the slow validation runs
+# there: the threads, store and scheduler run under ASan in the resume and report checks), and
+# the two LS-DYNA command-line runs (their reader and import run under ASan in the unit tests). `--all` also runs the slow validation runs
 # (ctest -L slow). The sources are checked against clang-format, the headers' Doxygen
 # comments (scripts/check_docs.sh), the functions' length (scripts/check_function_length.sh)
 # and the module layers (scripts/check_layers.sh) first. This is the README's

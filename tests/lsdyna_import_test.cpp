@@ -1,6 +1,7 @@
 // The LS-DYNA keyword import: the reader's rules (*PARAMETER, *INCLUDE, long and free format,
 // comments, *END), its errors (file, line, keyword, field), the unit systems, and the round
-// trip export -> import -> run for every set-up against the direct run.
+// trip export -> import -> run for every set-up against the direct run (300 cycles; 20 for the
+// two sam models, which tests/lsdyna_cli.sh runs for 110 cycles through the command line).
 #include "cases/case_file.hpp"
 #include "cases/deck_case.hpp"
 #include "cases/lsdyna_deck.hpp"
@@ -376,7 +377,7 @@ TEST(LsdynaImport, RoundTripGivesTheDirectRunsHistory) {
       EXPECT_EQ(back.bodies[b].name, direct.bodies[b].name);
       EXPECT_EQ(back.bodies[b].shape.index(), direct.bodies[b].shape.index());
     }
-    const long cycles = direct.mesh.element_count() > 5000 ? 40 : 300;
+    const long cycles = direct.mesh.element_count() > 5000 ? 20 : 300;
     const double worst = worst_relative(history(direct, cycles), history(back, cycles));
     EXPECT_LE(worst, 1e-12);
     std::cout << s.name << ": round trip within " << worst << " of each figure's range over "
