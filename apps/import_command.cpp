@@ -27,10 +27,6 @@ struct ImportArgs {
   bool write_deck = false;
 };
 
-std::string law_name(const material::Material& m) {
-  return std::visit([](const auto& law) { return law.parameters().name; }, m);
-}
-
 std::string report(const cases::ImportedDeck& d, const ImportArgs& a) {
   const solver::Model& m = d.model;
   std::string r = fmt::format("# dermadyn import lsdyna: {}\n\n", a.deck);
@@ -45,7 +41,7 @@ std::string report(const cases::ImportedDeck& d, const ImportArgs& a) {
   r += "| block | elements | material (law) | formulation |\n|---|---|---|---|\n";
   for (const mesh::ElementBlock& b : m.mesh.blocks) {
     const material::Material& law = m.materials[static_cast<std::size_t>(b.material)];
-    r += fmt::format("| {} | {} | {} ({}) | {} |\n", b.name, b.elements.size(), law_name(law),
+    r += fmt::format("| {} | {} | {} ({}) | {} |\n", b.name, b.elements.size(), material::name(law),
                      material::law_key(law),
                      m.controls.selective(b.name) ? "selectively reduced" : "one-point");
   }

@@ -34,8 +34,7 @@ LoadedCase load_deck_case(const std::string& path, const io::DeckUnits& units) {
   loaded.values.set("field_interval_ms", imported.field_interval_ms);
   std::string names;
   for (const material::Material& m : imported.model.materials) {
-    names += (names.empty() ? "" : ", ") +
-             std::visit([](const auto& law) { return law.parameters().name; }, m);
+    names += (names.empty() ? "" : ", ") + material::name(m);
   }
   loaded.material_name = names;
   loaded.run.model = std::move(imported.model);

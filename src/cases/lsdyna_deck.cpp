@@ -22,14 +22,6 @@ constexpr int kSelectiveSection = 2;
 constexpr int kShellSection = 3;
 constexpr int kHourglassId = 1;
 
-/// LS-DYNA's code for a set of held translations (*MAT_RIGID CON1, *BOUNDARY_SPC): 0 none,
-/// 1 x, 2 y, 3 z, 4 x and y, 5 y and z, 6 z and x, 7 all.
-int translation_code(const std::array<bool, 3>& held) {
-  const int bits = (held[0] ? 1 : 0) | (held[1] ? 2 : 0) | (held[2] ? 4 : 0);
-  constexpr std::array<int, 8> kCode{0, 1, 2, 4, 3, 6, 5, 7};
-  return kCode[static_cast<std::size_t>(bits)];
-}
-
 /// One solid part: the elements of a block that share a formulation.
 struct SolidPart {
   std::string name;
@@ -499,7 +491,7 @@ private:
     line("$      MID        RO         E        PR");
     line(i10(rigid_material(b)) + r10(2.7e-3) + r10(7.0e4) + r10(0.3));
     line("$      CMO      CON1      CON2");
-    line(r10(1.0) + i10(translation_code(still)) + i10(7));
+    line(r10(1.0) + i10(io::translation_code(still)) + i10(7));
     line("$ LCO or A1");
     line(r10(0.0));
   }

@@ -1,7 +1,10 @@
 #include "cases/lsdyna_import.hpp"
 
 #include "cases/lsdyna_rigid_shells.hpp"
+#include "io/lsdyna_card.hpp"
 #include "io/lsdyna_tags.hpp"
+#include "solver/element_physics.hpp"
+#include "solver/hex8.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -13,20 +16,6 @@ namespace {
 
 using deck::Where;
 using tensor::Vec3;
-
-/// Which translations a code of *NODE TC or *MAT_RIGID CON1 holds (0 none, 1 x, 2 y, 3 z,
-/// 4 x and y, 5 y and z, 6 z and x, 7 all).
-std::array<bool, 3> held(int code) {
-  constexpr std::array<std::array<bool, 3>, 8> kHeld{{{false, false, false},
-                                                      {true, false, false},
-                                                      {false, true, false},
-                                                      {false, false, true},
-                                                      {true, true, false},
-                                                      {false, true, true},
-                                                      {true, false, true},
-                                                      {true, true, true}}};
-  return kHeld[static_cast<std::size_t>(code)];
-}
 
 /// One side of a contact: a rigid body, or nodes of the deformable mesh.
 struct Side {
@@ -344,7 +333,8 @@ private:
       }
     }
     for (auto& [code, nodes] : by_code) {
-      out_.model.fixed.push_back({add_set(fmt::format("tc-{}", code), nodes), held(code)});
+      out_.model.fixed.push_back(
+          {add_set(fmt::format("tc-{}", code), nodes), io::held_translations(code)});
     }
   }
 
@@ -410,13 +400,11 @@ private:
         continue;
       }
       g.any = true;
-      // six tetrahedra about the diagonal 0-6
-      static constexpr std::array<std::array<std::size_t, 2>, 6> kTets{
-          {{1, 2}, {2, 3}, {3, 7}, {7, 4}, {4, 5}, {5, 1}}};
-      double volume = 0.0;
-      for (const auto& [a, b] : kTets) {
-        volume += (x(e, a) - x(e, 0)).cross(x(e, b) - x(e, 0)).dot(x(e, 6) - x(e, 0)) / 6.0;
+      solver::Nodes8 corners;
+      for (std::size_t j = 0; j < 8; ++j) {
+        corners[j] = x(e, j);
       }
+      const double volume = solver::hex8_gradient(corners).volume_mm3; // FB's exact volume
       g.element_mass_g += density * std::abs(volume);
       for (std::size_t j = 0; j < 8; ++j) {
         nodes.insert(node(e.nodes[j], e.where, "*ELEMENT_SOLID N"));
@@ -474,7 +462,7 @@ private:
     solver::RigidBody b;
     b.name = unique_name(p.title.empty() ? fmt::format("part-{}", p.pid) : p.title, names);
     b.shape = shape(p, r, g);
-    b.fixed_dofs = held(r.con1);
+    b.fixed_dofs = io::held_translations(r.con1);
     b.initial_velocity_mm_per_ms = p.velocity_mm_per_ms;
     const int index = static_cast<int>(out_.model.bodies.size());
     for (const std::size_t n : g.node_ids) {
@@ -567,8 +555,6 @@ private:
   /// The mesh nodes of a deformable part; `surface`: only those on faces no other solid of the
   /// part shares (the nodes a contact needs).
   std::vector<int> part_nodes(long pid, bool surface) const {
-    static constexpr std::array<std::array<int, 4>, 6> kFaces{
-        {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
     std::map<std::array<int, 4>, int> faces;
     std::vector<int> nodes;
     for (const deck::Element& e : t_.solids) {
@@ -583,10 +569,8 @@ private:
         nodes.insert(nodes.end(), m.begin(), m.end());
         continue;
       }
-      for (const auto& f : kFaces) {
-        std::array<int, 4> key{m[static_cast<std::size_t>(f[0])], m[static_cast<std::size_t>(f[1])],
-                               m[static_cast<std::size_t>(f[2])],
-                               m[static_cast<std::size_t>(f[3])]};
+      for (const auto& f : solver::kHexFaces) {
+        std::array<int, 4> key{m[f[0]], m[f[1]], m[f[2]], m[f[3]]};
         std::sort(key.begin(), key.end());
         ++faces[key];
       }

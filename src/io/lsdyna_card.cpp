@@ -15,7 +15,26 @@ constexpr std::array<std::string_view, 5> kGroups{
     "cm(30-33): d1, d2, initiation stretch, failure stretch",
     "cm(34-36): viscoelastic, damage, erosion (1 on, 0 off)"};
 
+/// The translations each code holds, by code.
+constexpr std::array<std::array<bool, 3>, 8> kHeldByCode{{{false, false, false},
+                                                          {true, false, false},
+                                                          {false, true, false},
+                                                          {false, false, true},
+                                                          {true, true, false},
+                                                          {false, true, true},
+                                                          {true, false, true},
+                                                          {true, true, true}}};
+
 } // namespace
+
+int translation_code(const std::array<bool, 3>& held) {
+  return static_cast<int>(std::find(kHeldByCode.begin(), kHeldByCode.end(), held) -
+                          kHeldByCode.begin());
+}
+
+std::array<bool, 3> held_translations(int code) {
+  return kHeldByCode[static_cast<std::size_t>(code)];
+}
 
 std::vector<double> umat_constants(const material::QlvOgdenDamage& law) {
   const material::QlvOgdenDamageParameters& p = law.parameters();

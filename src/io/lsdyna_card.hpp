@@ -7,6 +7,7 @@
 
 #include "material/qlv_ogden_damage.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ inline constexpr std::size_t kUmatConstants = 36;
 /// Throws as umat_constants.
 [[nodiscard]] std::string lsdyna_user_material_card(const material::QlvOgdenDamage& law, int mid,
                                                     int width = 10);
+/// LS-DYNA's code for a set of held translations (*NODE TC, *MAT_RIGID CON1): 0 none, 1 x,
+/// 2 y, 3 z, 4 x and y, 5 y and z, 6 z and x, 7 all; held_translations is its inverse (code
+/// 0 to 7).
+[[nodiscard]] int translation_code(const std::array<bool, 3>& held);
+[[nodiscard]] std::array<bool, 3> held_translations(int code);
 /// `text` as comment lines ("$ ..."), wrapped at word boundaries to 80 characters.
 [[nodiscard]] std::string lsdyna_comment(const std::string& text);
 /// `value` in at most `width` characters (10: a fixed-format field; 16 or 20 for *NODE and

@@ -264,13 +264,7 @@ double CardFields::real(std::size_t i, std::string_view name, double fallback) c
       c = 'e';
     }
   }
-  const char* first = t.data() + (t.starts_with('+') ? 1 : 0);
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
-  if (ec != std::errc() || end != t.data() + t.size()) {
-    fail(i, name, "a number", shown(t));
-  }
-  return v;
+  return parse<double>(i, name, t, "a number");
 }
 
 double CardFields::real(std::size_t i, std::string_view name) const {
@@ -281,15 +275,17 @@ double CardFields::real(std::size_t i, std::string_view name) const {
 }
 
 long CardFields::integer(std::size_t i, std::string_view name, long fallback) const {
-  if (blank(i)) {
-    return fallback;
-  }
-  const std::string t = text(i);
+  return blank(i) ? fallback : parse<long>(i, name, text(i), "an integer");
+}
+
+template <typename T>
+T CardFields::parse(std::size_t i, std::string_view name, const std::string& t,
+                    const char* expected) const {
   const char* first = t.data() + (t.starts_with('+') ? 1 : 0);
-  long v = 0;
+  T v{};
   const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
   if (ec != std::errc() || end != t.data() + t.size()) {
-    fail(i, name, "an integer", shown(t));
+    fail(i, name, expected, shown(t));
   }
   return v;
 }

@@ -81,6 +81,10 @@ public:
 
 private:
   void split(std::span<const int> widths);
+  /// Field i's text `t` as a whole T (from_chars, a leading '+' allowed), or fail.
+  template <typename T>
+  [[nodiscard]] T parse(std::size_t i, std::string_view name, const std::string& t,
+                        const char* expected) const;
 
   const DeckText& deck_;
   const DeckKeyword& keyword_;
