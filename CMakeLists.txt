@@ -41,8 +41,10 @@ if(DERMADYN_FUZZ)
   endif()
   # Every library is instrumented for coverage; only the harnesses link libFuzzer's main.
   # GCC's `#pragma GCC ivdep` (the packed kernels) is GCC's own: clang ignores it.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -Wno-unknown-pragmas)
+  # C++ only: the user material's Fortran (gfortran) knows neither the flag nor clang's runtime.
+  add_compile_options(
+    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-omit-frame-pointer>"
+    "$<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=all;-Wno-unknown-pragmas>")
   add_link_options(-fsanitize=address,undefined)
 endif()
 
