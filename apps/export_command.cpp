@@ -31,8 +31,7 @@ int export_lsdyna(const ExportArgs& a) {
   const solver::Model& model = loaded.run.model;
   const std::filesystem::path stem = std::filesystem::path(a.case_file).stem();
   const cases::DeckSource source{fmt::format("dermadyn {}: {}", loaded.setup->name, stem.string()),
-                                 a.case_file, loaded.values.number("field_interval_ms"),
-                                 a.long_format};
+                                 a.case_file, loaded.common.field_interval_ms, a.long_format};
   const std::string deck = cases::lsdyna_deck(model, source);
   std::filesystem::create_directories(a.out);
   const std::filesystem::path path = std::filesystem::path(a.out) / (stem.string() + ".k");

@@ -335,6 +335,92 @@ TEST(StudyStore, RoundTripAndOneRowPerCase) {
   std::filesystem::remove(file);
 }
 
+TEST(StudyStore, EveryFieldRoundTripsUnderItsColumnsName) {
+  const std::filesystem::path file = temp("fields.sqlite");
+  std::filesystem::remove(file);
+  CaseResult r;
+  r.ok = false;
+  r.message = "m";
+  r.end = "e";
+  r.failed = true;
+  r.max_damage = 0.1;
+  r.failure_time_ms = 0.2;
+  r.max_skin_displacement_mm = 0.3;
+  r.edge_max_stretch = 0.4;
+  r.peak_force_N = 0.5;
+  r.impactor_rebound_m_s = 0.6;
+  r.hourglass_to_internal = 0.7;
+  r.energy_balance_error = 0.8;
+  r.cycles = 9;
+  r.elements = 10;
+  r.wall_s = 1.1;
+  {
+    ResultsStore store(file);
+    store.commit("c", {"conf", 1.2, 1.3, "yaml", r, "w"});
+  }
+  const StoredCase c = ResultsStore(file).cases().at("c");
+  EXPECT_EQ(c.configuration, "conf");
+  EXPECT_EQ(c.mass_g, 1.2);
+  EXPECT_EQ(c.velocity_m_s, 1.3);
+  EXPECT_EQ(c.case_yaml, "yaml");
+  EXPECT_EQ(c.worker, "w");
+  const CaseResult& b = c.result;
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.message, "m");
+  EXPECT_EQ(b.end, "e");
+  EXPECT_TRUE(b.failed);
+  EXPECT_EQ(b.max_damage, 0.1);
+  EXPECT_EQ(b.failure_time_ms, 0.2);
+  EXPECT_EQ(b.max_skin_displacement_mm, 0.3);
+  EXPECT_EQ(b.edge_max_stretch, 0.4);
+  EXPECT_EQ(b.peak_force_N, 0.5);
+  EXPECT_EQ(b.impactor_rebound_m_s, 0.6);
+  EXPECT_EQ(b.hourglass_to_internal, 0.7);
+  EXPECT_EQ(b.energy_balance_error, 0.8);
+  EXPECT_EQ(b.cycles, 9);
+  EXPECT_EQ(b.elements, 10);
+  EXPECT_EQ(b.wall_s, 1.1);
+  // The on-disk columns are a contract (report and users' own SQL read them by name).
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT name, type, \"notnull\" FROM pragma_table_info('cases')",
+                               -1, &q, nullptr),
+            SQLITE_OK);
+  std::vector<std::string> columns;
+  while (sqlite3_step(q) == SQLITE_ROW) {
+    columns.push_back(fmt::format("{} {}{}",
+                                  reinterpret_cast<const char*>(sqlite3_column_text(q, 0)),
+                                  reinterpret_cast<const char*>(sqlite3_column_text(q, 1)),
+                                  sqlite3_column_int(q, 2) ? "!" : ""));
+  }
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+  EXPECT_EQ(columns, (std::vector<std::string>{"id TEXT",
+                                               "configuration TEXT!",
+                                               "mass_g REAL!",
+                                               "velocity_m_s REAL!",
+                                               "case_yaml TEXT!",
+                                               "ok INTEGER!",
+                                               "message TEXT!",
+                                               "end_reason TEXT!",
+                                               "failed INTEGER!",
+                                               "max_damage REAL",
+                                               "failure_time_ms REAL",
+                                               "max_skin_displacement_mm REAL",
+                                               "edge_max_stretch REAL",
+                                               "peak_force_N REAL",
+                                               "impactor_rebound_m_s REAL",
+                                               "hourglass_to_internal REAL",
+                                               "energy_balance_error REAL",
+                                               "cycles INTEGER!",
+                                               "elements INTEGER!",
+                                               "wall_s REAL!",
+                                               "worker TEXT!",
+                                               "finished_utc TEXT!"}));
+  std::filesystem::remove(file);
+}
+
 TEST(StudyStore, AnErrorIsReplacedByItsRetryAndAResultIsNot) {
   const std::filesystem::path file = temp("retry.sqlite");
   std::filesystem::remove(file);

@@ -25,7 +25,7 @@ std::string scalar(const io::YamlFile& file, const YAML::Node& node, const std::
 LoadedCase load_case(const std::string& path, CaseStage stage) {
   const io::YamlFile file(path);
   const YAML::Node& root = file.document();
-  LoadedCase out{path, nullptr, {}, {}, {}};
+  LoadedCase out{path, nullptr, {}, {}, {}, {}};
   const io::YamlMap map = file.root();
   const std::string name = map.text("setup");
   try {
@@ -85,6 +85,7 @@ LoadedCase load_case(const std::string& path, CaseStage stage) {
     }
   };
   out.material_name = out.values.text("material");
+  out.common = setups::common_keys(out.values);
   material::Material law = resolve("material");
   for (const setups::CaseKey& k : keys) {
     if (k.kind == setups::KeyKind::material) {

@@ -19,6 +19,7 @@ struct LoadedCase {
   const setups::Setup* setup;
   setups::CaseValues values;
   std::string material_name;
+  setups::CommonKeys common; ///< the solver and output keys of every set-up
   setups::SetupRun run;
 };
 

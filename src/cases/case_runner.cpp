@@ -123,7 +123,7 @@ std::vector<std::string> numerical_warnings(const LoadedCase& loaded, double hou
                                             double balance) {
   std::vector<std::string> warnings;
   if (hourglass_ratio > kHourglassWarning) {
-    const bool viscous = loaded.values.text("hourglass_form") == "viscous";
+    const bool viscous = loaded.run.model.controls.hourglass_form == solver::HourglassForm::viscous;
     warnings.push_back(fmt::format(
         "hourglass energy {:.3g} of the internal energy before any erosion (over {:g}): the "
         "one-point elements' hourglass modes carry the deformation; use element_formulation: "
@@ -281,7 +281,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
 
   HistoryFile history(folder, run.model, run.probe.columns);
   FieldWriter fields(out_dir);
-  const double field_interval = loaded.values.number("field_interval_ms");
+  const double field_interval = loaded.common.field_interval_ms;
   if (field_interval > 0.0) {
     record_field_outputs(folder, run.model);
   }

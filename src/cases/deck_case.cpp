@@ -27,11 +27,7 @@ LoadedCase load_deck_case(const std::string& path, const io::DeckUnits& units) {
   LoadedCase loaded;
   loaded.path = path;
   loaded.setup = &deck_setup();
-  const solver::Controls& c = imported.model.controls;
-  loaded.values.set(
-      "hourglass_form",
-      std::string(c.hourglass_form == solver::HourglassForm::viscous ? "viscous" : "stiffness"));
-  loaded.values.set("field_interval_ms", imported.field_interval_ms);
+  loaded.common.field_interval_ms = imported.field_interval_ms; // what the runner reads
   std::string names;
   for (const material::Material& m : imported.model.materials) {
     names += (names.empty() ? "" : ", ") + material::name(m);

@@ -11,24 +11,124 @@
 #include "setups/dogbone.hpp"
 
 #include "mesh/dogbone_generator.hpp"
+#include "setups/key_table.hpp"
+#include "setups/probe_row.hpp"
 #include "setups/tension_summary.hpp"
 
 namespace dermadyn::setups {
 namespace {
 
+struct Keys {
+  double rate_per_s = 0.0;
+  double end_stretch = 0.0;
+  double rise_time_ms = 0.0;
+  mesh::DogboneSpec spec;
+};
+
+/// The keys; the specimen's go straight into its mesh spec.
+const KeyTable<Keys>& key_table() {
+  static const KeyTable<Keys> table({
+      {{"rate_per_s", KeyKind::number, "180", "1/s",
+        "nominal strain rate: grip speed over grip separation", 1e-3, 1e5},
+       &Keys::rate_per_s},
+      {{"end_stretch", KeyKind::number, "1.9", "-",
+        "nominal stretch (grip travel / grip separation) at which the run ends if nothing "
+        "erodes",
+        1.001, 5.0},
+       &Keys::end_stretch},
+      {{"rise_time_ms", KeyKind::number, "1.0", "ms",
+        "the grip speed rises linearly over this time (limits ringing)", 1e-6, 1e6},
+       &Keys::rise_time_ms},
+  });
+  return table;
+}
+
+const KeyTable<mesh::DogboneSpec>& spec_table() {
+  using S = mesh::DogboneSpec;
+  static const KeyTable<S> table({
+      {{"gauge_width_mm", KeyKind::number, "6.35", "mm", "width of the gauge section", 0.1, 100.0},
+       &S::gauge_width_mm},
+      {{"gauge_length_mm", KeyKind::number, "33", "mm", "length of the gauge section", 1.0, 500.0},
+       &S::gauge_length_mm},
+      {{"grip_width_mm", KeyKind::number, "25", "mm", "width of the grip tabs", 0.2, 200.0},
+       &S::grip_width_mm},
+      {{"grip_length_mm", KeyKind::number, "25", "mm", "length of each grip tab", 1.0, 200.0},
+       &S::grip_length_mm},
+      {{"fillet_radius_mm", KeyKind::number, "14", "mm",
+        "radius of the fillet between gauge and tab", 0.5, 200.0},
+       &S::fillet_radius_mm},
+      {{"thickness_mm", KeyKind::number, "3.669", "mm", "specimen thickness", 0.1, 50.0},
+       &S::thickness_mm},
+      {{"mesh_size_mm", KeyKind::number, "1.0", "mm", "target element size", 0.05, 20.0},
+       &S::mesh_size_mm},
+  });
+  return table;
+}
+
+/// A history row: gauge stretch, force, engineering and true stress, eroded elements.
+struct Row {
+  double stretch, force_N, eng_stress_MPa, true_stress_MPa, eroded_elements;
+};
+
+const RowLayout<Row>& layout() {
+  static const RowLayout<Row> columns({{"stretch", &Row::stretch},
+                                       {"force_N", &Row::force_N},
+                                       {"eng_stress_MPa", &Row::eng_stress_MPa},
+                                       {"true_stress_MPa", &Row::true_stress_MPa},
+                                       {"eroded_elements", &Row::eroded_elements}});
+  return columns;
+}
+
 int single_node(const mesh::Mesh& m, const std::string& set) {
   return m.node_set(set).nodes.front();
 }
 
+/// The gauge stretch from the two gauge-length nodes, the force from the held grip's reaction,
+/// the stresses over the gauge section and the current centre section.
+Probe probe_of(const mesh::Mesh& m, const mesh::DogboneSpec& spec) {
+  const int a = single_node(m, "gauge_a");
+  const int b = single_node(m, "gauge_b");
+  const int w = single_node(m, "centre_width");
+  const int t = single_node(m, "centre_thickness");
+  const tensor::Vec3 xa = m.coordinates_mm[static_cast<std::size_t>(a)];
+  const tensor::Vec3 xb = m.coordinates_mm[static_cast<std::size_t>(b)];
+  const tensor::Vec3 xw = m.coordinates_mm[static_cast<std::size_t>(w)];
+  const tensor::Vec3 xt = m.coordinates_mm[static_cast<std::size_t>(t)];
+  const double area = spec.gauge_width_mm * spec.thickness_mm;
+  return layout().probe([=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
+    const auto& u = s.displacement_mm();
+    const double length =
+        (xb(0) + u[static_cast<std::size_t>(b)](0)) - (xa(0) + u[static_cast<std::size_t>(a)](0));
+    // Quarter model: four times the held grip's reaction (it pulls towards -x).
+    const double force = -4.0 * row.reaction_N[0](0);
+    const double half_width = xw(1) + u[static_cast<std::size_t>(w)](1);
+    const double half_thickness = xt(2) + u[static_cast<std::size_t>(t)](2);
+    return Row{length / (xb(0) - xa(0)), force, force / area,
+               force / (4.0 * half_width * half_thickness), double(row.eroded_elements)};
+  });
+}
+
+SummaryEntries dogbone_summary(const std::vector<double>& times,
+                               const std::vector<std::vector<double>>& probe_rows) {
+  const std::vector<Row> rows = layout().rows(probe_rows);
+  std::vector<TensionPoint> points;
+  for (const Row& r : rows) {
+    points.push_back({r.stretch, r.eng_stress_MPa, r.eroded_elements});
+  }
+  SummaryEntries s = tension_summary(times, points);
+  // Mean gauge strain rate over the second half of the loading (after the rise).
+  const std::size_t half = rows.size() / 2;
+  if (rows.size() > 4 && times.back() > times[half]) {
+    s.emplace_back("gauge_rate_per_s", 1.0e3 * (rows.back().stretch - rows[half].stretch) /
+                                           (times.back() - times[half]));
+  }
+  return s;
+}
+
 SetupRun build(const CaseValues& v, material::Material law) {
-  mesh::DogboneSpec spec;
-  spec.gauge_width_mm = v.number("gauge_width_mm");
-  spec.gauge_length_mm = v.number("gauge_length_mm");
-  spec.grip_width_mm = v.number("grip_width_mm");
-  spec.grip_length_mm = v.number("grip_length_mm");
-  spec.fillet_radius_mm = v.number("fillet_radius_mm");
-  spec.thickness_mm = v.number("thickness_mm");
-  spec.mesh_size_mm = v.number("mesh_size_mm");
+  Keys k = key_table().read(v);
+  spec_table().read(v, k.spec);
+  const mesh::DogboneSpec& spec = k.spec;
   SetupRun run;
   try {
     run.model.mesh = mesh::dogbone_mesh(spec);
@@ -42,75 +142,29 @@ SetupRun build(const CaseValues& v, material::Material law) {
                      {"symmetry_z", {false, false, true}}};
   // Nominal rate = grip speed / grip separation (gauge and both fillets), as a test machine
   // sets it; the gauge, being narrowest, strains faster (summary: gauge_rate_per_s).
-  const double rate_per_ms = v.number("rate_per_s") * 1.0e-3;
+  const double rate_per_ms = k.rate_per_s * 1.0e-3;
   const double separation = mesh::grip_separation_mm(spec);
   const double speed = rate_per_ms * separation;
-  const double rise = v.number("rise_time_ms");
+  const double rise = k.rise_time_ms;
   run.model.velocities = {{"moving_grip", 0, solver::Curve({{0.0, 0.0}, {rise, speed}})}};
   apply_common_keys(v, run.model);
-  run.model.controls.end_time_ms = 0.5 * rise + (v.number("end_stretch") - 1.0) / rate_per_ms;
-
-  const mesh::Mesh& m = run.model.mesh;
-  const int a = single_node(m, "gauge_a");
-  const int b = single_node(m, "gauge_b");
-  const int w = single_node(m, "centre_width");
-  const int t = single_node(m, "centre_thickness");
-  const tensor::Vec3 xa = m.coordinates_mm[static_cast<std::size_t>(a)];
-  const tensor::Vec3 xb = m.coordinates_mm[static_cast<std::size_t>(b)];
-  const tensor::Vec3 xw = m.coordinates_mm[static_cast<std::size_t>(w)];
-  const tensor::Vec3 xt = m.coordinates_mm[static_cast<std::size_t>(t)];
-  const double area = spec.gauge_width_mm * spec.thickness_mm;
-  run.probe.columns = {"stretch", "force_N", "eng_stress_MPa", "true_stress_MPa",
-                       "eroded_elements"};
-  run.probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
-    const auto& u = s.displacement_mm();
-    const double length =
-        (xb(0) + u[static_cast<std::size_t>(b)](0)) - (xa(0) + u[static_cast<std::size_t>(a)](0));
-    // Quarter model: four times the held grip's reaction (it pulls towards -x).
-    const double force = -4.0 * row.reaction_N[0](0);
-    const double half_width = xw(1) + u[static_cast<std::size_t>(w)](1);
-    const double half_thickness = xt(2) + u[static_cast<std::size_t>(t)](2);
-    return std::vector<double>{length / (xb(0) - xa(0)), force, force / area,
-                               force / (4.0 * half_width * half_thickness),
-                               double(row.eroded_elements)};
-  };
-  run.summary = [](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-    SummaryEntries s = tension_summary(times, rows, {0, 2, 4});
-    // Mean gauge strain rate over the second half of the loading (after the rise).
-    const std::size_t half = rows.size() / 2;
-    if (rows.size() > 4 && times.back() > times[half]) {
-      s.emplace_back("gauge_rate_per_s",
-                     1.0e3 * (rows.back()[0] - rows[half][0]) / (times.back() - times[half]));
-    }
-    return s;
-  };
+  run.model.controls.end_time_ms = 0.5 * rise + (k.end_stretch - 1.0) / rate_per_ms;
+  run.probe = probe_of(run.model.mesh, spec);
+  run.summary = dogbone_summary;
   return run;
 }
 
 } // namespace
 
 Setup dogbone_setup() {
-  return {
-      "dogbone",
-      "quarter dogbone in tension, one grip held, the other pulled (ch. 3, appendix A)",
-      "source ch. 3 dogbone tension at 1-180 /s and appendix A mesh sensitivity",
-      {{"rate_per_s", KeyKind::number, "180", "1/s",
-        "nominal strain rate: grip speed over grip separation", 1e-3, 1e5},
-       {"end_stretch", KeyKind::number, "1.9", "-",
-        "nominal stretch (grip travel / grip separation) at which the run ends if nothing "
-        "erodes",
-        1.001, 5.0},
-       {"rise_time_ms", KeyKind::number, "1.0", "ms",
-        "the grip speed rises linearly over this time (limits ringing)", 1e-6, 1e6},
-       {"gauge_width_mm", KeyKind::number, "6.35", "mm", "width of the gauge section", 0.1, 100.0},
-       {"gauge_length_mm", KeyKind::number, "33", "mm", "length of the gauge section", 1.0, 500.0},
-       {"grip_width_mm", KeyKind::number, "25", "mm", "width of the grip tabs", 0.2, 200.0},
-       {"grip_length_mm", KeyKind::number, "25", "mm", "length of each grip tab", 1.0, 200.0},
-       {"fillet_radius_mm", KeyKind::number, "14", "mm",
-        "radius of the fillet between gauge and tab", 0.5, 200.0},
-       {"thickness_mm", KeyKind::number, "3.669", "mm", "specimen thickness", 0.1, 50.0},
-       {"mesh_size_mm", KeyKind::number, "1.0", "mm", "target element size", 0.05, 20.0}},
-      build};
+  std::vector<CaseKey> keys = key_table().keys();
+  for (const CaseKey& k : spec_table().keys()) {
+    keys.push_back(k);
+  }
+  return {"dogbone",
+          "quarter dogbone in tension, one grip held, the other pulled (ch. 3, appendix A)",
+          "source ch. 3 dogbone tension at 1-180 /s and appendix A mesh sensitivity",
+          std::move(keys), build};
 }
 
 } // namespace dermadyn::setups

@@ -37,22 +37,27 @@ const BodyRegion& body_region(std::string_view name) {
   throw std::invalid_argument(fmt::format("unknown body region '{}'", name));
 }
 
-std::vector<CaseKey> tissue_keys() {
-  return {{"adipose_material", KeyKind::material, "adipose", "-",
-           "adipose law: built-in set or material file (ogden-prony)"},
-          {"muscle_material", KeyKind::material, "muscle", "-",
-           "muscle law: built-in set or material file (ogden-prony)"},
-          {"muscle_poisson_ratio", KeyKind::number, "0", "-",
-           "override the muscle's Poisson ratio (0: keep the set's; source 0.49999)", 0.0,
-           0.49999}};
+const KeyTable<TissueKeys>& tissue_keys() {
+  static const KeyTable<TissueKeys> table({
+      {{"adipose_material", KeyKind::material, "adipose", "-",
+        "adipose law: built-in set or material file (ogden-prony)"},
+       &TissueKeys::adipose_material},
+      {{"muscle_material", KeyKind::material, "muscle", "-",
+        "muscle law: built-in set or material file (ogden-prony)"},
+       &TissueKeys::muscle_material},
+      {{"muscle_poisson_ratio", KeyKind::number, "0", "-",
+        "override the muscle's Poisson ratio (0: keep the set's; source 0.49999)", 0.0, 0.49999},
+       &TissueKeys::muscle_poisson_ratio},
+  });
+  return table;
 }
 
-std::vector<material::Material> tissue_materials(const CaseValues& v, material::Material skin) {
-  material::Material muscle = v.material("muscle_material");
-  if (v.number("muscle_poisson_ratio") > 0.0) {
-    muscle = material::with_poisson_ratio(muscle, v.number("muscle_poisson_ratio"));
+std::vector<material::Material> tissue_materials(const TissueKeys& k, material::Material skin) {
+  material::Material muscle = *k.muscle_material;
+  if (k.muscle_poisson_ratio > 0.0) {
+    muscle = material::with_poisson_ratio(muscle, k.muscle_poisson_ratio);
   }
-  return {std::move(skin), v.material("adipose_material"), std::move(muscle)};
+  return {std::move(skin), *k.adipose_material, std::move(muscle)};
 }
 
 std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, double muscle_mm,
@@ -62,16 +67,15 @@ std::vector<mesh::TissueLayer> tissue_layers(double skin_mm, double adipose_mm, 
           {"muscle", 2, muscle_mm, muscle_element_mm}};
 }
 
-void check_mesh_sizes(const CaseValues& v) {
-  if (!(v.number("coarse_size_mm") >= v.number("mesh_size_mm"))) {
+void check_mesh_sizes(double mesh_size_mm, double coarse_size_mm) {
+  if (!(coarse_size_mm >= mesh_size_mm)) {
     throw material::InvalidParameter("coarse_size_mm", "at least mesh_size_mm",
-                                     fmt::format("{} mm", v.number("coarse_size_mm")));
+                                     fmt::format("{} mm", coarse_size_mm));
   }
 }
 
-solver::Shape flat_face(const CaseValues& v, const std::string& edge_key, double radius_mm,
+solver::Shape flat_face(double edge, const std::string& edge_key, double radius_mm,
                         double face_z_mm) {
-  const double edge = v.number(edge_key);
   if (!(edge <= radius_mm)) {
     throw material::InvalidParameter(
         edge_key, fmt::format("an edge radius at most the radius {} mm", radius_mm),
@@ -162,11 +166,16 @@ std::vector<double> zero_phase(const std::vector<double>& x, double dt_ms, int o
 
 } // namespace
 
-std::vector<CaseKey> force_filter_keys() {
-  return {{"force_cutoff_hz", KeyKind::number, "4000", "Hz",
-           "-3 dB point of the force low pass (source: 4000 Hz)", 1.0, 1e7},
-          {"force_filter_order", KeyKind::integer, "4", "-",
-           "poles of the zero-phase Butterworth low pass (even)", 2, 20}};
+const KeyTable<ForceFilterKeys>& force_filter_keys() {
+  static const KeyTable<ForceFilterKeys> table({
+      {{"force_cutoff_hz", KeyKind::number, "4000", "Hz",
+        "-3 dB point of the force low pass (source: 4000 Hz)", 1.0, 1e7},
+       &ForceFilterKeys::force_cutoff_hz},
+      {{"force_filter_order", KeyKind::integer, "4", "-",
+        "poles of the zero-phase Butterworth low pass (even)", 2, 20},
+       &ForceFilterKeys::force_filter_order},
+  });
+  return table;
 }
 
 SeriesTable force_table(const std::string& name, const std::string& raw_column,
@@ -178,23 +187,23 @@ SeriesTable force_table(const std::string& name, const std::string& raw_column,
   return t;
 }
 
-void check_force_filter(const CaseValues& v) {
-  const long order = v.integer("force_filter_order");
+void check_force_filter(const ForceFilterKeys& filter, double history_interval_ms) {
+  const long order = filter.force_filter_order;
   if (order % 2 != 0) {
     throw material::InvalidParameter("force_filter_order", "an even number of poles",
                                      fmt::format("{}", order));
   }
-  const double nyquist_hz = 0.5e3 / v.number("history_interval_ms");
+  const double nyquist_hz = 0.5e3 / history_interval_ms;
   const double design_hz =
-      v.number("force_cutoff_hz") / std::pow(std::sqrt(2.0) - 1.0, 1.0 / double(order));
+      filter.force_cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 1.0 / double(order));
   if (!(design_hz < 0.5 * nyquist_hz)) {
     throw material::InvalidParameter(
         "force_cutoff_hz",
         fmt::format("a cut-off below {:.4g} Hz for history_interval_ms = {} (or a shorter "
                     "interval)",
                     0.5 * nyquist_hz * std::pow(std::sqrt(2.0) - 1.0, 1.0 / double(order)),
-                    v.number("history_interval_ms")),
-        fmt::format("{} Hz", v.number("force_cutoff_hz")));
+                    history_interval_ms),
+        fmt::format("{} Hz", filter.force_cutoff_hz));
   }
 }
 

@@ -4,6 +4,7 @@
 /// table 14, the tissue material keys, the layered quarter model and the impactor-force filter.
 
 #include "mesh/layered_cylinder.hpp"
+#include "setups/key_table.hpp"
 #include "setups/setup.hpp"
 
 #include <string>
@@ -30,11 +31,17 @@ struct BodyRegion {
 [[nodiscard]] std::string_view region_choices();
 [[nodiscard]] const BodyRegion& body_region(std::string_view name);
 
+/// The tissue keys' values: the adipose and muscle laws and the muscle's Poisson override.
+struct TissueKeys {
+  const material::Material* adipose_material = nullptr; ///< the case's, resolved
+  const material::Material* muscle_material = nullptr;
+  double muscle_poisson_ratio = 0.0; ///< 0: the set's
+};
 /// adipose_material, muscle_material, muscle_poisson_ratio.
-[[nodiscard]] std::vector<CaseKey> tissue_keys();
+[[nodiscard]] const KeyTable<TissueKeys>& tissue_keys();
 
 /// Block materials 0 = skin, 1 = adipose, 2 = muscle, with the muscle Poisson override.
-[[nodiscard]] std::vector<material::Material> tissue_materials(const CaseValues& v,
+[[nodiscard]] std::vector<material::Material> tissue_materials(const TissueKeys& k,
                                                                material::Material skin);
 
 /// Layers skin (material 0), adipose (1), muscle (2), top first; the muscle's elements at
@@ -43,12 +50,13 @@ struct BodyRegion {
 tissue_layers(double skin_mm, double adipose_mm, double muscle_mm, double muscle_element_mm = 0.0);
 
 /// Refuses a coarse_size_mm below mesh_size_mm (material::InvalidParameter).
-void check_mesh_sizes(const CaseValues& v);
+void check_mesh_sizes(double mesh_size_mm, double coarse_size_mm);
 
 /// A flat-faced cylinder of `radius_mm` looking down (-z), its face centre at height `face_z_mm`
-/// on the axis, the face's edge rounded by the value of `edge_key` (refused above the radius).
-[[nodiscard]] solver::Shape flat_face(const CaseValues& v, const std::string& edge_key,
-                                      double radius_mm, double face_z_mm);
+/// on the axis, the face's edge rounded by `edge_mm`, the value of `edge_key` (refused above
+/// the radius).
+[[nodiscard]] solver::Shape flat_face(double edge_mm, const std::string& edge_key, double radius_mm,
+                                      double face_z_mm);
 
 /// Indices of the elements of `blocks` whose centroid lies farther than `radius_mm` from the z
 /// axis (the impact axis), in the solver's element order.
@@ -60,12 +68,17 @@ elements_beyond_radius(const mesh::Mesh& m, double radius_mm,
 [[nodiscard]] std::vector<std::size_t>
 elements_touching(const mesh::Mesh& m, const std::string& set, const std::string& block = {});
 
+/// The force filter keys' values.
+struct ForceFilterKeys {
+  double force_cutoff_hz = 0.0;
+  long force_filter_order = 0; ///< even
+};
 /// force_cutoff_hz and force_filter_order (the source's 4000 Hz, 4 poles).
-[[nodiscard]] std::vector<CaseKey> force_filter_keys();
+[[nodiscard]] const KeyTable<ForceFilterKeys>& force_filter_keys();
 
 /// Refuses (material::InvalidParameter) an odd force_filter_order, or a force_cutoff_hz the
 /// history (history_interval_ms) samples too slowly to filter.
-void check_force_filter(const CaseValues& v);
+void check_force_filter(const ForceFilterKeys& filter, double history_interval_ms);
 
 /// Force from an impactor's velocity record, mass x acceleration (central differences on the
 /// history rows resampled to their mean interval), low-passed by a zero-phase Butterworth

@@ -20,6 +20,7 @@
 
 #include "setups/sam_impact.hpp"
 
+#include "setups/probe_row.hpp"
 #include "setups/sam.hpp"
 
 #include <algorithm>
@@ -31,31 +32,169 @@ namespace {
 
 using tensor::Vec3;
 
-/// The region's value unless the key overrides it (> 0).
-double region_or(const CaseValues& v, const std::string& key, double region_value) {
-  return v.number(key) > 0.0 ? v.number(key) : region_value;
+struct Keys {
+  std::string region;
+  double skin_thickness_mm = 0.0;
+  double adipose_thickness_mm = 0.0;
+  double muscle_thickness_mm = 0.0;
+  double model_radius_mm = 0.0;
+  std::string base;
+  std::string edge;
+  double dome_radius_mm = 0.0;
+  std::string impactor;
+  double impactor_radius_mm = 0.0;
+  double impactor_edge_radius_mm = 0.0;
+  double impactor_mass_g = 0.0;
+  double velocity_m_s = 0.0;
+  double friction = 0.0;
+  double mesh_size_mm = 0.0;
+  double coarse_size_mm = 0.0;
+  double thickness_size_mm = 0.0;
+  double muscle_element_thickness_mm = 0.0;
+  std::string far_field_one_point;
+  long skin_elements = 0;
+  double fine_radius_factor = 0.0;
+  std::string end;
+  double end_time_ms = 0.0;
+  sam::ForceFilterKeys filter;
+  sam::TissueKeys tissue;
+};
+
+const KeyTable<Keys>& key_table() {
+  static const KeyTable<Keys> table({
+      {{"region", KeyKind::choice, "pectoralis-major", "-",
+        "body region of table 14 (thicknesses, model radius, base)", 0, 0, sam::region_choices()},
+       &Keys::region},
+      {{"skin_thickness_mm", KeyKind::number, "0", "mm", "skin thickness (0: the region's)", 0.0,
+        50.0},
+       &Keys::skin_thickness_mm},
+      {{"adipose_thickness_mm", KeyKind::number, "0", "mm", "adipose thickness (0: the region's)",
+        0.0, 200.0},
+       &Keys::adipose_thickness_mm},
+      {{"muscle_thickness_mm", KeyKind::number, "0", "mm", "muscle thickness (0: the region's)",
+        0.0, 200.0},
+       &Keys::muscle_thickness_mm},
+      {{"model_radius_mm", KeyKind::number, "0", "mm",
+        "radius of the tissue cylinder (0: the region's, 60 or 125)", 0.0, 2000.0},
+       &Keys::model_radius_mm},
+      {{"base", KeyKind::choice, "region", "-",
+        "base support: the region's (PM, EO held vertically; RA free), held vertically, or free", 0,
+        0, "region|held|free"},
+       &Keys::base},
+      {{"edge", KeyKind::choice, "free", "-", "model edge free or held in every direction", 0, 0,
+        "free|fixed"},
+       &Keys::edge},
+      {{"dome_radius_mm", KeyKind::number, "0", "mm",
+        "radius of a domed (spherical) body surface (0: flat)", 0.0, 1e5},
+       &Keys::dome_radius_mm},
+      {{"impactor", KeyKind::choice, "cylinder", "-",
+        "rigid sphere, or flat-faced cylinder with a rounded edge", 0, 0, "cylinder|sphere"},
+       &Keys::impactor},
+      {{"impactor_radius_mm", KeyKind::number, "20", "mm",
+        "impactor radius (validation: 40 mm diameter; study: 8.636 mm)", 0.1, 500.0},
+       &Keys::impactor_radius_mm},
+      {{"impactor_edge_radius_mm", KeyKind::number, "1", "mm",
+        "cylinder: rounding of the face's edge", 0.0, 500.0},
+       &Keys::impactor_edge_radius_mm},
+      {{"impactor_mass_g", KeyKind::number, "40", "g", "impactor mass", 1e-3, 1e6},
+       &Keys::impactor_mass_g},
+      {{"velocity_m_s", KeyKind::number, "11", "m/s", "impact velocity", 1e-3, 1e4},
+       &Keys::velocity_m_s},
+      {{"friction", KeyKind::number, "0.1", "-", "skin-impactor Coulomb friction", 0.0, 10.0},
+       &Keys::friction},
+      {{"mesh_size_mm", KeyKind::number, "1.5", "mm",
+        "element size under and around the impactor (at least 2 through the skin)", 0.05, 20.0},
+       &Keys::mesh_size_mm},
+      {{"coarse_size_mm", KeyKind::number, "4", "mm",
+        "element size at the model edge and towards the base", 0.05, 100.0},
+       &Keys::coarse_size_mm},
+      {{"thickness_size_mm", KeyKind::number, "0.75", "mm",
+        "element thickness through the skin and at the top of the adipose, growing downwards "
+        "from there (0: mesh_size_mm)",
+        0.0, 20.0},
+       &Keys::thickness_size_mm},
+      {{"muscle_element_thickness_mm", KeyKind::number, "3", "mm",
+        "least element thickness in the muscle (0: as graded from the adipose): thicker muscle "
+        "elements raise the stable step, which the nearly incompressible muscle sets",
+        0.0, 100.0},
+       &Keys::muscle_element_thickness_mm},
+      {{"far_field_one_point", KeyKind::text, "adipose,muscle", "-",
+        "blocks whose elements outside the fine region (the graded ring) are one-point whatever "
+        "element_formulation says, comma-separated (none, or block names)"},
+       &Keys::far_field_one_point},
+      {{"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
+        64},
+       &Keys::skin_elements},
+      {{"fine_radius_factor", KeyKind::number, "2.5", "-",
+        "radius of the fine region in impactor radii", 0.5, 100.0},
+       &Keys::fine_radius_factor},
+      {{"end", KeyKind::choice, "impactor-stops", "-",
+        "end when the impactor stops (source), when it leaves the skin, or at end_time_ms (a "
+        "skin erosion ends the run in every case with end_at_first_erosion)",
+        0, 0, "impactor-stops|impactor-leaves|end-time"},
+       &Keys::end},
+      {{"end_time_ms", KeyKind::number, "20", "ms", "latest end of the run", 1e-6, 1e6},
+       &Keys::end_time_ms},
+  });
+  return table;
+}
+
+Keys read_keys(const CaseValues& v) {
+  Keys k = key_table().read(v);
+  k.filter = sam::force_filter_keys().read(v);
+  k.tissue = sam::tissue_keys().read(v);
+  return k;
+}
+
+/// The region's value unless the key's `value` overrides it (> 0).
+double region_or(double value, double region_value) {
+  return value > 0.0 ? value : region_value;
+}
+
+/// A history row: impactor force (contact, x4), travel and velocity, skin centre and deepest
+/// displacement, the largest stretch at the model's edge (skin, all layers), erosions, damage.
+struct Row {
+  double impactor_force_N, impactor_displacement_mm, impactor_velocity_m_s,
+      skin_centre_displacement_mm, max_skin_displacement_mm, skin_edge_max_stretch,
+      edge_max_stretch_all_layers, eroded_elements, max_damage;
+};
+
+const RowLayout<Row>& layout() {
+  static const RowLayout<Row> columns({
+      {"impactor_force_N", &Row::impactor_force_N},
+      {"impactor_displacement_mm", &Row::impactor_displacement_mm},
+      {"impactor_velocity_m_s", &Row::impactor_velocity_m_s},
+      {"skin_centre_displacement_mm", &Row::skin_centre_displacement_mm},
+      {"max_skin_displacement_mm", &Row::max_skin_displacement_mm},
+      {"skin_edge_max_stretch", &Row::skin_edge_max_stretch},
+      {"edge_max_stretch_all_layers", &Row::edge_max_stretch_all_layers},
+      {"eroded_elements", &Row::eroded_elements},
+      {"max_damage", &Row::max_damage},
+  });
+  return columns;
 }
 
 /// The impactor just touching the skin at its centre, moving down.
-solver::RigidBody impactor(const CaseValues& v, double skin_top_z) {
-  const double radius = v.number("impactor_radius_mm");
+solver::RigidBody impactor(const Keys& k, double skin_top_z) {
+  const double radius = k.impactor_radius_mm;
   solver::RigidBody b;
   b.name = "impactor";
   const Vec3 down(0, 0, -1);
-  if (v.text("impactor") == "sphere") {
+  if (k.impactor == "sphere") {
     b.shape = solver::Sphere{Vec3(0, 0, skin_top_z + radius), radius};
   } else {
-    b.shape = sam::flat_face(v, "impactor_edge_radius_mm", radius, skin_top_z);
+    b.shape =
+        sam::flat_face(k.impactor_edge_radius_mm, "impactor_edge_radius_mm", radius, skin_top_z);
   }
-  b.mass_g = 0.25 * v.number("impactor_mass_g"); // quarter model
-  b.initial_velocity_mm_per_ms = v.number("velocity_m_s") * down;
+  b.mass_g = 0.25 * k.impactor_mass_g; // quarter model
+  b.initial_velocity_mm_per_ms = k.velocity_m_s * down;
   b.fixed_dofs = {true, true, false};
   return b;
 }
 
 /// far_field_one_point's blocks (none: no block), each one of the model's.
-std::vector<std::string> far_field_blocks(const CaseValues& v, const mesh::Mesh& mesh) {
-  const std::string& list = v.text("far_field_one_point");
+std::vector<std::string> far_field_blocks(const Keys& k, const mesh::Mesh& mesh) {
+  const std::string& list = k.far_field_one_point;
   if (list == "none") {
     return {};
   }
@@ -66,8 +205,8 @@ std::vector<std::string> far_field_blocks(const CaseValues& v, const mesh::Mesh&
 
 /// The keys that must agree: a thickness size of 0 or at least 0.05 mm, an impactor inside the
 /// model, a dome wider than the model.
-void check_keys(const CaseValues& v, double a, double R) {
-  const double thickness_size = v.number("thickness_size_mm");
+void check_keys(const Keys& k, double a, double R) {
+  const double thickness_size = k.thickness_size_mm;
   if (thickness_size != 0.0 && !(thickness_size >= 0.05)) {
     throw material::InvalidParameter("thickness_size_mm", "0 (mesh_size_mm) or at least 0.05 mm",
                                      fmt::format("{} mm", thickness_size));
@@ -77,7 +216,7 @@ void check_keys(const CaseValues& v, double a, double R) {
                                      fmt::format("less than the model radius {} mm", R),
                                      fmt::format("{} mm", a));
   }
-  const double dome = v.number("dome_radius_mm");
+  const double dome = k.dome_radius_mm;
   if (dome > 0.0 && !(dome > R)) {
     throw material::InvalidParameter("dome_radius_mm",
                                      fmt::format("0 (flat) or more than the model radius {} mm", R),
@@ -87,52 +226,40 @@ void check_keys(const CaseValues& v, double a, double R) {
 
 /// Symmetry, base and edge supports, the impactor with its contact on every skin node, the
 /// common keys, the one-point far field and how the run ends.
-void add_conditions(SetupRun& run, const CaseValues& v, const sam::BodyRegion& region,
-                    double fine_radius) {
+void add_conditions(SetupRun& run, const CaseValues& v, const Keys& k,
+                    const sam::BodyRegion& region, double fine_radius) {
   run.model.fixed = {{"symmetry_x", {true, false, false}}, {"symmetry_y", {false, true, false}}};
-  if (sam::base_held(v.text("base"), region)) {
+  if (sam::base_held(k.base, region)) {
     run.model.fixed.push_back({"bottom", {false, false, true}});
   }
-  if (v.text("edge") == "fixed") {
+  if (k.edge == "fixed") {
     run.model.fixed.push_back({"outer", {true, true, true}});
   }
-  run.model.bodies.push_back(impactor(v, 0.0));
+  run.model.bodies.push_back(impactor(k, 0.0));
   solver::Contact c;
   c.node_set = "skin_nodes"; // every skin node: those bared by erosion keep contacting
   c.body = 0;
-  c.static_friction = v.number("friction");
-  c.dynamic_friction = v.number("friction");
+  c.static_friction = k.friction;
+  c.dynamic_friction = k.friction;
   run.model.contacts.push_back(c);
   apply_common_keys(v, run.model);
-  run.model.controls.end_time_ms = v.number("end_time_ms");
+  run.model.controls.end_time_ms = k.end_time_ms;
   run.model.controls.one_point_elements =
-      sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(v, run.model.mesh));
-  const std::string end = v.text("end");
-  if (end != "end-time") {
-    run.model.controls.end_at_body = {0, end == "impactor-stops"
+      sam::elements_beyond_radius(run.model.mesh, fine_radius, far_field_blocks(k, run.model.mesh));
+  if (k.end != "end-time") {
+    run.model.controls.end_at_body = {0, k.end == "impactor-stops"
                                              ? solver::Controls::BodyEnd::When::stops
                                              : solver::Controls::BodyEnd::When::leaves};
   }
 }
 
-/// The history columns: impactor force (x4), travel and velocity, skin centre and deepest
-/// displacement, the largest stretch at the model's edge (skin, all layers), erosions, damage.
+/// The history rows (Row) of the mesh's skin, centre and edge.
 Probe probe_of(const mesh::Mesh& m) {
-  Probe probe;
   const std::vector<int> top = m.node_set("top").nodes;
   const int centre = m.node_set("centre_top").nodes.front();
   const std::vector<std::size_t> skin_edge = sam::elements_touching(m, "outer", "skin");
   const std::vector<std::size_t> edge = sam::elements_touching(m, "outer");
-  probe.columns = {"impactor_force_N",
-                   "impactor_displacement_mm",
-                   "impactor_velocity_m_s",
-                   "skin_centre_displacement_mm",
-                   "max_skin_displacement_mm",
-                   "skin_edge_max_stretch",
-                   "edge_max_stretch_all_layers",
-                   "eroded_elements",
-                   "max_damage"};
-  probe.values = [=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
+  return layout().probe([=](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
     const auto& u = s.displacement_mm();
     double deepest = 0.0;
     for (const int n : top) {
@@ -145,22 +272,20 @@ Probe probe_of(const mesh::Mesh& m) {
       }
       return l;
     };
-    return std::vector<double>{4.0 * row.contact_force_N[0](2), // quarter model; skin pushes up
-                               -row.bodies[0].displacement_mm(2),
-                               -row.bodies[0].velocity_mm_per_ms(2),
-                               -u[static_cast<std::size_t>(centre)](2),
-                               deepest,
-                               largest(skin_edge),
-                               largest(edge),
-                               double(row.eroded_elements),
-                               row.max_damage};
-  };
-  return probe;
+    return Row{4.0 * row.contact_force_N[0](2), // quarter model; skin pushes up
+               -row.bodies[0].displacement_mm(2),
+               -row.bodies[0].velocity_mm_per_ms(2),
+               -u[static_cast<std::size_t>(centre)](2),
+               deepest,
+               largest(skin_edge),
+               largest(edge),
+               double(row.eroded_elements),
+               row.max_damage};
+  });
 }
 
 /// The summary from the history rows (probe_of's columns) and the filtered impactor force.
-SummaryEntries impact_summary(const std::vector<double>& times,
-                              const std::vector<std::vector<double>>& rows,
+SummaryEntries impact_summary(const std::vector<double>& times, const std::vector<Row>& rows,
                               const sam::FilteredForce& f) {
   double peak_filtered = 0.0;
   double peak_time = NAN;
@@ -179,21 +304,21 @@ SummaryEntries impact_summary(const std::vector<double>& times,
   double failure_time = NAN;
   double stop_time = NAN;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    if (std::isnan(failure_time) && r[7] > 0.0) {
+    const Row& r = rows[i];
+    if (std::isnan(failure_time) && r.eroded_elements > 0.0) {
       failure_time = times[i];
     }
-    if (std::isnan(stop_time) && i > 0 && r[2] <= 0.0) {
+    if (std::isnan(stop_time) && i > 0 && r.impactor_velocity_m_s <= 0.0) {
       stop_time = times[i];
     }
-    peak_contact = std::max(peak_contact, r[0]);
-    max_travel = std::max(max_travel, r[1]);
-    deepest = std::max(deepest, r[4]);
-    skin_edge_stretch = std::max(skin_edge_stretch, r[5]);
-    edge_stretch = std::max(edge_stretch, r[6]);
-    max_damage = std::max(max_damage, r[8]);
+    peak_contact = std::max(peak_contact, r.impactor_force_N);
+    max_travel = std::max(max_travel, r.impactor_displacement_mm);
+    deepest = std::max(deepest, r.max_skin_displacement_mm);
+    skin_edge_stretch = std::max(skin_edge_stretch, r.skin_edge_max_stretch);
+    edge_stretch = std::max(edge_stretch, r.edge_max_stretch_all_layers);
+    max_damage = std::max(max_damage, r.max_damage);
   }
-  const double rebound = rows.empty() ? NAN : -rows.back()[2];
+  const double rebound = rows.empty() ? NAN : -rows.back().impactor_velocity_m_s;
   return SummaryEntries{{"failed", std::isnan(failure_time) ? 0.0 : 1.0},
                         {"failure_time_ms", failure_time},
                         {"max_damage", max_damage},
@@ -208,58 +333,62 @@ SummaryEntries impact_summary(const std::vector<double>& times,
                         {"impactor_stop_time_ms", stop_time}};
 }
 
-SetupRun build(const CaseValues& v, material::Material skin) {
-  const sam::BodyRegion& region = sam::body_region(v.text("region"));
-  const double t_skin = region_or(v, "skin_thickness_mm", region.skin_mm);
-  const double t_adipose = region_or(v, "adipose_thickness_mm", region.adipose_mm);
-  const double t_muscle = region_or(v, "muscle_thickness_mm", region.muscle_mm);
-  const double R = region_or(v, "model_radius_mm", region.model_radius_mm);
-  const double a = v.number("impactor_radius_mm");
-  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
-  const double L = v.number("mesh_size_mm");
-  sam::check_mesh_sizes(v);
-  sam::check_force_filter(v);
-  check_keys(v, a, R);
-  const double thickness_size = v.number("thickness_size_mm");
-  const double dome = v.number("dome_radius_mm");
+/// The layered quarter cylinder of the region (or the keys' thicknesses and radius), fine
+/// within `fine_radius`, domed with dome_radius_mm > 0.
+mesh::LayeredCylinderSpec mesh_spec(const Keys& k, const sam::BodyRegion& region, double R,
+                                    double fine_radius) {
   mesh::LayeredCylinderSpec spec{
       R,
       fine_radius,
-      L,
-      v.number("coarse_size_mm"),
-      sam::tissue_layers(t_skin, t_adipose, t_muscle, v.number("muscle_element_thickness_mm")),
-      static_cast<int>(v.integer("skin_elements")),
-      thickness_size,
+      k.mesh_size_mm,
+      k.coarse_size_mm,
+      sam::tissue_layers(region_or(k.skin_thickness_mm, region.skin_mm),
+                         region_or(k.adipose_thickness_mm, region.adipose_mm),
+                         region_or(k.muscle_thickness_mm, region.muscle_mm),
+                         k.muscle_element_thickness_mm),
+      static_cast<int>(k.skin_elements),
+      k.thickness_size_mm,
       {}};
-  if (dome > 0.0) {
+  if (const double dome = k.dome_radius_mm; dome > 0.0) {
     spec.z_shift = [dome](double x, double y) {
       return std::sqrt(dome * dome - (x * x + y * y)) - dome; // a spherical cap, top at z = 0
     };
   }
+  return spec;
+}
+
+SetupRun build(const CaseValues& v, material::Material skin) {
+  const Keys k = read_keys(v);
+  const sam::BodyRegion& region = sam::body_region(k.region);
+  const double R = region_or(k.model_radius_mm, region.model_radius_mm);
+  const double a = k.impactor_radius_mm;
+  const double fine_radius = std::min(k.fine_radius_factor * a, R); // all fine at most
+  sam::check_mesh_sizes(k.mesh_size_mm, k.coarse_size_mm);
+  sam::check_force_filter(k.filter, common_keys(v).history_interval_ms);
+  check_keys(k, a, R);
   SetupRun run;
-  run.model.mesh = mesh::layered_cylinder(spec);
-  run.model.materials = sam::tissue_materials(v, std::move(skin));
-  add_conditions(run, v, region, fine_radius);
-  const mesh::Mesh& m = run.model.mesh;
-  run.probe = probe_of(m);
-  const double mass = v.number("impactor_mass_g");
-  const auto order = static_cast<int>(v.integer("force_filter_order"));
-  const double cutoff = v.number("force_cutoff_hz");
-  const auto force = [=](const std::vector<double>& times,
-                         const std::vector<std::vector<double>>& rows) {
+  run.model.mesh = mesh::layered_cylinder(mesh_spec(k, region, R, fine_radius));
+  run.model.materials = sam::tissue_materials(k.tissue, std::move(skin));
+  add_conditions(run, v, k, region, fine_radius);
+  run.probe = probe_of(run.model.mesh);
+  const double mass = k.impactor_mass_g;
+  const auto order = static_cast<int>(k.filter.force_filter_order);
+  const double cutoff = k.filter.force_cutoff_hz;
+  const auto force = [=](const std::vector<double>& times, const std::vector<Row>& rows) {
     std::vector<double> velocity;
-    for (const auto& r : rows) {
-      velocity.push_back(r[2]);
+    for (const Row& r : rows) {
+      velocity.push_back(r.impactor_velocity_m_s);
     }
     // The impactor touches the skin at t = 0 and flew freely before.
     return sam::impactor_force(times, velocity, mass, order, cutoff, sam::RecordStart::free_flight);
   };
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-    return std::vector<SeriesTable>{
-        sam::force_table("impactor_force", "mass_acceleration_N", force(times, rows))};
+    return std::vector<SeriesTable>{sam::force_table("impactor_force", "mass_acceleration_N",
+                                                     force(times, layout().rows(rows)))};
   };
   run.summary = [=](const std::vector<double>& times,
-                    const std::vector<std::vector<double>>& rows) {
+                    const std::vector<std::vector<double>>& probe_rows) {
+    const std::vector<Row> rows = layout().rows(probe_rows);
     return impact_summary(times, rows, force(times, rows));
   };
   return run;
@@ -268,61 +397,11 @@ SetupRun build(const CaseValues& v, material::Material skin) {
 } // namespace
 
 Setup sam_impact_setup() {
-  std::vector<CaseKey> keys{
-      {"region", KeyKind::choice, "pectoralis-major", "-",
-       "body region of table 14 (thicknesses, model radius, base)", 0, 0, sam::region_choices()},
-      {"skin_thickness_mm", KeyKind::number, "0", "mm", "skin thickness (0: the region's)", 0.0,
-       50.0},
-      {"adipose_thickness_mm", KeyKind::number, "0", "mm", "adipose thickness (0: the region's)",
-       0.0, 200.0},
-      {"muscle_thickness_mm", KeyKind::number, "0", "mm", "muscle thickness (0: the region's)", 0.0,
-       200.0},
-      {"model_radius_mm", KeyKind::number, "0", "mm",
-       "radius of the tissue cylinder (0: the region's, 60 or 125)", 0.0, 2000.0},
-      {"base", KeyKind::choice, "region", "-",
-       "base support: the region's (PM, EO held vertically; RA free), held vertically, or free", 0,
-       0, "region|held|free"},
-      {"edge", KeyKind::choice, "free", "-", "model edge free or held in every direction", 0, 0,
-       "free|fixed"},
-      {"dome_radius_mm", KeyKind::number, "0", "mm",
-       "radius of a domed (spherical) body surface (0: flat)", 0.0, 1e5},
-      {"impactor", KeyKind::choice, "cylinder", "-",
-       "rigid sphere, or flat-faced cylinder with a rounded edge", 0, 0, "cylinder|sphere"},
-      {"impactor_radius_mm", KeyKind::number, "20", "mm",
-       "impactor radius (validation: 40 mm diameter; study: 8.636 mm)", 0.1, 500.0},
-      {"impactor_edge_radius_mm", KeyKind::number, "1", "mm",
-       "cylinder: rounding of the face's edge", 0.0, 500.0},
-      {"impactor_mass_g", KeyKind::number, "40", "g", "impactor mass", 1e-3, 1e6},
-      {"velocity_m_s", KeyKind::number, "11", "m/s", "impact velocity", 1e-3, 1e4},
-      {"friction", KeyKind::number, "0.1", "-", "skin-impactor Coulomb friction", 0.0, 10.0},
-      {"mesh_size_mm", KeyKind::number, "1.5", "mm",
-       "element size under and around the impactor (at least 2 through the skin)", 0.05, 20.0},
-      {"coarse_size_mm", KeyKind::number, "4", "mm",
-       "element size at the model edge and towards the base", 0.05, 100.0},
-      {"thickness_size_mm", KeyKind::number, "0.75", "mm",
-       "element thickness through the skin and at the top of the adipose, growing downwards "
-       "from there (0: mesh_size_mm)",
-       0.0, 20.0},
-      {"muscle_element_thickness_mm", KeyKind::number, "3", "mm",
-       "least element thickness in the muscle (0: as graded from the adipose): thicker muscle "
-       "elements raise the stable step, which the nearly incompressible muscle sets",
-       0.0, 100.0},
-      {"far_field_one_point", KeyKind::text, "adipose,muscle", "-",
-       "blocks whose elements outside the fine region (the graded ring) are one-point whatever "
-       "element_formulation says, comma-separated (none, or block names)"},
-      {"skin_elements", KeyKind::integer, "2", "-", "least number of elements through the skin", 1,
-       64},
-      {"fine_radius_factor", KeyKind::number, "2.5", "-",
-       "radius of the fine region in impactor radii", 0.5, 100.0},
-      {"end", KeyKind::choice, "impactor-stops", "-",
-       "end when the impactor stops (source), when it leaves the skin, or at end_time_ms (a "
-       "skin erosion ends the run in every case with end_at_first_erosion)",
-       0, 0, "impactor-stops|impactor-leaves|end-time"},
-      {"end_time_ms", KeyKind::number, "20", "ms", "latest end of the run", 1e-6, 1e6}};
-  for (const CaseKey& k : sam::force_filter_keys()) {
+  std::vector<CaseKey> keys = key_table().keys();
+  for (const CaseKey& k : sam::force_filter_keys().keys()) {
     keys.push_back(k);
   }
-  for (const CaseKey& k : sam::tissue_keys()) {
+  for (const CaseKey& k : sam::tissue_keys().keys()) {
     keys.push_back(k);
   }
   return {"sam-impact",

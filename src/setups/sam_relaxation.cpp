@@ -18,6 +18,7 @@
 
 #include "setups/sam_relaxation.hpp"
 
+#include "setups/probe_row.hpp"
 #include "setups/sam.hpp"
 
 #include <algorithm>
@@ -30,16 +31,106 @@ namespace {
 
 using tensor::Vec3;
 
+struct Keys {
+  double tube_radius_mm = 0.0;
+  double skin_thickness_mm = 0.0;
+  double adipose_thickness_mm = 0.0;
+  double muscle_thickness_mm = 0.0;
+  std::string indenter; ///< flat | hemispherical
+  double indenter_radius_mm = 0.0;
+  double indenter_edge_radius_mm = 0.0;
+  double compression = 0.0;
+  double strain_rate_per_s = 0.0;
+  double hold_ms = 0.0;
+  double indenter_friction = 0.0;
+  double wall_friction = 0.0;
+  double mesh_size_mm = 0.0;
+  double coarse_size_mm = 0.0;
+  double fine_radius_factor = 0.0;
+  sam::ForceFilterKeys filter;
+  sam::TissueKeys tissue;
+};
+
+const KeyTable<Keys>& key_table() {
+  static const KeyTable<Keys> table({
+      {{"tube_radius_mm", KeyKind::number, "38.1", "mm", "inner radius of the confining tube", 1.0,
+        1000.0},
+       &Keys::tube_radius_mm},
+      {{"skin_thickness_mm", KeyKind::number, "2.3", "mm", "skin layer", 0.1, 50.0},
+       &Keys::skin_thickness_mm},
+      {{"adipose_thickness_mm", KeyKind::number, "4.61", "mm", "adipose layer", 0.1, 200.0},
+       &Keys::adipose_thickness_mm},
+      {{"muscle_thickness_mm", KeyKind::number, "13.56", "mm", "muscle layer", 0.1, 200.0},
+       &Keys::muscle_thickness_mm},
+      {{"indenter", KeyKind::choice, "flat", "-",
+        "flat-faced cylinder with a rounded edge, or hemispherical", 0, 0, "flat|hemispherical"},
+       &Keys::indenter},
+      {{"indenter_radius_mm", KeyKind::number, "7.625", "mm", "indenter radius", 0.1, 500.0},
+       &Keys::indenter_radius_mm},
+      {{"indenter_edge_radius_mm", KeyKind::number, "2", "mm",
+        "flat indenter: rounding of the face's edge (not published; at 0.5 mm the model's skin "
+        "tears at the edge before the peak, which the test did not report)",
+        0.0, 500.0},
+       &Keys::indenter_edge_radius_mm},
+      {{"compression", KeyKind::number, "0.66", "-",
+        "indenter travel as a fraction of the block's thickness (the source's modelled sample: "
+        "0.66; its test series 0.5 +- 0.1)",
+        0.01, 0.9},
+       &Keys::compression},
+      {{"strain_rate_per_s", KeyKind::number, "200", "1/s",
+        "indenter speed over the block's thickness (source about 200 /s)", 1e-3, 1e5},
+       &Keys::strain_rate_per_s},
+      {{"hold_ms", KeyKind::number, "5", "ms", "hold after the ramp", 0.0, 1e6}, &Keys::hold_ms},
+      {{"indenter_friction", KeyKind::number, "0.1", "-", "skin-indenter Coulomb friction", 0.0,
+        10.0},
+       &Keys::indenter_friction},
+      {{"wall_friction", KeyKind::number, "0.1", "-", "tissue-tube Coulomb friction", 0.0, 10.0},
+       &Keys::wall_friction},
+      {{"mesh_size_mm", KeyKind::number, "1", "mm",
+        "element size under and around the indenter (at least 2 through the skin)", 0.05, 20.0},
+       &Keys::mesh_size_mm},
+      {{"coarse_size_mm", KeyKind::number, "2", "mm",
+        "element size at the tube wall and towards the base", 0.05, 100.0},
+       &Keys::coarse_size_mm},
+      {{"fine_radius_factor", KeyKind::number, "2.5", "-",
+        "radius of the fine region in indenter radii", 0.5, 100.0},
+       &Keys::fine_radius_factor},
+  });
+  return table;
+}
+
+Keys read_keys(const CaseValues& v) {
+  Keys k = key_table().read(v);
+  k.filter = sam::force_filter_keys().read(v);
+  k.tissue = sam::tissue_keys().read(v);
+  return k;
+}
+
+/// A history row: indenter force (x4), travel, compression, tube wall force (x4), skin erosions.
+struct Row {
+  double indenter_force_N, indenter_displacement_mm, compression, wall_force_N,
+      skin_eroded_elements;
+};
+
+const RowLayout<Row>& layout() {
+  static const RowLayout<Row> columns({{"indenter_force_N", &Row::indenter_force_N},
+                                       {"indenter_displacement_mm", &Row::indenter_displacement_mm},
+                                       {"compression", &Row::compression},
+                                       {"wall_force_N", &Row::wall_force_N},
+                                       {"skin_eroded_elements", &Row::skin_eroded_elements}});
+  return columns;
+}
+
 /// The indenter (hemispherical or flat, driven down by `travel` then held) and the tube, with
 /// their contacts on the top and the outer surface.
-void add_indenter_and_tube(SetupRun& run, const CaseValues& v, double a, double R, double total,
+void add_indenter_and_tube(SetupRun& run, const Keys& k, double a, double R, double total,
                            std::vector<std::pair<double, double>> travel) {
   solver::RigidBody indenter;
   indenter.name = "indenter";
-  if (v.text("indenter") == "hemispherical") {
+  if (k.indenter == "hemispherical") {
     indenter.shape = solver::Sphere{Vec3(0, 0, a), a};
   } else {
-    indenter.shape = sam::flat_face(v, "indenter_edge_radius_mm", a, 0.0);
+    indenter.shape = sam::flat_face(k.indenter_edge_radius_mm, "indenter_edge_radius_mm", a, 0.0);
   }
   indenter.fixed_dofs = {true, true, false};
   indenter.motions.push_back(
@@ -51,11 +142,11 @@ void add_indenter_and_tube(SetupRun& run, const CaseValues& v, double a, double 
   solver::Contact on_indenter;
   on_indenter.node_set = "top";
   on_indenter.body = 0;
-  on_indenter.static_friction = on_indenter.dynamic_friction = v.number("indenter_friction");
+  on_indenter.static_friction = on_indenter.dynamic_friction = k.indenter_friction;
   solver::Contact on_wall;
   on_wall.node_set = "outer";
   on_wall.body = 1;
-  on_wall.static_friction = on_wall.dynamic_friction = v.number("wall_friction");
+  on_wall.static_friction = on_wall.dynamic_friction = k.wall_friction;
   run.model.contacts = {on_indenter, on_wall};
 }
 
@@ -65,10 +156,10 @@ struct IndenterForce {
   int order;
   double cutoff;
   sam::FilteredForce operator()(const std::vector<double>& times,
-                                const std::vector<std::vector<double>>& rows) const {
+                                const std::vector<Row>& rows) const {
     std::vector<double> f;
-    for (const auto& r : rows) {
-      f.push_back(r[0]);
+    for (const Row& r : rows) {
+      f.push_back(r.indenter_force_N);
     }
     return sam::low_pass(times, f, order, cutoff);
   }
@@ -84,24 +175,21 @@ struct Loading {
 /// The tissue's peak is that of the intact block: the record up to the last row before the
 /// first skin erosion, filtered alone (an erosion's force spike would otherwise be smeared into
 /// the filtered peak, or be the peak).
-SummaryEntries relaxation_summary(const std::vector<double>& times,
-                                  const std::vector<std::vector<double>>& rows,
+SummaryEntries relaxation_summary(const std::vector<double>& times, const std::vector<Row>& rows,
                                   const IndenterForce& force, const Loading& load) {
-  constexpr std::size_t eroded_column = 4; // skin_eroded_elements
   const double cutoff = force.cutoff;
   const double ramp = load.ramp_ms;
   const double end = load.end_ms;
   std::size_t intact = rows.size();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i][eroded_column] > 0.0) {
+    if (rows[i].skin_eroded_elements > 0.0) {
       intact = i;
       break;
     }
   }
   const bool skin_failed = intact < rows.size();
   const std::vector<double> before(times.begin(), times.begin() + std::ptrdiff_t(intact));
-  const std::vector<std::vector<double>> rows_before(rows.begin(),
-                                                     rows.begin() + std::ptrdiff_t(intact));
+  const std::vector<Row> rows_before(rows.begin(), rows.begin() + std::ptrdiff_t(intact));
   const sam::FilteredForce f =
       before.size() >= 2 ? force(before, rows_before) : sam::FilteredForce{};
   // A zero-phase filter keeps a record's last values: a record cut at an erosion ends on the
@@ -121,7 +209,7 @@ SummaryEntries relaxation_summary(const std::vector<double>& times,
       std::isnan(peak_time) ? NAN : std::min(peak_time / ramp, 1.0) * load.compression;
   double peak_raw = 0.0;
   for (std::size_t i = 0; i < rows_before.size() && times[i] <= searched_to; ++i) {
-    peak_raw = std::max(peak_raw, rows_before[i][0]);
+    peak_raw = std::max(peak_raw, rows_before[i].indenter_force_N);
   }
   const bool held_to_end = !skin_failed && !times.empty() && times.back() >= end - 1e-9;
   const double end_force = held_to_end ? f.filtered_N.back() : NAN;
@@ -137,60 +225,57 @@ SummaryEntries relaxation_summary(const std::vector<double>& times,
 }
 
 SetupRun build(const CaseValues& v, material::Material skin) {
-  const double R = v.number("tube_radius_mm");
-  const double a = v.number("indenter_radius_mm");
-  const double total = v.number("skin_thickness_mm") + v.number("adipose_thickness_mm") +
-                       v.number("muscle_thickness_mm");
-  const double L = v.number("mesh_size_mm");
-  const double fine_radius = std::min(v.number("fine_radius_factor") * a, R); // all fine at most
-  sam::check_mesh_sizes(v);
-  sam::check_force_filter(v);
+  const Keys k = read_keys(v);
+  const double R = k.tube_radius_mm;
+  const double a = k.indenter_radius_mm;
+  const double total = k.skin_thickness_mm + k.adipose_thickness_mm + k.muscle_thickness_mm;
+  const double L = k.mesh_size_mm;
+  const double fine_radius = std::min(k.fine_radius_factor * a, R); // all fine at most
+  sam::check_mesh_sizes(L, k.coarse_size_mm);
+  sam::check_force_filter(k.filter, common_keys(v).history_interval_ms);
   SetupRun run;
   run.model.mesh = mesh::layered_cylinder(
       {R,
        fine_radius,
        L,
-       v.number("coarse_size_mm"),
-       sam::tissue_layers(v.number("skin_thickness_mm"), v.number("adipose_thickness_mm"),
-                          v.number("muscle_thickness_mm")),
+       k.coarse_size_mm,
+       sam::tissue_layers(k.skin_thickness_mm, k.adipose_thickness_mm, k.muscle_thickness_mm),
        2,
        {}});
-  run.model.materials = sam::tissue_materials(v, std::move(skin));
+  run.model.materials = sam::tissue_materials(k.tissue, std::move(skin));
   run.model.fixed = {{"symmetry_x", {true, false, false}},
                      {"symmetry_y", {false, true, false}},
                      {"bottom", {false, false, true}}};
 
   // Indenter: down to compression x thickness at rate x thickness, then held.
-  const double depth = v.number("compression") * total;
-  const double speed = v.number("strain_rate_per_s") * 1.0e-3 * total; // mm/ms
+  const double depth = k.compression * total;
+  const double speed = k.strain_rate_per_s * 1.0e-3 * total; // mm/ms
   const double ramp = depth / speed;
-  const double end = ramp + v.number("hold_ms");
+  const double end = ramp + k.hold_ms;
   std::vector<std::pair<double, double>> travel{{0.0, 0.0}, {ramp, -depth}};
   if (end > ramp) {
     travel.emplace_back(end, -depth);
   }
-  add_indenter_and_tube(run, v, a, R, total, std::move(travel));
+  add_indenter_and_tube(run, k, a, R, total, std::move(travel));
   apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = end;
 
-  run.probe.columns = {"indenter_force_N", "indenter_displacement_mm", "compression",
-                       "wall_force_N", "skin_eroded_elements"};
-  run.probe.values = [total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
+  run.probe = layout().probe([total](const solver::ExplicitSolver&, const solver::HistoryRow& row) {
     const double travel = -row.bodies[0].displacement_mm(2);
-    return std::vector<double>{4.0 * row.contact_force_N[0](2), travel, travel / total,
-                               4.0 * row.contact_force_N[1].head<2>().norm(),
-                               double(row.eroded_elements)}; // only the skin law erodes
-  };
-  const auto order = static_cast<int>(v.integer("force_filter_order"));
-  const double cutoff = v.number("force_cutoff_hz");
-  const IndenterForce force{order, cutoff};
+    return Row{4.0 * row.contact_force_N[0](2), travel, travel / total,
+               4.0 * row.contact_force_N[1].head<2>().norm(),
+               double(row.eroded_elements)}; // only the skin law erodes
+  });
+  const IndenterForce force{static_cast<int>(k.filter.force_filter_order),
+                            k.filter.force_cutoff_hz};
   run.tables = [=](const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
     return std::vector<SeriesTable>{
-        sam::force_table("indenter_force", "contact_N", force(times, rows))};
+        sam::force_table("indenter_force", "contact_N", force(times, layout().rows(rows)))};
   };
+  const Loading load{ramp, end, k.compression};
   run.summary = [=](const std::vector<double>& times,
                     const std::vector<std::vector<double>>& rows) {
-    return relaxation_summary(times, rows, force, {ramp, end, v.number("compression")});
+    return relaxation_summary(times, layout().rows(rows), force, load);
   };
   return run;
 }
@@ -198,39 +283,11 @@ SetupRun build(const CaseValues& v, material::Material skin) {
 } // namespace
 
 Setup sam_relaxation_setup() {
-  std::vector<CaseKey> keys{
-      {"tube_radius_mm", KeyKind::number, "38.1", "mm", "inner radius of the confining tube", 1.0,
-       1000.0},
-      {"skin_thickness_mm", KeyKind::number, "2.3", "mm", "skin layer", 0.1, 50.0},
-      {"adipose_thickness_mm", KeyKind::number, "4.61", "mm", "adipose layer", 0.1, 200.0},
-      {"muscle_thickness_mm", KeyKind::number, "13.56", "mm", "muscle layer", 0.1, 200.0},
-      {"indenter", KeyKind::choice, "flat", "-",
-       "flat-faced cylinder with a rounded edge, or hemispherical", 0, 0, "flat|hemispherical"},
-      {"indenter_radius_mm", KeyKind::number, "7.625", "mm", "indenter radius", 0.1, 500.0},
-      {"indenter_edge_radius_mm", KeyKind::number, "2", "mm",
-       "flat indenter: rounding of the face's edge (not published; at 0.5 mm the model's skin "
-       "tears at the edge before the peak, which the test did not report)",
-       0.0, 500.0},
-      {"compression", KeyKind::number, "0.66", "-",
-       "indenter travel as a fraction of the block's thickness (the source's modelled sample: "
-       "0.66; its test series 0.5 +- 0.1)",
-       0.01, 0.9},
-      {"strain_rate_per_s", KeyKind::number, "200", "1/s",
-       "indenter speed over the block's thickness (source about 200 /s)", 1e-3, 1e5},
-      {"hold_ms", KeyKind::number, "5", "ms", "hold after the ramp", 0.0, 1e6},
-      {"indenter_friction", KeyKind::number, "0.1", "-", "skin-indenter Coulomb friction", 0.0,
-       10.0},
-      {"wall_friction", KeyKind::number, "0.1", "-", "tissue-tube Coulomb friction", 0.0, 10.0},
-      {"mesh_size_mm", KeyKind::number, "1", "mm",
-       "element size under and around the indenter (at least 2 through the skin)", 0.05, 20.0},
-      {"coarse_size_mm", KeyKind::number, "2", "mm",
-       "element size at the tube wall and towards the base", 0.05, 100.0},
-      {"fine_radius_factor", KeyKind::number, "2.5", "-",
-       "radius of the fine region in indenter radii", 0.5, 100.0}};
-  for (const CaseKey& k : sam::force_filter_keys()) {
+  std::vector<CaseKey> keys = key_table().keys();
+  for (const CaseKey& k : sam::force_filter_keys().keys()) {
     keys.push_back(k);
   }
-  for (const CaseKey& k : sam::tissue_keys()) {
+  for (const CaseKey& k : sam::tissue_keys().keys()) {
     keys.push_back(k);
   }
   return {"sam-relaxation",

@@ -65,6 +65,29 @@ struct Setup {
   std::vector<std::pair<std::string_view, std::string_view>> common_defaults = {};
 };
 
+/// The solver and output keys common to every set-up, typed (their key table is in setup.cpp;
+/// the solver controls' defaults are case_controls()'s).
+struct CommonKeys {
+  double time_step_safety = 0.0;
+  std::string hourglass_form;      ///< viscous | stiffness
+  std::string element_formulation; ///< one-point | selective-reduced
+  std::string formulation_blocks;  ///< all, or block names separated by commas
+  double hourglass_coefficient = 0.0;
+  double bulk_viscosity_linear = 0.0;
+  double bulk_viscosity_quadratic = 0.0;
+  bool end_at_first_erosion = false;
+  double history_interval_ms = 0.0;
+  double field_interval_ms = 0.0; ///< 0: no VTU frames
+  std::string material_normal;    ///< layer, or x,y,z
+};
+
+/// The solver controls a case starts from, the one source of the common keys' defaults: the
+/// solver's own defaults (solver::Controls), except that a case ends at the first erosion (the
+/// open wound it predicts), where an imported LS-DYNA deck runs on to its end time.
+[[nodiscard]] solver::Controls case_controls();
+/// The common keys' values of a checked case.
+[[nodiscard]] CommonKeys common_keys(const CaseValues& values);
+
 /// Every set-up, in the order `dermadyn new` lists them.
 [[nodiscard]] const std::vector<Setup>& setups();
 /// Throws std::invalid_argument listing the known set-ups.

@@ -9,6 +9,8 @@
 #include "setups/single_element.hpp"
 
 #include "mesh/block_generator.hpp"
+#include "setups/key_table.hpp"
+#include "setups/probe_row.hpp"
 #include "setups/tension_summary.hpp"
 
 #include <fmt/format.h>
@@ -18,17 +20,60 @@ namespace {
 
 constexpr int kTopCorner = 7; // node (1, 1, 1) of the unit cube
 
+struct Keys {
+  std::string path; ///< tension | load-unload-reload
+  double rate_per_s = 0.0;
+  double end_stretch = 0.0;
+  double unload_from_stretch = 0.0;
+  double unload_to_stretch = 0.0;
+};
+
+const KeyTable<Keys>& key_table() {
+  static const KeyTable<Keys> table({
+      {{"path", KeyKind::choice, "tension", "-",
+        "tension to end_stretch, or load past lam*, unload, reload", 0, 0,
+        "tension|load-unload-reload"},
+       &Keys::path},
+      {{"rate_per_s", KeyKind::number, "180", "1/s", "engineering strain rate", 1e-3, 1e5},
+       &Keys::rate_per_s},
+      {{"end_stretch", KeyKind::number, "1.7", "-", "stretch at the end of the path", 1.001, 5.0},
+       &Keys::end_stretch},
+      {{"unload_from_stretch", KeyKind::number, "1.5", "-",
+        "load-unload-reload: stretch where unloading starts", 1.001, 5.0},
+       &Keys::unload_from_stretch},
+      {{"unload_to_stretch", KeyKind::number, "1.2", "-",
+        "load-unload-reload: stretch where reloading starts", 1.0, 5.0},
+       &Keys::unload_to_stretch},
+  });
+  return table;
+}
+
+/// A history row: the top face's stretch, true and engineering stress, the element's damage
+/// and erosion.
+struct Row {
+  double stretch, true_stress_MPa, eng_stress_MPa, damage, eroded;
+};
+
+const RowLayout<Row>& layout() {
+  static const RowLayout<Row> columns({{"stretch", &Row::stretch},
+                                       {"true_stress_MPa", &Row::true_stress_MPa},
+                                       {"eng_stress_MPa", &Row::eng_stress_MPa},
+                                       {"damage", &Row::damage},
+                                       {"eroded", &Row::eroded}});
+  return columns;
+}
+
 /// Velocity curve of the top face: constant rate, with the direction changes of the
 /// load-unload-reload path over 1e-6 of the duration.
-solver::Curve top_velocity(const CaseValues& v, double& end_ms) {
-  const double speed = v.number("rate_per_s") * 1.0e-3; // mm/ms on a 1 mm cube
-  const double end_stretch = v.number("end_stretch");
-  if (v.text("path") == "tension") {
+solver::Curve top_velocity(const Keys& k, double& end_ms) {
+  const double speed = k.rate_per_s * 1.0e-3; // mm/ms on a 1 mm cube
+  const double end_stretch = k.end_stretch;
+  if (k.path == "tension") {
     end_ms = (end_stretch - 1.0) / speed;
     return solver::Curve({{0.0, speed}});
   }
-  const double from = v.number("unload_from_stretch");
-  const double to = v.number("unload_to_stretch");
+  const double from = k.unload_from_stretch;
+  const double to = k.unload_to_stretch;
   if (!(to < from && from < end_stretch)) {
     throw material::InvalidParameter(
         "unload_to_stretch",
@@ -37,14 +82,15 @@ solver::Curve top_velocity(const CaseValues& v, double& end_ms) {
         fmt::format("{:g}", to));
   }
   const double t1 = (from - 1.0) / speed;
-  const double t2 = t1 + (v.number("unload_from_stretch") - v.number("unload_to_stretch")) / speed;
-  end_ms = t2 + (end_stretch - v.number("unload_to_stretch")) / speed;
+  const double t2 = t1 + (from - to) / speed;
+  end_ms = t2 + (end_stretch - to) / speed;
   const double eps = 1e-6 * end_ms;
   return solver::Curve(
       {{0.0, speed}, {t1, speed}, {t1 + eps, -speed}, {t2, -speed}, {t2 + eps, speed}});
 }
 
 SetupRun build(const CaseValues& v, material::Material law) {
+  const Keys k = key_table().read(v);
   SetupRun run;
   run.model.mesh = mesh::block_mesh({});
   run.model.materials.push_back(std::move(law));
@@ -52,18 +98,21 @@ SetupRun build(const CaseValues& v, material::Material law) {
                      {"y_min", {false, true, false}},
                      {"z_min", {false, false, true}}};
   double end_ms = 0.0;
-  run.model.velocities = {{"z_max", 2, top_velocity(v, end_ms)}};
+  run.model.velocities = {{"z_max", 2, top_velocity(k, end_ms)}};
   apply_common_keys(v, run.model);
   run.model.controls.end_time_ms = end_ms;
-  run.probe.columns = {"stretch", "true_stress_MPa", "eng_stress_MPa", "damage", "eroded"};
-  run.probe.values = [](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
+  run.probe = layout().probe([](const solver::ExplicitSolver& s, const solver::HistoryRow& row) {
     const tensor::Vec3& u = s.displacement_mm()[kTopCorner];
     const double force = row.reaction_N[3](2); // the top face's velocity condition
-    return std::vector<double>{1.0 + u(2), force / ((1.0 + u(0)) * (1.0 + u(1))), force,
-                               s.damage()[0], double(s.eroded()[0])};
-  };
+    return Row{1.0 + u(2), force / ((1.0 + u(0)) * (1.0 + u(1))), force, s.damage()[0],
+               double(s.eroded()[0])};
+  });
   run.summary = [](const std::vector<double>& t, const std::vector<std::vector<double>>& rows) {
-    return tension_summary(t, rows, {0, 2, 4});
+    std::vector<TensionPoint> points;
+    for (const Row& r : layout().rows(rows)) {
+      points.push_back({r.stretch, r.eng_stress_MPa, r.eroded});
+    }
+    return tension_summary(t, points);
   };
   return run;
 }
@@ -71,20 +120,10 @@ SetupRun build(const CaseValues& v, material::Material law) {
 } // namespace
 
 Setup single_element_setup() {
-  return {
-      "single-element",
-      "1 mm skin cube, symmetry on three faces, top face pulled (appendix A verification)",
-      "source appendix A: single-element code verification against the material law",
-      {{"path", KeyKind::choice, "tension", "-",
-        "tension to end_stretch, or load past lam*, unload, reload", 0, 0,
-        "tension|load-unload-reload"},
-       {"rate_per_s", KeyKind::number, "180", "1/s", "engineering strain rate", 1e-3, 1e5},
-       {"end_stretch", KeyKind::number, "1.7", "-", "stretch at the end of the path", 1.001, 5.0},
-       {"unload_from_stretch", KeyKind::number, "1.5", "-",
-        "load-unload-reload: stretch where unloading starts", 1.001, 5.0},
-       {"unload_to_stretch", KeyKind::number, "1.2", "-",
-        "load-unload-reload: stretch where reloading starts", 1.0, 5.0}},
-      build};
+  return {"single-element",
+          "1 mm skin cube, symmetry on three faces, top face pulled (appendix A verification)",
+          "source appendix A: single-element code verification against the material law",
+          key_table().keys(), build};
 }
 
 } // namespace dermadyn::setups

@@ -5,18 +5,19 @@
 namespace dermadyn::setups {
 
 SummaryEntries tension_summary(const std::vector<double>& times_ms,
-                               const std::vector<std::vector<double>>& rows, TensionColumns c) {
+                               const std::vector<TensionPoint>& points) {
   double peak = 0.0;
   double at_peak = 1.0;
   double failure_stretch = NAN;
   double failure_time = NAN;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i][c.eng_stress] > peak) {
-      peak = rows[i][c.eng_stress];
-      at_peak = rows[i][c.stretch];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const TensionPoint& p = points[i];
+    if (p.eng_stress_MPa > peak) {
+      peak = p.eng_stress_MPa;
+      at_peak = p.stretch;
     }
-    if (std::isnan(failure_stretch) && rows[i][c.eroded] > 0.0) {
-      failure_stretch = rows[i][c.stretch];
+    if (std::isnan(failure_stretch) && p.eroded > 0.0) {
+      failure_stretch = p.stretch;
       failure_time = times_ms[i];
     }
   }

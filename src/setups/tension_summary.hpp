@@ -7,15 +7,14 @@
 
 namespace dermadyn::setups {
 
-/// Column indices of the probe rows the summary reads.
-struct TensionColumns {
-  std::size_t stretch;
-  std::size_t eng_stress;
-  std::size_t eroded;
+/// What the summary reads of each history row.
+struct TensionPoint {
+  double stretch;
+  double eng_stress_MPa;
+  double eroded; ///< eroded elements (0: none yet)
 };
 
 [[nodiscard]] SummaryEntries tension_summary(const std::vector<double>& times_ms,
-                                             const std::vector<std::vector<double>>& rows,
-                                             TensionColumns columns);
+                                             const std::vector<TensionPoint>& points);
 
 } // namespace dermadyn::setups

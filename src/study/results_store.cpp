@@ -1,6 +1,7 @@
 #include "study/results_store.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fmt/chrono.h>
@@ -9,38 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 #include <stdexcept>
+#include <variant>
 
 namespace dermadyn::study {
 namespace {
-
-constexpr const char* schema = R"sql(
-CREATE TABLE IF NOT EXISTS cases (
-  id TEXT PRIMARY KEY,
-  configuration TEXT NOT NULL,
-  mass_g REAL NOT NULL,
-  velocity_m_s REAL NOT NULL,
-  case_yaml TEXT NOT NULL,
-  ok INTEGER NOT NULL,
-  message TEXT NOT NULL,
-  end_reason TEXT NOT NULL,
-  failed INTEGER NOT NULL,
-  max_damage REAL,
-  failure_time_ms REAL,
-  max_skin_displacement_mm REAL,
-  edge_max_stretch REAL,
-  peak_force_N REAL,
-  impactor_rebound_m_s REAL,
-  hourglass_to_internal REAL,
-  energy_balance_error REAL,
-  cycles INTEGER NOT NULL,
-  elements INTEGER NOT NULL,
-  wall_s REAL NOT NULL,
-  worker TEXT NOT NULL,
-  finished_utc TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS study (
-  id INTEGER PRIMARY KEY CHECK (id = 1),
-  definition_json TEXT NOT NULL);
-)sql";
 
 /// A prepared statement, finalised on scope exit.
 class Statement {
@@ -83,6 +56,112 @@ public:
 private:
   sqlite3_stmt* s_ = nullptr;
 };
+
+/// One column of the cases table and the field of a stored case it holds: the table's
+/// schema, the insert and the select are all written from kColumns, so a column is named once.
+struct Column {
+  using Field = std::variant<std::string& (*)(StoredCase&), double& (*)(StoredCase&),
+                             long& (*)(StoredCase&), bool& (*)(StoredCase&)>;
+  const char* name;
+  Field field;
+  bool nullable = false; ///< a real that may be NaN (stored as NULL)
+};
+
+// clang-format off
+const std::array<Column, 20> kColumns{{
+    {"configuration", +[](StoredCase& c) -> std::string& { return c.configuration; }},
+    {"mass_g", +[](StoredCase& c) -> double& { return c.mass_g; }},
+    {"velocity_m_s", +[](StoredCase& c) -> double& { return c.velocity_m_s; }},
+    {"case_yaml", +[](StoredCase& c) -> std::string& { return c.case_yaml; }},
+    {"ok", +[](StoredCase& c) -> bool& { return c.result.ok; }},
+    {"message", +[](StoredCase& c) -> std::string& { return c.result.message; }},
+    {"end_reason", +[](StoredCase& c) -> std::string& { return c.result.end; }},
+    {"failed", +[](StoredCase& c) -> bool& { return c.result.failed; }},
+    {"max_damage", +[](StoredCase& c) -> double& { return c.result.max_damage; }, true},
+    {"failure_time_ms", +[](StoredCase& c) -> double& { return c.result.failure_time_ms; }, true},
+    {"max_skin_displacement_mm",
+     +[](StoredCase& c) -> double& { return c.result.max_skin_displacement_mm; }, true},
+    {"edge_max_stretch", +[](StoredCase& c) -> double& { return c.result.edge_max_stretch; }, true},
+    {"peak_force_N", +[](StoredCase& c) -> double& { return c.result.peak_force_N; }, true},
+    {"impactor_rebound_m_s",
+     +[](StoredCase& c) -> double& { return c.result.impactor_rebound_m_s; }, true},
+    {"hourglass_to_internal",
+     +[](StoredCase& c) -> double& { return c.result.hourglass_to_internal; }, true},
+    {"energy_balance_error",
+     +[](StoredCase& c) -> double& { return c.result.energy_balance_error; }, true},
+    {"cycles", +[](StoredCase& c) -> long& { return c.result.cycles; }},
+    {"elements", +[](StoredCase& c) -> long& { return c.result.elements; }},
+    {"wall_s", +[](StoredCase& c) -> double& { return c.result.wall_s; }},
+    {"worker", +[](StoredCase& c) -> std::string& { return c.worker; }},
+}};
+// clang-format on
+
+/// `name TYPE` of a column.
+std::string declaration(const Column& c) {
+  const char* type = std::holds_alternative<std::string& (*)(StoredCase&)>(c.field) ? "TEXT"
+                     : std::holds_alternative<double& (*)(StoredCase&)>(c.field)    ? "REAL"
+                                                                                    : "INTEGER";
+  return fmt::format("{} {}{}", c.name, type, c.nullable ? "" : " NOT NULL");
+}
+
+/// The store's tables: cases (the id, kColumns, when it was stored) and the study definition.
+std::string schema() {
+  std::vector<std::string> columns{"id TEXT PRIMARY KEY"};
+  for (const Column& c : kColumns) {
+    columns.push_back(declaration(c));
+  }
+  columns.emplace_back("finished_utc TEXT NOT NULL");
+  return fmt::format("CREATE TABLE IF NOT EXISTS cases (\n  {});\n"
+                     "CREATE TABLE IF NOT EXISTS study (\n"
+                     "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
+                     "  definition_json TEXT NOT NULL);\n",
+                     fmt::join(columns, ",\n  "));
+}
+
+/// kColumns' names, comma-separated.
+std::string column_names() {
+  std::vector<std::string_view> names;
+  for (const Column& c : kColumns) {
+    names.emplace_back(c.name);
+  }
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+/// Binds `c`'s fields to parameters first, first + 1, ... in kColumns' order.
+void bind_columns(Statement& q, int first, StoredCase c) {
+  int i = first;
+  for (const Column& column : kColumns) {
+    if (const auto* text = std::get_if<std::string& (*)(StoredCase&)>(&column.field)) {
+      q.text(i, (*text)(c));
+    } else if (const auto* real = std::get_if<double& (*)(StoredCase&)>(&column.field)) {
+      q.real(i, (*real)(c));
+    } else if (const auto* integer = std::get_if<long& (*)(StoredCase&)>(&column.field)) {
+      q.integer(i, (*integer)(c));
+    } else {
+      q.integer(i, std::get<bool& (*)(StoredCase&)>(column.field)(c) ? 1 : 0);
+    }
+    ++i;
+  }
+}
+
+/// The stored case of a selected row whose kColumns start at result column `first`.
+StoredCase read_columns(const Statement& q, int first) {
+  StoredCase c;
+  int i = first;
+  for (const Column& column : kColumns) {
+    if (const auto* text = std::get_if<std::string& (*)(StoredCase&)>(&column.field)) {
+      (*text)(c) = q.column_text(i);
+    } else if (const auto* real = std::get_if<double& (*)(StoredCase&)>(&column.field)) {
+      (*real)(c) = q.column_real(i);
+    } else if (const auto* integer = std::get_if<long& (*)(StoredCase&)>(&column.field)) {
+      (*integer)(c) = q.column_integer(i);
+    } else {
+      std::get<bool& (*)(StoredCase&)>(column.field)(c) = q.column_integer(i) != 0;
+    }
+    ++i;
+  }
+  return c;
+}
 
 nlohmann::json to_json(const StudyDefinition& s) {
   nlohmann::json j;
@@ -187,7 +266,7 @@ void ResultsStore::prepare() {
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=FULL");
-  exec(schema);
+  exec(schema().c_str());
   // A torn page (a disk fault, a copy cut short) must not read as cases with every figure 0.
   std::vector<std::string> problems;
   {
@@ -229,38 +308,12 @@ void ResultsStore::exec(const char* sql) const {
 }
 
 std::map<std::string, StoredCase> ResultsStore::cases() const {
-  Statement q(db_,
-              "SELECT id, configuration, mass_g, velocity_m_s, case_yaml, ok, message, "
-              "end_reason, failed, max_damage, failure_time_ms, max_skin_displacement_mm, "
-              "edge_max_stretch, peak_force_N, impactor_rebound_m_s, hourglass_to_internal, "
-              "energy_balance_error, cycles, elements, wall_s, worker FROM cases",
-              file_);
+  const std::string sql = fmt::format("SELECT id, {} FROM cases", column_names());
+  Statement q(db_, sql.c_str(), file_);
   std::map<std::string, StoredCase> out;
   int rc = 0;
   while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
-    StoredCase c;
-    c.configuration = q.column_text(1);
-    c.mass_g = q.column_real(2);
-    c.velocity_m_s = q.column_real(3);
-    c.case_yaml = q.column_text(4);
-    CaseResult& r = c.result;
-    r.ok = q.column_integer(5) != 0;
-    r.message = q.column_text(6);
-    r.end = q.column_text(7);
-    r.failed = q.column_integer(8) != 0;
-    r.max_damage = q.column_real(9);
-    r.failure_time_ms = q.column_real(10);
-    r.max_skin_displacement_mm = q.column_real(11);
-    r.edge_max_stretch = q.column_real(12);
-    r.peak_force_N = q.column_real(13);
-    r.impactor_rebound_m_s = q.column_real(14);
-    r.hourglass_to_internal = q.column_real(15);
-    r.energy_balance_error = q.column_real(16);
-    r.cycles = q.column_integer(17);
-    r.elements = q.column_integer(18);
-    r.wall_s = q.column_real(19);
-    c.worker = q.column_text(20);
-    out.emplace(q.column_text(0), std::move(c));
+    out.emplace(q.column_text(0), read_columns(q, 1));
   }
   if (rc != SQLITE_DONE) {
     throw std::runtime_error(fmt::format("{}: {}", file_.string(), sqlite3_errmsg(db_)));
@@ -275,33 +328,17 @@ void ResultsStore::commit(const std::string& id, const StoredCase& c) {
     retry.text(2, kErrorEnd);
     retry.step_done(db_, file_);
   }
-  Statement q(db_,
-              "INSERT INTO cases VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
-              "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22)",
-              file_);
-  const CaseResult& r = c.result;
+  std::vector<std::string> parameters;
+  for (std::size_t i = 1; i <= kColumns.size() + 2; ++i) {
+    parameters.push_back(fmt::format("?{}", i));
+  }
+  const std::string sql = fmt::format("INSERT INTO cases (id, {}, finished_utc) VALUES ({})",
+                                      column_names(), fmt::join(parameters, ", "));
+  Statement q(db_, sql.c_str(), file_);
   q.text(1, id);
-  q.text(2, c.configuration);
-  q.real(3, c.mass_g);
-  q.real(4, c.velocity_m_s);
-  q.text(5, c.case_yaml);
-  q.integer(6, r.ok);
-  q.text(7, r.message);
-  q.text(8, r.end);
-  q.integer(9, r.failed);
-  q.real(10, r.max_damage);
-  q.real(11, r.failure_time_ms);
-  q.real(12, r.max_skin_displacement_mm);
-  q.real(13, r.edge_max_stretch);
-  q.real(14, r.peak_force_N);
-  q.real(15, r.impactor_rebound_m_s);
-  q.real(16, r.hourglass_to_internal);
-  q.real(17, r.energy_balance_error);
-  q.integer(18, r.cycles);
-  q.integer(19, r.elements);
-  q.real(20, r.wall_s);
-  q.text(21, c.worker);
-  q.text(22, fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr))));
+  bind_columns(q, 2, c);
+  q.text(int(kColumns.size()) + 2,
+         fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr))));
   if (sqlite3_step(q.get()) != SQLITE_DONE) {
     throw std::runtime_error(
         fmt::format("{}: cannot store case {}: {}", file_.string(), id, sqlite3_errmsg(db_)));
