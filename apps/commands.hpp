@@ -24,6 +24,8 @@ void add_new_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
 /// Adds `dermadyn data metrics|corridor|filter|compare|ranksum`.
 void add_data_command(CLI::App& app, Action& action);
+/// `dermadyn data reduce` (apps/reduce_command.cpp), a subcommand of `data`.
+void add_reduce_command(CLI::App* data, Action& action);
 /// Adds `dermadyn fit qlv|damage|compression|weibull`.
 void add_fit_command(CLI::App& app, Action& action);
 

@@ -389,9 +389,10 @@ void add_ranksum(CLI::App* data, Action& action) {
 } // namespace
 
 void add_data_command(CLI::App& app, Action& action) {
-  CLI::App* data =
-      app.add_subcommand("data", "Test data: metrics, corridors, filters, compare, ranksum");
+  CLI::App* data = app.add_subcommand(
+      "data", "Test data: reduce, metrics, corridors, filters, compare, ranksum");
   data->require_subcommand(1);
+  add_reduce_command(data, action);
   add_metrics(data, action);
   add_corridor(data, action);
   add_filter(data, action);

@@ -356,3 +356,9 @@ foreach(check round_trip hbm bad)
                    ${OUT} ${PROJECT_SOURCE_DIR}/scripts)
   set_tests_properties(cli.lsdyna_${check} PROPERTIES LABELS fast)
 endforeach()
+
+# Raw tension records (tests/reduce_cli.sh): a synthetic lab's record reduced to its curve.
+add_test(NAME cli.data_reduce_synthetic_lab
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reduce_cli.sh $<TARGET_FILE:dermadyn> ${OUT}
+                 ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(cli.data_reduce_synthetic_lab PROPERTIES LABELS fast)

@@ -174,7 +174,7 @@ struct MeshOf {
         m.nodes_mm.push_back(f.origin + u * f.e1 + v * f.e2);
       }
     }
-    const auto id = [n](int i, int j) { return i * (n + 1) + j; };
+    const auto id = [](int i, int j) { return i * (n + 1) + j; };
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         m.shells.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});

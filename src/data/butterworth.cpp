@@ -32,6 +32,20 @@ Sections butterworth_lowpass(int order, double cutoff_hz, double sample_rate_hz)
   return sections;
 }
 
+std::vector<double> zero_phase_lowpass(const std::vector<double>& x, double sample_rate_hz,
+                                       int order, double cutoff_hz) {
+  const double design_hz = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 1.0 / order);
+  if (order < 2 || order % 2 != 0 || !(design_hz < 0.5 * sample_rate_hz)) {
+    throw std::invalid_argument(
+        fmt::format("zero-phase low pass: expected an even order >= 2 and a cut-off whose single "
+                    "pass ({:.4g} Hz) is below the Nyquist frequency {:.4g} Hz, found order {} "
+                    "and {} Hz",
+                    design_hz, 0.5 * sample_rate_hz, order, cutoff_hz));
+  }
+  const Sections s = butterworth_lowpass(order / 2, design_hz, sample_rate_hz);
+  return filter_phaseless(s, x, butterworth_padding(cutoff_hz, sample_rate_hz));
+}
+
 std::size_t butterworth_padding(double cutoff_hz, double sample_rate_hz) {
   const double ten_ms = 0.010 * sample_rate_hz;
   const double periods = 4.0 * sample_rate_hz / cutoff_hz;

@@ -19,6 +19,15 @@ namespace dermadyn::data {
 /// (0, fs / 2).
 [[nodiscard]] Sections butterworth_lowpass(int order, double cutoff_hz, double sample_rate_hz);
 
+/// `x` sampled at `sample_rate_hz` low-passed with zero phase and `order` poles in effect (even:
+/// order/2 forward, order/2 backward, so the magnitude is |H_(order/2)|^2), its -3 dB point at
+/// `cutoff_hz`: the single pass's cut-off is raised by (sqrt 2 - 1)^(-1/order), as SAE J211
+/// does; ends padded by butterworth_padding(cutoff_hz). std::invalid_argument for an odd order,
+/// an order below 2, or a raised cut-off not below the Nyquist frequency.
+[[nodiscard]] std::vector<double> zero_phase_lowpass(const std::vector<double>& x,
+                                                     double sample_rate_hz, int order,
+                                                     double cutoff_hz);
+
 /// Points padded at each end for phaseless runs: 10 ms of record and at least four periods of
 /// the cut-off.
 [[nodiscard]] std::size_t butterworth_padding(double cutoff_hz, double sample_rate_hz);

@@ -33,6 +33,27 @@ bool skipped(const std::string& line) {
   return first == std::string::npos || line[first] == '#';
 }
 
+/// The value of field `text` of column `i` on file line `line`: a finite number (NaN for a
+/// missing value where `may_be_missing`), above the column's last value where `increasing`.
+double field_value(const Table& t, int line, std::size_t i, const std::string& text,
+                   bool may_be_missing, bool increasing) {
+  if (may_be_missing && (text.empty() || text == "nan" || text == "NaN" || text == "NAN")) {
+    return std::nan("");
+  }
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
+    throw InputError(t.path, line, t.names[i], "a finite number", "'" + text + "'");
+  }
+  if (increasing && !t.columns[i].empty() && !(value > t.columns[i].back())) {
+    throw InputError(t.path, line, t.names[i],
+                     fmt::format("a value above the previous row's {}", t.columns[i].back()), text);
+  }
+  return value;
+}
+
 } // namespace
 
 const std::vector<double>& Table::column(const std::string& name) const {
@@ -92,6 +113,11 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
     }
   }
   std::vector<bool> read(t.names.size(), true);
+  std::vector<bool> may_be_missing(t.names.size(), false);
+  for (std::size_t i = 0; i < t.names.size(); ++i) {
+    may_be_missing[i] = std::find(rules.may_be_missing.begin(), rules.may_be_missing.end(),
+                                  t.names[i]) != rules.may_be_missing.end();
+  }
   for (std::size_t i = 0; i < t.names.size() && rules.required_only; ++i) {
     read[i] =
         std::find(rules.required.begin(), rules.required.end(), t.names[i]) != rules.required.end();
@@ -110,20 +136,8 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
       if (!read[i]) {
         continue;
       }
-      double value = 0.0;
-      const char* begin = fields[i].data();
-      const char* end = begin + fields[i].size();
-      const auto [ptr, ec] = std::from_chars(begin, end, value);
-      if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
-        throw InputError(t.path, number, t.names[i], "a finite number", "'" + fields[i] + "'");
-      }
-      if (t.names[i] == rules.increasing && !t.columns[i].empty() &&
-          !(value > t.columns[i].back())) {
-        throw InputError(t.path, number, t.names[i],
-                         fmt::format("a value above the previous row's {}", t.columns[i].back()),
-                         fields[i]);
-      }
-      t.columns[i].push_back(value);
+      t.columns[i].push_back(
+          field_value(t, number, i, fields[i], may_be_missing[i], t.names[i] == rules.increasing));
     }
     t.lines.push_back(number);
   }

@@ -30,11 +30,15 @@ struct TableRules {
   /// Read and check the required columns only, and keep only them: the others may hold text
   /// (a study's cases.csv, whose first column is the case id).
   bool required_only = false;
+  /// Columns whose values may be missing (an empty field, nan or NaN), read as NaN: a tracking
+  /// dropout in a raw record.
+  std::vector<std::string> may_be_missing = {};
 };
 
 /// Reads `path`: a header line, then rows of finite numbers, as many as there are names
 /// (with `required_only`, a field of any text in the other columns).
-/// Blank lines and lines starting with '#' are skipped. Throws InputError for an unreadable
+/// Blank lines and lines starting with '#' are skipped (a missing value of a `may_be_missing`
+/// column reads as NaN). Throws InputError for an unreadable
 /// file, a missing column, a short or long row, a value that is not a finite number (NaN and
 /// inf refused), a column that should increase and does not, or too few rows.
 [[nodiscard]] Table read_table(const std::filesystem::path& path, const TableRules& rules);

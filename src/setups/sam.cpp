@@ -149,19 +149,13 @@ std::pair<std::vector<double>, std::vector<double>> resample(const std::vector<d
 std::vector<double> zero_phase(const std::vector<double>& x, double dt_ms, int order,
                                double cutoff_hz) {
   const double fs_hz = 1000.0 / dt_ms;
-  // Half the order each way: the forward-backward pair has `order` poles in effect and zero
-  // phase; its magnitude is |H_(order/2)|^2, so the single pass's cut-off is raised by
-  // (sqrt 2 - 1)^(-1/order) to put the pair's -3 dB point at cutoff_hz (as SAE J211 does).
-  const double design_hz = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 1.0 / order);
-  if (order < 2 || order % 2 != 0 || design_hz >= 0.5 * fs_hz) {
-    throw std::invalid_argument(fmt::format(
-        "force filter: expected an even order >= 2 and a cut-off well below the Nyquist "
-        "frequency {} Hz of the history (interval {} ms), found order {} and {} Hz; lower "
-        "history_interval_ms",
-        0.5 * fs_hz, dt_ms, order, cutoff_hz));
+  try {
+    return data::zero_phase_lowpass(x, fs_hz, order, cutoff_hz);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("force filter of the history (interval {} ms): {}; lower history_interval_ms",
+                    dt_ms, e.what()));
   }
-  const data::Sections s = data::butterworth_lowpass(order / 2, design_hz, fs_hz);
-  return data::filter_phaseless(s, x, data::butterworth_padding(cutoff_hz, fs_hz));
 }
 
 } // namespace

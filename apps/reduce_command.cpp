@@ -1,0 +1,98 @@
+/// dermadyn data reduce — raw tension records to stress-stretch curves, as the source's ch. 3
+/// reduced its dogbone tests: one specimen file per record (io/specimen_file.hpp: geometry,
+/// the record's columns and units, the load-cell filter), each reduced to
+/// `OUT/<specimen>.csv` (time_ms, stretch, force_N, eng_stress_MPa, true_stress_MPa: what
+/// `dermadyn fit` and `data metrics` read) with its tension metrics in the same pass
+/// (`OUT/metrics.json`: metrics, orientation, geometry and every repair made to the record).
+///
+///   dermadyn data reduce lab/s1.yaml lab/s2.yaml --out reduced
+///   -> s1  parallel  6 rows bridged   UTS 25.1 MPa  lam_uts 1.59  lam_f 1.65 ...
+
+#include "apps/commands.hpp"
+#include "data/tension_metrics.hpp"
+#include "io/output_file.hpp"
+#include "io/specimen_file.hpp"
+#include "io/table_csv.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace dermadyn::apps {
+namespace {
+
+struct ReduceArgs {
+  std::vector<std::string> files;
+  std::string out;
+};
+
+nlohmann::json metrics_of(const data::TensionMetrics& m) {
+  return {{"uts_MPa", m.uts_MPa},
+          {"stretch_at_uts", m.stretch_at_uts},
+          {"failure_stretch", m.failure_stretch},
+          {"failure_rule", data::rule_name(m.failure_rule)},
+          {"strain_energy_mJ_per_mm3", m.strain_energy_mJ_per_mm3},
+          {"e1_MPa", m.e1_MPa},
+          {"e2_MPa", m.e2_MPa}};
+}
+
+/// One specimen reduced: its curve written, its entry of metrics.json returned.
+nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& out) {
+  const io::Specimen s = io::read_specimen(file);
+  const data::ReducedCurve c = io::reduce_specimen(s);
+  const std::filesystem::path csv = out / (s.name + ".csv");
+  io::write_table(csv, {"time_ms", "stretch", "force_N", "eng_stress_MPa", "true_stress_MPa"},
+                  {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa});
+  nlohmann::json j{{"specimen", s.name},
+                   {"file", file},
+                   {"curve", csv.string()},
+                   {"orientation", s.orientation},
+                   {"width_mm", s.geometry.width_mm},
+                   {"thickness_mm", s.geometry.thickness_mm},
+                   {"initial_gauge_mm", c.initial_gauge_mm},
+                   {"rows", c.time_ms.size()},
+                   {"repairs", nlohmann::json::array()}};
+  for (const data::ReduceNote& n : c.notes) {
+    j["repairs"].push_back(
+        {{"first_row", n.first_row}, {"last_row", n.last_row}, {"what", n.what}});
+    fmt::print("{}: {} (data rows {}-{})\n", s.name, n.what, n.first_row + 1, n.last_row + 1);
+  }
+  const data::TensionMetrics m = data::tension_metrics({c.stretch, c.eng_stress_MPa, {}});
+  j["metrics"] = metrics_of(m);
+  fmt::print("{:<24} {:<13} {:>8} {:>9.4g} {:>8.4f} {:>8.4f} {:<11} {:>9.4g} {:>9.4g} {:>9.4g}\n",
+             s.name, s.orientation, c.time_ms.size(), m.uts_MPa, m.stretch_at_uts,
+             m.failure_stretch, data::rule_name(m.failure_rule), m.strain_energy_mJ_per_mm3,
+             m.e1_MPa, m.e2_MPa);
+  return j;
+}
+
+int run_reduce(const ReduceArgs& a) {
+  const std::filesystem::path out(a.out);
+  std::filesystem::create_directories(out);
+  fmt::print("{:<24} {:<13} {:>8} {:>9} {:>8} {:>8} {:<11} {:>9} {:>9} {:>9}\n", "specimen",
+             "orientation", "rows", "UTS_MPa", "lam_uts", "lam_f", "lam_f_rule", "energy_MPa",
+             "E1_MPa", "E2_MPa");
+  nlohmann::json all = nlohmann::json::array();
+  for (const std::string& file : a.files) {
+    all.push_back(reduce_one(file, out));
+  }
+  const std::filesystem::path metrics = out / "metrics.json";
+  io::write_file(metrics, all.dump(2) + "\n");
+  fmt::print("wrote {} curve(s) and {}\n", all.size(), metrics.string());
+  return 0;
+}
+
+} // namespace
+
+void add_reduce_command(CLI::App* data, Action& action) {
+  auto a = std::make_shared<ReduceArgs>();
+  CLI::App* cmd = data->add_subcommand(
+      "reduce", "raw tension records (specimen files) to stress-stretch curves and metrics");
+  cmd->add_option("specimens", a->files, "specimen files (.yaml): geometry, record, units, filter")
+      ->required();
+  cmd->add_option("--out", a->out, "folder for the curves and metrics.json")->required();
+  cmd->callback([a, &action] { action = [a] { return run_reduce(*a); }; });
+}
+
+} // namespace dermadyn::apps

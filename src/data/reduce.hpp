@@ -1,0 +1,97 @@
+#pragma once
+/// @file reduce.hpp
+/// Raw tension records to stress-stretch curves, as the source's ch. 3 reduced its dogbone
+/// tests: force from the load cell and either the crosshead (grip) displacement or two tracked
+/// gauge markers, the specimen's gauge length, width and thickness; the load cell and the
+/// displacement low-passed by one zero-phase filter (so neither lags the other); stretch,
+/// engineering and true stress. Units mm, ms, N, MPa (the reader converts declared units).
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dermadyn::data {
+
+/// A specimen's reference geometry.
+struct SpecimenGeometry {
+  double gauge_length_mm = 0.0; ///< crosshead records: the length the stretch is taken over
+  double width_mm = 0.0;
+  double thickness_mm = 0.0;
+};
+
+/// A raw record: time, force and either a displacement or two marker positions per sample.
+/// Marker positions may be NaN (a tracking dropout); everything else is finite.
+struct RawRecord {
+  std::vector<double> time_ms;
+  std::vector<double> force_N;
+  std::vector<double> displacement_mm; ///< crosshead travel from the start (or empty)
+  std::vector<double> marker_a_mm;     ///< marker positions along the pull (or empty)
+  std::vector<double> marker_b_mm;
+};
+
+/// The low pass applied to force and displacement alike (zero phase).
+struct ReduceFilter {
+  enum class Kind { none, cfc, butterworth };
+  Kind kind = Kind::none;
+  int cfc_class = 0;      ///< SAE J211 channel class (60, 180, 600, 1000)
+  int order = 0;          ///< Butterworth poles in effect (even: order/2 each way)
+  double cutoff_hz = 0.0; ///< Butterworth -3 dB point
+};
+
+struct ReduceOptions {
+  ReduceFilter filter;
+  /// Longest marker dropout (NaN run, in samples) bridged by linear interpolation; longer ones,
+  /// and any at the record's ends, are refused.
+  std::size_t max_dropout_samples = 25;
+  /// Consecutive samples at the record's largest force that count as a clipped load cell.
+  std::size_t clip_samples = 3;
+};
+
+/// What the reduction changed in the record, each said in a line.
+struct ReduceNote {
+  std::size_t first_row; ///< 0-based data rows
+  std::size_t last_row;
+  std::string what;
+};
+
+struct ReducedCurve {
+  std::vector<double> time_ms;
+  std::vector<double> stretch; ///< current over initial gauge length
+  std::vector<double> force_N; ///< filtered
+  std::vector<double> eng_stress_MPa;
+  std::vector<double> true_stress_MPa; ///< force over the current section, incompressible
+  double initial_gauge_mm = 0.0;       ///< markers: their filtered separation at the first sample
+  std::vector<ReduceNote> notes;
+};
+
+/// A bad record: `row` is the 0-based data row the problem starts at (the reader adds the
+/// file and its line).
+class RecordError : public std::runtime_error {
+public:
+  RecordError(std::size_t first_row, const std::string& what)
+      : std::runtime_error(what), row(first_row) {}
+  std::size_t row;
+};
+
+/// Bridges the NaN runs of `values` (at most `max_run` samples, not at an end) by linear
+/// interpolation in `time_ms`; returns a note per run bridged. Throws RecordError for a longer
+/// run or one at an end.
+std::vector<ReduceNote> bridge_dropouts(const std::vector<double>& time_ms,
+                                        std::vector<double>& values, std::size_t max_run,
+                                        const std::string& name);
+
+/// Throws RecordError when the largest |force| is held for `samples` or more consecutive
+/// samples (a load cell at the end of its range: the peak is not in the record).
+void refuse_clipped(const std::vector<double>& force_N, std::size_t samples);
+
+/// Reduces `record` (time strictly increasing, uniformly sampled when filtered, at least three
+/// samples) of a specimen of `geometry`. Stretch: crosshead, 1 + d / gauge_length_mm; markers,
+/// (b - a) over its value at the first sample. Engineering stress F / (w t); true stress
+/// F lambda / (w t) (the volume kept, as the skin laws' near-incompressibility has it).
+/// Throws RecordError for dropouts it cannot bridge, a clipped load cell, and a geometry or
+/// gauge that is not positive.
+[[nodiscard]] ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
+                                  const ReduceOptions& options);
+
+} // namespace dermadyn::data
