@@ -34,19 +34,26 @@ if(DERMADYN_SANITIZE)
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
-option(DERMADYN_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; ASan + UBSan)" OFF)
+option(DERMADYN_FUZZ "ASan + UBSan with clang, and the libFuzzer harnesses of fuzz/" OFF)
 if(DERMADYN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "DERMADYN_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+    message(FATAL_ERROR "DERMADYN_FUZZ needs clang (libFuzzer): cmake --preset sanitize")
   endif()
-  # Every library is instrumented for coverage; only the harnesses link libFuzzer's main.
+  # C++ only: the user material's Fortran (gfortran) knows neither clang's flags nor its runtime.
   # GCC's `#pragma GCC ivdep` (the packed kernels) is GCC's own: clang ignores it.
-  # C++ only: the user material's Fortran (gfortran) knows neither the flag nor clang's runtime.
   add_compile_options(
-    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-omit-frame-pointer>"
+    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined;-fno-omit-frame-pointer>"
     "$<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=all;-Wno-unknown-pragmas>")
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libraries whose code the fuzz harnesses exercise (the readers) carry libFuzzer's coverage
+# instrumentation; the solver and the laws do not, so that the tests of the same build run at
+# ASan's speed (coverage everywhere made the ASan test set 1.8x slower).
+function(dermadyn_fuzz_coverage target)
+  if(DERMADYN_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

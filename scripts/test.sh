@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the dependencies, build, and run the tests: the optimised build runs the default
-# (fast) set, then an ASan+UBSan build runs the same set again, less seven long verification
+# (fast) set, then an ASan+UBSan build (clang) runs the same set again, less seven long verification
 # runs that the optimised build has just passed (Hertz contact, the calibration round trip,
 # the default indentation, the fit chain, the two muscle fits and the quick validation
 # scoreboard: 2-20 minutes each under the
@@ -11,7 +11,8 @@
 # (ctest -L slow). The sources are checked against clang-format, the headers' Doxygen
 # comments (scripts/check_docs.sh), the functions' length (scripts/check_function_length.sh)
 # and the module layers (scripts/check_layers.sh) first. This is the README's
-# test command and what CI runs.
+# test command and what CI runs. The ASan+UBSan build is clang's, so that it also builds the
+# readers' libFuzzer harnesses: each then runs 30 s (scripts/fuzz.sh, two at once on two cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,3 +31,4 @@ ctest --preset release "${labels[@]}"
 cmake --preset sanitize
 cmake --build --preset sanitize
 ctest --preset sanitize
+bash scripts/fuzz.sh 30

@@ -6,3 +6,4 @@ add_library(dermadyn_cases STATIC case_file.cpp case_runner.cpp field_writer.cpp
   lsdyna_materials.cpp lsdyna_shape_fit.cpp lsdyna_import.cpp deck_case.cpp)
 target_link_libraries(dermadyn_cases PUBLIC dermadyn_io dermadyn_setups fmt::fmt
   nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+dermadyn_fuzz_coverage(dermadyn_cases)
