@@ -54,6 +54,7 @@ struct FitArgs {
   std::string tension_range = "max-tangent";
   int starts = 8;
   int max_evaluations = 4000;
+  double thin_percent = 0.1;
   std::string points;
   std::string x_column = "x";
   std::string y_column = "y";
@@ -94,7 +95,15 @@ struct CurveReport {
   std::string path;
   double nrmse;
   std::size_t points;
+  std::size_t searched_points = 0; ///< fewer than `points`: the search ran on them, thinned
 };
+
+/// ", searched on K thinned points" when the search replayed fewer points than the report.
+std::string searched_text(const CurveReport& e, const char* format) {
+  return e.searched_points > 0 && e.searched_points < e.points
+             ? fmt::format(fmt::runtime(format), e.searched_points)
+             : std::string();
+}
 
 /// The material file with its provenance block, and the curves for plotting.
 void write_result(
@@ -106,8 +115,8 @@ void write_result(
                       "  date: \"{}\"\n  options: \"{}\"\n  wall_s: {:.3g}\n  data:\n",
                       tool, utc_now(), escaped(options), wall_s);
   for (const CurveReport& e : errors) {
-    text += fmt::format("    - {{file: \"{}\", nrmse: {:.5g}, points: {}}}\n", escaped(e.path),
-                        e.nrmse, e.points);
+    text += fmt::format("    - {{file: \"{}\", nrmse: {:.5g}, points: {}{}}}\n", escaped(e.path),
+                        e.nrmse, e.points, searched_text(e, ", searched_points: {}"));
   }
   io::write_file(a.out, text);
   const fs::path dir = a.out + ".curves";
@@ -126,7 +135,8 @@ void write_result(
                     {curve->time_ms, curve->stretch, curve->true_stress_MPa, padded});
   }
   for (const CurveReport& e : errors) {
-    fmt::print("  {}: N-RMSE {:.2f} % over {} points\n", e.path, 100.0 * e.nrmse, e.points);
+    fmt::print("  {}: N-RMSE {:.2f} % over {} points{}\n", e.path, 100.0 * e.nrmse, e.points,
+               searched_text(e, " (the search on {} of them, thinned)"));
   }
   fmt::print("wrote {} and {}/ in {:.1f} s (plot: /usr/bin/python3 scripts/plot_fit.py --out "
              "{}.png {})\n",
@@ -156,6 +166,7 @@ int run_qlv(const FitArgs& a) {
   o.base = skin_parameters(a.base, "--base");
   o.base.name = fs::path(a.out).stem().string();
   o.search = {a.starts, a.max_evaluations, 1e-8};
+  o.thin_fraction = a.thin_percent / 100.0;
   const std::vector<fit::LabCurve> sr = read_all(a.relaxation, fit::Family::relaxation);
   const std::vector<fit::LabCurve> dt = read_all(a.tension, fit::Family::tension);
   fit::QlvFit f = fit::fit_qlv(sr, dt, o);
@@ -167,15 +178,16 @@ int run_qlv(const FitArgs& a) {
   std::vector<CurveReport> errors;
   std::vector<std::pair<const fit::LabCurve*, const std::vector<double>*>> curves;
   for (std::size_t i = 0; i < f.curves.size(); ++i) {
-    errors.push_back({f.curves[i].path, f.curves[i].nrmse, f.curves[i].points});
+    errors.push_back(
+        {f.curves[i].path, f.curves[i].nrmse, f.curves[i].points, f.curves[i].searched_points});
     curves.emplace_back(i < sr.size() ? &sr[i] : &dt[i - sr.size()], &f.curves[i].model_stress_MPa);
   }
   fmt::print("fit qlv: {} evaluations; objective {:.4g}\n", f.evaluations, f.objective);
   const std::string options =
       fmt::format("--ogden-terms {} --signs {} --prony-rates-per-s {} --tension-range {} --base {} "
-                  "--starts {} --max-evaluations {}",
+                  "--starts {} --max-evaluations {} --thin-percent {}",
                   a.ogden_terms, a.signs, fmt::join(a.prony_rates, ","), a.tension_range, a.base,
-                  a.starts, a.max_evaluations);
+                  a.starts, a.max_evaluations, a.thin_percent);
   write_result(a, "qlv", options, material::QlvOgdenDamage(f.parameters), errors, wall, curves);
   return 0;
 }
@@ -422,6 +434,11 @@ void add_fit_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   qlv->add_option("--base", a->base, "material giving density, Poisson ratio and the damage block")
       ->capture_default_str();
+  qlv->add_option("--thin-percent", a->thin_percent,
+                  "the search replays each curve of over 2000 points thinned to this percentage of "
+                  "its stretch range and peak stress (0: every point); reports use every point")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   qlv->add_option("--out", a->out, "the fitted material file (.yaml)")->required();
   common(qlv);
   qlv->callback([a, &action] { action = [a] { return run_qlv(*a); }; });

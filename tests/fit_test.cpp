@@ -162,3 +162,47 @@ TEST(Fit, WeibullRecoversScaleAndShape) {
 
 } // namespace
 } // namespace dermadyn::fit
+
+namespace dermadyn::fit {
+namespace {
+
+/// A 5 kHz relaxation record of `law`: a ramp at 2 /s to 1.2, held 20 s (100,101 points).
+LabCurve full_rate_relaxation(const material::Material& law) {
+  LabCurve c{"relaxation", Family::relaxation, {}, {}, {}};
+  for (std::size_t i = 0; i <= 100100; ++i) {
+    const double t = 0.2 * double(i);
+    c.time_ms.push_back(t);
+    c.stretch.push_back(1.0 + 0.2 * std::min(t / 100.0, 1.0));
+  }
+  c.true_stress_MPa = replay(law, c);
+  return c;
+}
+
+TEST(FitThinning, TheWeightedSumsOfAThinnedRecordAreTheRecordsSums) {
+  const material::Material truth = material::builtin("skin-average");
+  const LabCurve full = full_rate_relaxation(truth);
+  const LabCurve thin = thinned(full, 1e-3);
+  ASSERT_LT(thin.time_ms.size(), 200U) << "of " << full.time_ms.size();
+  double weights = 0.0;
+  for (std::size_t i = 0; i < thin.time_ms.size(); ++i) {
+    weights += thin.weight_of(i);
+  }
+  EXPECT_NEAR(weights, double(full.time_ms.size()), 1e-6);
+  // The fit's objective for another law: its weighted sum over the thinned record replayed is
+  // the sum over every sample of the record, within a few per cent.
+  const material::Material other = material::builtin("skin-upper");
+  const auto sse = [](const LabCurve& c, const std::vector<double>& model) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < model.size(); ++i) {
+      s += c.weight_of(i) * (model[i] - c.true_stress_MPa[i]) * (model[i] - c.true_stress_MPa[i]);
+    }
+    return s;
+  };
+  const double on_full = sse(full, replay(other, full));
+  const double on_thin = sse(thin, replay(other, thin));
+  EXPECT_NEAR(on_thin / on_full, 1.0, 0.03) << on_thin << " against " << on_full;
+  EXPECT_EQ(thinned(full, 0.0).time_ms.size(), full.time_ms.size()); // 0: every point
+}
+
+} // namespace
+} // namespace dermadyn::fit

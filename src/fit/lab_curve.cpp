@@ -1,9 +1,11 @@
 #include "fit/lab_curve.hpp"
 
+#include "data/thin.hpp"
 #include "io/input_error.hpp"
 #include "io/table_csv.hpp"
 #include "point/driver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -65,6 +67,36 @@ LabCurve truncated(const LabCurve& curve, std::size_t last) {
   c.time_ms.resize(n);
   c.stretch.resize(n);
   c.true_stress_MPa.resize(n);
+  if (!c.weight.empty()) {
+    c.weight.resize(n);
+  }
+  return c;
+}
+
+LabCurve thinned(const LabCurve& curve, double fraction) {
+  const std::size_t n = curve.time_ms.size();
+  if (n <= kThinAbove || !(fraction > 0.0)) {
+    return curve;
+  }
+  const auto [lo, hi] = std::minmax_element(curve.stretch.begin(), curve.stretch.end());
+  double peak = 0.0;
+  for (const double s : curve.true_stress_MPa) {
+    peak = std::max(peak, std::abs(s));
+  }
+  const double stretch_tol = fraction * std::max(*hi - *lo, 1e-12);
+  const double stress_tol = fraction * std::max(peak, 1e-12);
+  const std::vector<std::size_t> kept = data::thin(
+      curve.time_ms, {{&curve.stretch, stretch_tol}, {&curve.true_stress_MPa, stress_tol}});
+  LabCurve c{curve.path, curve.family, {}, {}, {}, {}};
+  for (std::size_t s = 0; s < kept.size(); ++s) {
+    const std::size_t k = kept[s];
+    c.time_ms.push_back(curve.time_ms[k]);
+    c.stretch.push_back(curve.stretch[k]);
+    c.true_stress_MPa.push_back(curve.true_stress_MPa[k]);
+    const double before = s == 0 ? 0.5 : 0.5 * double(k - kept[s - 1]);
+    const double after = s + 1 == kept.size() ? 0.5 : 0.5 * double(kept[s + 1] - k);
+    c.weight.push_back(before + after); // the weights sum to the record's n points
+  }
   return c;
 }
 

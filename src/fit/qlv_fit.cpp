@@ -41,8 +41,8 @@ material::QlvOgdenDamageParameters trial(const std::vector<double>& x, const Qlv
 double sum_abs(const std::vector<LabCurve>& curves) {
   double s = 0.0;
   for (const LabCurve& c : curves) {
-    for (const double v : c.true_stress_MPa) {
-      s += std::abs(v);
+    for (std::size_t i = 0; i < c.true_stress_MPa.size(); ++i) {
+      s += c.weight_of(i) * std::abs(c.true_stress_MPa[i]);
     }
   }
   return s;
@@ -198,13 +198,20 @@ SignRule parse_signs(const std::string& text) {
 QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCurve>& tension,
                const QlvFitOptions& o) {
   check_options(relaxation, tension, o);
-  // The fitted part of each curve.
-  std::vector<LabCurve> sr = relaxation;
-  std::vector<LabCurve> dt;
+  // The fitted part of each curve, and the same thinned for the search.
+  std::vector<LabCurve> dt_fitted;
   for (const LabCurve& c : tension) {
-    dt.push_back(o.tension_range == TensionRange::all
-                     ? c
-                     : truncated(c, max_tangent_index(c.stretch, c.true_stress_MPa)));
+    dt_fitted.push_back(o.tension_range == TensionRange::all
+                            ? c
+                            : truncated(c, max_tangent_index(c.stretch, c.true_stress_MPa)));
+  }
+  std::vector<LabCurve> sr;
+  std::vector<LabCurve> dt;
+  for (const LabCurve& c : relaxation) {
+    sr.push_back(thinned(c, o.thin_fraction));
+  }
+  for (const LabCurve& c : dt_fitted) {
+    dt.push_back(thinned(c, o.thin_fraction));
   }
   const double s_sr = sum_abs(sr);
   const double s_dt = sum_abs(dt);
@@ -229,7 +236,7 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
         }
         for (std::size_t i = 0; i < model.size(); ++i) {
           const double r = model[i] - c.true_stress_MPa[i];
-          j += w * r * r;
+          j += w * c.weight_of(i) * r * r;
         }
       }
     }
@@ -238,7 +245,12 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
   add_base_start(problem, o);
   const Minimum best = minimize(problem, o.search);
 
-  return fitted(best, o, sr, tension, dt);
+  QlvFit out = fitted(best, o, relaxation, tension, dt_fitted);
+  for (std::size_t k = 0; k < out.curves.size(); ++k) {
+    out.curves[k].searched_points =
+        k < sr.size() ? sr[k].time_ms.size() : dt[k - sr.size()].time_ms.size();
+  }
+  return out;
 }
 
 } // namespace dermadyn::fit

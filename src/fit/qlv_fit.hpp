@@ -31,14 +31,18 @@ struct QlvFitOptions {
   /// Poisson ratio, density and damage block of the result (damage switched off).
   material::QlvOgdenDamageParameters base;
   SearchOptions search;
+  /// The search runs on each curve thinned to this fraction of its ranges (thinned(): curves
+  /// of more than kThinAbove points; 0: every point); the reports are on every point.
+  double thin_fraction = 1e-3;
 };
 
 struct CurveFit {
   std::string path;
   Family family;
-  std::size_t points; ///< points fitted
+  std::size_t points; ///< points fitted (of the record: the N-RMSE is over all of them)
   double nrmse;       ///< of the fitted points
   std::vector<double> model_stress_MPa;
+  std::size_t searched_points = 0; ///< the points the search replayed (thinned)
 };
 
 struct QlvFit {
