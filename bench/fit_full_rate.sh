@@ -30,7 +30,7 @@ for p in 1 0.3 0.1 0.03 0.01; do
   wall=$(echo "$(date +%s.%N) - $start" | bc)
   printf 'thin %-5s %6.1f s  %s\n      mu %s alpha %s\n      g %s\n' "$p" "$wall" \
     "$(grep -o 'relaxation_5khz.csv: N-RMSE .*' "thin-$p.log")" \
-    "$(grep -o 'mu_MPa: \[[^]]*\]' "thin-$p.yaml" | cut -d' ' -f2)" \
-    "$(grep -o ' alpha: \[[^]]*\]' "thin-$p.yaml" | cut -d' ' -f3)" \
-    "$(grep -o ' g: \[[^]]*\]' "thin-$p.yaml" | cut -d' ' -f3)"
+    "$(grep -o 'mu_MPa: \[[^]]*\]' "thin-$p.yaml" | sed 's/^mu_MPa: //')" \
+    "$(grep -o ' alpha: \[[^]]*\]' "thin-$p.yaml" | sed 's/^ alpha: //')" \
+    "$(grep -o ' g: \[[^]]*\]' "thin-$p.yaml" | sed 's/^ g: //')"
 done
