@@ -16,6 +16,7 @@
 ///   dermadyn data ranksum --a 1.2,1.5,1.1 --b 2.0,2.4,1.9
 
 #include "apps/commands.hpp"
+#include "apps/metrics_json.hpp"
 #include "data/butterworth.hpp"
 #include "data/cfc_filter.hpp"
 #include "data/corridor.hpp"
@@ -71,14 +72,9 @@ data::TensionCurve read_tension(const std::string& path) {
 }
 
 nlohmann::json metrics_json(const std::string& file, const data::TensionMetrics& m) {
-  return {{"file", file},
-          {"uts_MPa", m.uts_MPa},
-          {"stretch_at_uts", m.stretch_at_uts},
-          {"failure_stretch", m.failure_stretch},
-          {"failure_rule", data::rule_name(m.failure_rule)},
-          {"strain_energy_mJ_per_mm3", m.strain_energy_mJ_per_mm3},
-          {"e1_MPa", m.e1_MPa},
-          {"e2_MPa", m.e2_MPa}};
+  nlohmann::json j{{"file", file}};
+  j.update(metrics_to_json(m));
+  return j;
 }
 
 void write_metrics_csv(const std::string& path, const std::vector<data::TensionMetrics>& all) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fuzz.sh [SECONDS] [TARGET...] — runs the libFuzzer harnesses of fuzz/ (one per reader: case,
-# material, study, table, store, lsdyna) for SECONDS each (default 30), seeded from the examples
+# material, study, table, store, lsdyna, specimen) for SECONDS each (default 30), seeded from the examples
 # and the test data (lsdyna: the exported decks of the test cases), with ASan + UBSan +
 # LeakSanitizer; an input slower than 1 s or over 2 GB is a finding. The harnesses are built
 # by the `sanitize` preset (clang; the same build runs the ASan+UBSan test set). FUZZ_JOBS
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(case material study table store lsdyna)
+[ ${#targets[@]} -gt 0 ] || targets=(case material study table store lsdyna specimen)
 
 bash scripts/install-deps.sh > /dev/null
 cmake --preset sanitize > /dev/null
@@ -29,6 +29,9 @@ seeds() { # seeds TARGET DIR: the files a reader of that kind is given in the ex
   material) cp examples/materials/*.yaml tests/data/bad_*.yaml tests/data/lve.yaml \
       tests/data/ogden_prony.yaml tests/data/muscle_one_term.yaml "$2"/ ;;
   study) cp tests/data/bad_study_*.yaml "$2"/ ;;
+  specimen) # the record by its absolute path: the harness reads its input from a temporary file
+    sed "s|^record: .*|record: $PWD/tests/data/specimen_record.csv|" \
+      tests/data/specimen_crosshead.yaml > "$2/specimen_crosshead.yaml" ;;
   table) find tests/data -name '*.csv' -size -20k -exec cp {} "$2"/ \; ;;
   lsdyna)
     local d=build/release/apps/dermadyn

@@ -31,6 +31,8 @@ def main():
     p.add_argument("--marker-noise-mm", type=float, default=0.005)
     p.add_argument("--dropouts", type=int, default=3, help="marker b dropouts of 2-10 samples")
     p.add_argument("--cutoff-hz", type=float, default=50.0, help="the reduction's low pass")
+    p.add_argument("--orientation", default="parallel", help="to Langer's lines, as tagged")
+    p.add_argument("--name", help="the specimen's name (default synthetic-SEED)")
     a = p.parse_args()
 
     truth = np.genfromtxt(a.curve, delimiter=",", names=True)
@@ -53,11 +55,12 @@ def main():
             f.write(",".join("nan" if np.isnan(v) else "%.10g" % v for v in row) + "\n")
     with open(os.path.join(a.out, "specimen.yaml"), "w") as f:
         f.write(
-            "specimen: synthetic-%d\norientation: parallel\nwidth_mm: %g\nthickness_mm: %g\n"
+            "specimen: %s\norientation: %s\nwidth_mm: %g\nthickness_mm: %g\n"
             "record: record.csv\ntime_column: time_s\ntime_unit: s\nforce_column: load_kN\n"
             "force_unit: kN\nmarker_a_column: marker_a_mm\nmarker_b_column: marker_b_mm\n"
             "filter: butterworth\nfilter_order: 4\nfilter_cutoff_hz: %g\n"
-            % (a.seed, a.width_mm, a.thickness_mm, a.cutoff_hz))
+            % (a.name or "synthetic-%d" % a.seed, a.orientation, a.width_mm, a.thickness_mm,
+               a.cutoff_hz))
     print("wrote %s/record.csv (%d rows at %g Hz) and specimen.yaml" % (a.out, t_ms.size, a.rate_hz))
 
 

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 namespace dermadyn::cases {
 namespace {
@@ -167,8 +168,13 @@ struct Deck {
   }
 };
 
+/// A fresh folder of this test's own: ctest runs the tests of this program two at a time, and
+/// several of them load the same set-up.
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dermadyn_lsdyna_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("dermadyn_lsdyna_" + name + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                    std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <random>
+#include <unistd.h>
 
 namespace dermadyn {
 namespace {
@@ -148,10 +149,14 @@ TEST(Reduce, ANoisyFiveKilohertzRecordFiltersBackToItsCurve) {
   EXPECT_NEAR(c.stretch[c.time_ms.size() - 60], stretch_end, 2e-3);
 }
 
-/// Writes `text` to a file in a fresh temporary folder and returns its path.
+/// Writes `text` to a file in a temporary folder of this test's own (ctest runs two tests of
+/// this program at once) and returns its path.
 std::filesystem::path write(const std::string& folder, const std::string& name,
                             const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (folder + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+       std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;
@@ -228,6 +233,31 @@ TEST(SpecimenFile, BadFilesAndRecordsAreNamed) {
   const std::string dropout_error = error_of(base, dropouts);
   EXPECT_NE(dropout_error.find("record.csv:22"), std::string::npos) << dropout_error;
   EXPECT_NE(dropout_error.find("30 samples"), std::string::npos) << dropout_error;
+}
+
+} // namespace
+} // namespace dermadyn
+
+namespace dermadyn {
+namespace {
+
+TEST(SpecimenFile, TheExampleCrossheadRecordReduces) {
+  const io::Specimen s = io::read_specimen(DERMADYN_TEST_DATA "/specimen_crosshead.yaml");
+  EXPECT_EQ(s.orientation, "perpendicular");
+  const data::ReducedCurve c = io::reduce_specimen(s);
+  ASSERT_EQ(c.time_ms.size(), 501U);
+  EXPECT_NEAR(c.time_ms.back(), 500.0, 1e-9);
+  EXPECT_NEAR(c.stretch[250], 1.25, 1e-3);
+  EXPECT_NEAR(c.eng_stress_MPa[250], 2.0 * 0.25 + 60.0 * 0.25 * 0.25 * 0.25, 0.01);
+}
+
+TEST(SpecimenFile, AFilterTheSamplingCannotCarryIsAnErrorAtTheRecord) {
+  const std::string csv = "t,f,d\n0,0,0\n1,1,1\n2,2,2\n3,3,3\n"; // 1 kHz: Nyquist 500 Hz
+  const std::string yaml = "specimen: s\nwidth_mm: 1\nthickness_mm: 1\ngauge_length_mm: 10\n"
+                           "record: record.csv\ntime_column: t\nforce_column: f\n"
+                           "displacement_column: d\nfilter: cfc1000\n";
+  const std::string message = error_of(yaml, csv);
+  EXPECT_NE(message.find("cannot be filtered so"), std::string::npos) << message;
 }
 
 } // namespace

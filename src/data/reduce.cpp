@@ -125,8 +125,13 @@ ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
     length = record.displacement_mm;
   }
   const double fs = sample_rate_hz(record.time_ms);
-  out.force_N = low_pass(record.force_N, fs, options.filter);
-  length = low_pass(length, fs, options.filter);
+  try {
+    out.force_N = low_pass(record.force_N, fs, options.filter);
+    length = low_pass(length, fs, options.filter);
+  } catch (const std::invalid_argument& e) { // a filter the sampling cannot carry
+    throw RecordError{0, fmt::format("the record, sampled at {:.6g} Hz, cannot be filtered so: {}",
+                                     fs, e.what())};
+  }
   const double gauge = markers ? length.front() : geometry.gauge_length_mm;
   if (!(gauge > 0.0)) {
     throw RecordError{0, fmt::format("the markers' separation at the first sample must be "

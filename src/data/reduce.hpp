@@ -89,8 +89,9 @@ void refuse_clipped(const std::vector<double>& force_N, std::size_t samples);
 /// samples) of a specimen of `geometry`. Stretch: crosshead, 1 + d / gauge_length_mm; markers,
 /// (b - a) over its value at the first sample. Engineering stress F / (w t); true stress
 /// F lambda / (w t) (the volume kept, as the skin laws' near-incompressibility has it).
-/// Throws RecordError for dropouts it cannot bridge, a clipped load cell, and a geometry or
-/// gauge that is not positive.
+/// Throws RecordError for dropouts it cannot bridge, a clipped load cell, a filter the sample
+/// rate cannot carry (a cut-off at or above the Nyquist frequency), and a geometry or gauge
+/// that is not positive.
 [[nodiscard]] ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
                                   const ReduceOptions& options);
 

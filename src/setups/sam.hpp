@@ -40,6 +40,14 @@ struct TissueKeys {
 /// adipose_material, muscle_material, muscle_poisson_ratio.
 [[nodiscard]] const KeyTable<TissueKeys>& tissue_keys();
 
+/// A SAM set-up's keys: its own (`own`), then the force filter's and the tissue's.
+template <class Keys>
+[[nodiscard]] std::vector<CaseKey> keys_with_filter_and_tissue(const KeyTable<Keys>& own);
+
+/// A SAM set-up's typed values: its own keys, and its `filter` and `tissue` groups.
+template <class Keys>
+[[nodiscard]] Keys read_with_filter_and_tissue(const KeyTable<Keys>& own, const CaseValues& v);
+
 /// Block materials 0 = skin, 1 = adipose, 2 = muscle, with the muscle Poisson override.
 [[nodiscard]] std::vector<material::Material> tissue_materials(const TissueKeys& k,
                                                                material::Material skin);
@@ -112,5 +120,21 @@ enum class RecordStart { unknown, free_flight };
 /// The table `name` with time_ms, `raw_column` and filtered_N.
 [[nodiscard]] SeriesTable force_table(const std::string& name, const std::string& raw_column,
                                       const FilteredForce& f);
+
+template <class Keys> std::vector<CaseKey> keys_with_filter_and_tissue(const KeyTable<Keys>& own) {
+  std::vector<CaseKey> keys = own.keys();
+  for (const std::vector<CaseKey>& group : {force_filter_keys().keys(), tissue_keys().keys()}) {
+    keys.insert(keys.end(), group.begin(), group.end());
+  }
+  return keys;
+}
+
+template <class Keys>
+Keys read_with_filter_and_tissue(const KeyTable<Keys>& own, const CaseValues& v) {
+  Keys k = own.read(v);
+  k.filter = force_filter_keys().read(v);
+  k.tissue = tissue_keys().read(v);
+  return k;
+}
 
 } // namespace dermadyn::setups::sam

@@ -139,13 +139,6 @@ const KeyTable<Keys>& key_table() {
   return table;
 }
 
-Keys read_keys(const CaseValues& v) {
-  Keys k = key_table().read(v);
-  k.filter = sam::force_filter_keys().read(v);
-  k.tissue = sam::tissue_keys().read(v);
-  return k;
-}
-
 /// The region's value unless the key's `value` overrides it (> 0).
 double region_or(double value, double region_value) {
   return value > 0.0 ? value : region_value;
@@ -358,7 +351,7 @@ mesh::LayeredCylinderSpec mesh_spec(const Keys& k, const sam::BodyRegion& region
 }
 
 SetupRun build(const CaseValues& v, material::Material skin) {
-  const Keys k = read_keys(v);
+  const Keys k = sam::read_with_filter_and_tissue(key_table(), v);
   const sam::BodyRegion& region = sam::body_region(k.region);
   const double R = region_or(k.model_radius_mm, region.model_radius_mm);
   const double a = k.impactor_radius_mm;
@@ -397,13 +390,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
 } // namespace
 
 Setup sam_impact_setup() {
-  std::vector<CaseKey> keys = key_table().keys();
-  for (const CaseKey& k : sam::force_filter_keys().keys()) {
-    keys.push_back(k);
-  }
-  for (const CaseKey& k : sam::tissue_keys().keys()) {
-    keys.push_back(k);
-  }
+  std::vector<CaseKey> keys = sam::keys_with_filter_and_tissue(key_table());
   return {"sam-impact",
           "rigid impactor on a skin-adipose-muscle body region (ch. 7 and 8)",
           "source ch. 7 sub-system impacts (40 g, 40 mm cylinder at 5 and 11 m/s), ch. 8 study",

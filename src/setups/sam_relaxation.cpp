@@ -99,13 +99,6 @@ const KeyTable<Keys>& key_table() {
   return table;
 }
 
-Keys read_keys(const CaseValues& v) {
-  Keys k = key_table().read(v);
-  k.filter = sam::force_filter_keys().read(v);
-  k.tissue = sam::tissue_keys().read(v);
-  return k;
-}
-
 /// A history row: indenter force (x4), travel, compression, tube wall force (x4), skin erosions.
 struct Row {
   double indenter_force_N, indenter_displacement_mm, compression, wall_force_N,
@@ -225,7 +218,7 @@ SummaryEntries relaxation_summary(const std::vector<double>& times, const std::v
 }
 
 SetupRun build(const CaseValues& v, material::Material skin) {
-  const Keys k = read_keys(v);
+  const Keys k = sam::read_with_filter_and_tissue(key_table(), v);
   const double R = k.tube_radius_mm;
   const double a = k.indenter_radius_mm;
   const double total = k.skin_thickness_mm + k.adipose_thickness_mm + k.muscle_thickness_mm;
@@ -283,13 +276,7 @@ SetupRun build(const CaseValues& v, material::Material skin) {
 } // namespace
 
 Setup sam_relaxation_setup() {
-  std::vector<CaseKey> keys = key_table().keys();
-  for (const CaseKey& k : sam::force_filter_keys().keys()) {
-    keys.push_back(k);
-  }
-  for (const CaseKey& k : sam::tissue_keys().keys()) {
-    keys.push_back(k);
-  }
+  std::vector<CaseKey> keys = sam::keys_with_filter_and_tissue(key_table());
   return {"sam-relaxation",
           "ramp-hold indentation of a skin-adipose-muscle block in a rigid tube (ch. 7)",
           "source ch. 7 relaxation test (peak force of the order of 500 N)",
