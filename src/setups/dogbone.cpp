@@ -18,6 +18,7 @@
 namespace dermadyn::setups {
 namespace {
 
+/// The set-up's case values (key_table() declares each key: unit, range, meaning).
 struct Keys {
   double rate_per_s = 0.0;
   double end_stretch = 0.0;

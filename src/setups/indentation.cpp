@@ -37,6 +37,7 @@ namespace {
 using tensor::Vec2;
 using tensor::Vec3;
 
+/// The set-up's case values (key_table() declares each key: unit, range, meaning).
 struct Keys {
   std::string variant; ///< taut-fixed | taut-sandwiched | curved-sandwiched
   double skin_thickness_mm = 0.0;

@@ -32,16 +32,17 @@ namespace {
 
 using tensor::Vec3;
 
+/// The set-up's case values (key_table() declares each key: unit, range, meaning).
 struct Keys {
-  std::string region;
+  std::string region; ///< pectoralis-major | external-oblique | rectus-abdominis
   double skin_thickness_mm = 0.0;
   double adipose_thickness_mm = 0.0;
   double muscle_thickness_mm = 0.0;
   double model_radius_mm = 0.0;
-  std::string base;
-  std::string edge;
+  std::string base; ///< region | held | free
+  std::string edge; ///< free | fixed
   double dome_radius_mm = 0.0;
-  std::string impactor;
+  std::string impactor; ///< cylinder | sphere
   double impactor_radius_mm = 0.0;
   double impactor_edge_radius_mm = 0.0;
   double impactor_mass_g = 0.0;
@@ -51,10 +52,10 @@ struct Keys {
   double coarse_size_mm = 0.0;
   double thickness_size_mm = 0.0;
   double muscle_element_thickness_mm = 0.0;
-  std::string far_field_one_point;
+  std::string far_field_one_point; ///< none, or block names separated by commas
   long skin_elements = 0;
   double fine_radius_factor = 0.0;
-  std::string end;
+  std::string end; ///< impactor-stops | impactor-leaves | end-time
   double end_time_ms = 0.0;
   sam::ForceFilterKeys filter;
   sam::TissueKeys tissue;

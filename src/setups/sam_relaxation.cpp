@@ -31,6 +31,7 @@ namespace {
 
 using tensor::Vec3;
 
+/// The set-up's case values (key_table() declares each key: unit, range, meaning).
 struct Keys {
   double tube_radius_mm = 0.0;
   double skin_thickness_mm = 0.0;

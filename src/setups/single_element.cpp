@@ -20,6 +20,7 @@ namespace {
 
 constexpr int kTopCorner = 7; // node (1, 1, 1) of the unit cube
 
+/// The set-up's case values (key_table() declares each key: unit, range, meaning).
 struct Keys {
   std::string path; ///< tension | load-unload-reload
   double rate_per_s = 0.0;
