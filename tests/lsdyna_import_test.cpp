@@ -196,6 +196,10 @@ TEST(LsdynaKeywords, BadDecksNameFileLineKeywordAndField) {
   EXPECT_NE(text.find("expected a number, found 'abc'"), std::string::npos) << text;
   const std::string part = deck("*PART\ntitle only\n*END\n");
   EXPECT_NE(part.find("'*PART': expected at least 2 card(s), found 1"), std::string::npos) << part;
+  // A value without its type and name (fuzz/fuzz_lsdyna: it escaped as std::out_of_range).
+  const std::string unnamed = deck("*PARAMETER\n                  4.25\n*END\n");
+  EXPECT_NE(unnamed.find(file + ":3: key '*PARAMETER PRMR"), std::string::npos) << unnamed;
+  EXPECT_NE(unnamed.find("a type R, I or C, a name and a value"), std::string::npos) << unnamed;
   const std::string param = deck("*NODE\n       1&NOPE\n*END\n");
   EXPECT_NE(param.find("a parameter defined by *PARAMETER"), std::string::npos) << param;
   const std::string node = deck("*MAT_ELASTIC\n         1     0.001       1.0       0.3\n"

@@ -165,8 +165,11 @@ private:
         value = fields[i + 2];
         ++i;
       }
-      const char type = static_cast<char>(std::toupper(static_cast<unsigned char>(prmr[0])));
-      const std::string pname = upper(trim(std::string_view(prmr).substr(1)));
+      // A value without its PRMR field (found by fuzz/fuzz_lsdyna) has no type to read.
+      const char type =
+          prmr.empty() ? ' ' : static_cast<char>(std::toupper(static_cast<unsigned char>(prmr[0])));
+      const std::string pname =
+          prmr.empty() ? std::string() : upper(trim(std::string_view(prmr).substr(1)));
       if ((type != 'R' && type != 'I' && type != 'C') || pname.empty() || value.empty()) {
         f.fail(i, "PRMR", "a type R, I or C, a name and a value", shown(prmr + " " + value));
       }
