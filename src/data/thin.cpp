@@ -62,7 +62,6 @@ std::vector<std::size_t> thin(const std::vector<double>& time,
     if (bad == n && good != n - 1 && chord_holds(time, channels, i, n - 1)) {
       good = n - 1;
     } else {
-      bad = std::min(bad, n - 1 + 1);
       while (bad - good > 1) {
         const std::size_t mid = good + (bad - good) / 2;
         if (chord_holds(time, channels, i, mid)) {

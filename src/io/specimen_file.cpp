@@ -60,8 +60,7 @@ data::ReduceFilter filter_of(const YamlMap& root) {
     if (!(f.cutoff_hz > 0.0)) {
       root.fail("filter_cutoff_hz", "a positive frequency (Hz)", fmt::format("{}", f.cutoff_hz));
     }
-  } else if (name.rfind("cfc", 0) == 0 &&
-             (name == "cfc60" || name == "cfc180" || name == "cfc600" || name == "cfc1000")) {
+  } else if (name == "cfc60" || name == "cfc180" || name == "cfc600" || name == "cfc1000") {
     f.kind = data::ReduceFilter::Kind::cfc;
     f.cfc_class = std::stoi(name.substr(3));
   } else if (name != "none") {
