@@ -37,8 +37,10 @@ Scale mean_extents(const std::vector<XyCurve>& curves) {
 /// (equal steps of point index where the part has zero length).
 XyCurve resample_part(const XyCurve& c, std::size_t first, std::size_t last, std::size_t count,
                       Scale s) {
+  const bool carried = !c.t.empty();
   if (first == last) {
-    return {std::vector<double>(count, c.x[first]), std::vector<double>(count, c.y[first])};
+    return {std::vector<double>(count, c.x[first]), std::vector<double>(count, c.y[first]),
+            carried ? std::vector<double>(count, c.t[first]) : std::vector<double>()};
   }
   std::vector<double> arc{0.0};
   for (std::size_t i = first + 1; i <= last; ++i) {
@@ -54,15 +56,20 @@ XyCurve resample_part(const XyCurve& c, std::size_t first, std::size_t last, std
   std::vector<double> a;
   std::vector<double> x;
   std::vector<double> y;
+  std::vector<double> t;
   for (std::size_t i = 0; i < arc.size(); ++i) {
     if (a.empty() || arc[i] > a.back()) {
       a.push_back(arc[i]);
       x.push_back(c.x[first + i]);
       y.push_back(c.y[first + i]);
+      if (carried) {
+        t.push_back(c.t[first + i]);
+      }
     }
   }
   const std::vector<double> q = linspace(0.0, 1.0, count);
-  return {interpolate_all(a, x, q), interpolate_all(a, y, q)};
+  return {interpolate_all(a, x, q), interpolate_all(a, y, q),
+          carried ? interpolate_all(a, t, q) : std::vector<double>()};
 }
 
 /// Appends to `out` the mean, SD and bounds of the resampled parts, skipping the first
@@ -72,9 +79,11 @@ void accumulate(const std::vector<XyCurve>& parts, std::size_t skip, Corridor& o
   for (std::size_t k = skip; k < parts.front().x.size(); ++k) {
     double mx = 0.0;
     double my = 0.0;
+    double mt = 0.0;
     for (const XyCurve& p : parts) {
       mx += p.x[k] / n;
       my += p.y[k] / n;
+      mt += p.t.empty() ? 0.0 : p.t[k] / n;
     }
     double vx = 0.0;
     double vy = 0.0;
@@ -92,6 +101,11 @@ void accumulate(const std::vector<XyCurve>& parts, std::size_t skip, Corridor& o
     out.lower.y.push_back(my - sy);
     out.sd_x.push_back(sx);
     out.sd_y.push_back(sy);
+    if (!parts.front().t.empty()) {
+      for (XyCurve* c : {&out.average, &out.upper, &out.lower}) {
+        c->t.push_back(mt);
+      }
+    }
   }
 }
 
@@ -104,6 +118,10 @@ Corridor arc_length_corridor(const std::vector<XyCurve>& curves, std::size_t poi
   for (const XyCurve& c : curves) {
     if (c.x.size() < 2 || c.y.size() != c.x.size()) {
       throw std::invalid_argument("corridor: expected curves of at least two points");
+    }
+    if (c.t.empty() != curves.front().t.empty() || (!c.t.empty() && c.t.size() != c.x.size())) {
+      throw std::invalid_argument("corridor: expected a carried channel on every curve or none, "
+                                  "one value per point");
     }
   }
   const Scale s = mean_extents(curves);

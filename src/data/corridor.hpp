@@ -12,11 +12,15 @@ namespace dermadyn::data {
 struct XyCurve {
   std::vector<double> x;
   std::vector<double> y;
+  /// A channel carried along (e.g. time): resampled at the same arc-length points and averaged,
+  /// but not part of the arc length; empty: none (it must be empty for every curve or none).
+  std::vector<double> t = {};
 };
 
 /// The corridor, point by point: the resampled curves' mean, standard deviations (sample,
 /// n - 1; zero for a single curve) and bounds. upper = (mean_x - sd_x, mean_y + sd_y): the
-/// lower-stretch, upper-stress limit; lower = (mean_x + sd_x, mean_y - sd_y).
+/// lower-stretch, upper-stress limit; lower = (mean_x + sd_x, mean_y - sd_y). The bounds carry
+/// the mean of t.
 struct Corridor {
   XyCurve average;
   XyCurve upper;
@@ -33,7 +37,7 @@ struct Corridor {
 /// the part's length), and the curves' points of equal index are averaged. The part after the
 /// UTS is used only when every curve has one (at least one point past its UTS); its first
 /// point, the pivot, is not repeated. Throws std::invalid_argument for no curves, a curve of
-/// fewer than two points, or points_per_part < 2.
+/// fewer than two points, points_per_part < 2, or t on some curves only or of another length.
 [[nodiscard]] Corridor arc_length_corridor(const std::vector<XyCurve>& curves,
                                            std::size_t points_per_part = 100);
 

@@ -171,6 +171,130 @@ QlvFit fitted(const Minimum& best, const QlvFitOptions& o, const std::vector<Lab
   return out;
 }
 
+/// The search's curves (thinned), their weights and the residuals of a trial vector: one
+/// residual per searched point, relaxation curves first; the objective sum_i a_i r_i^2 with
+/// a_i = w_family c_curve m_i (m_i: the samples a thinned point stands for; c_curve: 1, or the
+/// family's mean sample count over the curve's under equal curve weights).
+struct Replays {
+  std::vector<LabCurve> curves;
+  std::vector<double> family_weight; ///< w_SR or w_DT, per curve
+  std::vector<double> curve_factor;  ///< c, per curve
+  std::vector<double> a;             ///< per point, all curves
+  double scale = 1.0;                ///< keeps the objective near 1
+  const QlvFitOptions& o;
+
+  Replays(const std::vector<LabCurve>& sr, const std::vector<LabCurve>& dt,
+          const QlvFitOptions& opt)
+      : o(opt) {
+    const std::size_t n_sr = sr.size();
+    for (const LabCurve& c : sr) {
+      curves.push_back(thinned(c, o.thin_fraction));
+    }
+    for (const LabCurve& c : dt) {
+      curves.push_back(thinned(c, o.thin_fraction));
+    }
+    std::vector<double> samples;
+    for (const LabCurve& c : curves) {
+      double m = 0.0;
+      for (std::size_t i = 0; i < c.time_ms.size(); ++i) {
+        m += c.weight_of(i);
+      }
+      samples.push_back(m);
+    }
+    const auto family_mean = [&](std::size_t first, std::size_t last) {
+      return std::accumulate(samples.begin() + static_cast<std::ptrdiff_t>(first),
+                             samples.begin() + static_cast<std::ptrdiff_t>(last), 0.0) /
+             static_cast<double>(last - first);
+    };
+    const double mean_sr = family_mean(0, n_sr);
+    const double mean_dt = family_mean(n_sr, curves.size());
+    double s_sr = 0.0; // sum |sigma| of each family, each curve's scaled by its factor
+    double s_dt = 0.0;
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const double mean = k < n_sr ? mean_sr : mean_dt;
+      curve_factor.push_back(o.equal_curve_weights ? mean / samples[k] : 1.0);
+      (k < n_sr ? s_sr : s_dt) += curve_factor[k] * sum_abs({curves[k]});
+    }
+    const double w_sr = std::max(s_sr, s_dt) / s_sr;
+    const double w_dt = std::max(s_sr, s_dt) / s_dt;
+    scale = 1.0 / (w_sr * s_sr + w_dt * s_dt);
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      family_weight.push_back(k < n_sr ? w_sr : w_dt);
+      for (std::size_t i = 0; i < curves[k].time_ms.size(); ++i) {
+        a.push_back(family_weight[k] * curve_factor[k] * curves[k].weight_of(i));
+      }
+    }
+  }
+
+  /// The residuals (model - data) at x; shorter when the law cannot follow a curve or does
+  /// not accept x.
+  [[nodiscard]] std::vector<double> residuals(const std::vector<double>& x) const {
+    std::optional<material::Material> law;
+    try {
+      law.emplace(material::QlvOgdenDamage(trial(x, o)));
+    } catch (const std::exception&) {
+      return {}; // outside what the law accepts (e.g. mu = 0)
+    }
+    std::vector<double> r;
+    r.reserve(a.size());
+    for (const LabCurve& c : curves) {
+      const std::vector<double> model = replay(*law, c);
+      if (model.size() < c.true_stress_MPa.size()) {
+        return r;
+      }
+      for (std::size_t i = 0; i < model.size(); ++i) {
+        r.push_back(model[i] - c.true_stress_MPa[i]);
+      }
+    }
+    return r;
+  }
+
+  [[nodiscard]] double objective(const std::vector<double>& x) const {
+    const std::vector<double> r = residuals(x);
+    if (r.size() < a.size()) {
+      return kPenalty;
+    }
+    double j = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      j += a[i] * r[i] * r[i];
+    }
+    return j * scale;
+  }
+
+  /// The linearised intervals at the fit: each curve's residual variance and autocorrelation
+  /// time from its whole record (the fitted part), b_i = (w c)^2 m_i sigma^2 tau.
+  [[nodiscard]] Uncertainty intervals(const QlvFit& fit, const std::vector<LabCurve>& sr,
+                                      const std::vector<LabCurve>& dt,
+                                      const Problem& problem) const {
+    LinearisedProblem lp;
+    lp.residuals = [this](const std::vector<double>& x) { return residuals(x); };
+    lp.objective_weight = a;
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const std::vector<double>& data =
+          k < sr.size() ? sr[k].true_stress_MPa : dt[k - sr.size()].true_stress_MPa;
+      const std::vector<double>& model = fit.curves[k].model_stress_MPa;
+      std::vector<double> r(data.size());
+      for (std::size_t i = 0; i < data.size() && i < model.size(); ++i) {
+        r[i] = model[i] - data[i];
+      }
+      const ResidualStatistics st = residual_statistics(r);
+      const double wc = family_weight[k] * curve_factor[k];
+      for (std::size_t i = 0; i < curves[k].time_ms.size(); ++i) {
+        lp.score_variance.push_back(wc * wc * curves[k].weight_of(i) * st.variance *
+                                    st.correlation_samples);
+      }
+    }
+    lp.x = fit.x;
+    lp.lower = problem.lower;
+    lp.upper = problem.upper;
+    for (const double h : problem.initial_step) {
+      lp.step.push_back(1e-3 * h);
+    }
+    lp.names = qlv_parameter_names(o.ogden_terms, o.prony_rates_per_s.size());
+    return linearised_intervals(lp, o.confidence);
+  }
+};
+
 } // namespace
 
 SignRule parse_signs(const std::string& text) {
@@ -195,6 +319,20 @@ SignRule parse_signs(const std::string& text) {
       text));
 }
 
+std::vector<std::string> qlv_parameter_names(int ogden_terms, std::size_t prony_terms) {
+  std::vector<std::string> names;
+  for (int j = 1; j <= ogden_terms; ++j) {
+    names.push_back(fmt::format("mu_{}_MPa", j));
+  }
+  for (int j = 1; j <= ogden_terms; ++j) {
+    names.push_back(fmt::format("alpha_{}", j));
+  }
+  for (std::size_t i = 1; i <= prony_terms; ++i) {
+    names.push_back(fmt::format("g_{}", i));
+  }
+  return names;
+}
+
 QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCurve>& tension,
                const QlvFitOptions& o) {
   check_options(relaxation, tension, o);
@@ -205,51 +343,18 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
                             ? c
                             : truncated(c, max_tangent_index(c.stretch, c.true_stress_MPa)));
   }
-  std::vector<LabCurve> sr;
-  std::vector<LabCurve> dt;
-  for (const LabCurve& c : relaxation) {
-    sr.push_back(thinned(c, o.thin_fraction));
-  }
-  for (const LabCurve& c : dt_fitted) {
-    dt.push_back(thinned(c, o.thin_fraction));
-  }
-  const double s_sr = sum_abs(sr);
-  const double s_dt = sum_abs(dt);
-  const double w_sr = std::max(s_sr, s_dt) / s_sr;
-  const double w_dt = std::max(s_sr, s_dt) / s_dt;
-  const double scale = 1.0 / (w_sr * s_sr + w_dt * s_dt); // keeps the objective near 1
-
+  const Replays replays(relaxation, dt_fitted, o);
   Problem problem = search_space(o);
-  problem.objective = [&](const std::vector<double>& x) {
-    std::optional<material::Material> law;
-    try {
-      law.emplace(material::QlvOgdenDamage(trial(x, o)));
-    } catch (const std::exception&) {
-      return kPenalty; // outside what the law accepts (e.g. mu = 0)
-    }
-    double j = 0.0;
-    for (const auto& [curves, w] : {std::pair{&sr, w_sr}, std::pair{&dt, w_dt}}) {
-      for (const LabCurve& c : *curves) {
-        const std::vector<double> model = replay(*law, c);
-        if (model.size() < c.true_stress_MPa.size()) {
-          return kPenalty;
-        }
-        for (std::size_t i = 0; i < model.size(); ++i) {
-          const double r = model[i] - c.true_stress_MPa[i];
-          j += w * c.weight_of(i) * r * r;
-        }
-      }
-    }
-    return j * scale;
-  };
+  problem.objective = [&](const std::vector<double>& x) { return replays.objective(x); };
   add_base_start(problem, o);
   const Minimum best = minimize(problem, o.search);
 
   QlvFit out = fitted(best, o, relaxation, tension, dt_fitted);
   for (std::size_t k = 0; k < out.curves.size(); ++k) {
-    out.curves[k].searched_points =
-        k < sr.size() ? sr[k].time_ms.size() : dt[k - sr.size()].time_ms.size();
+    out.curves[k].searched_points = replays.curves[k].time_ms.size();
   }
+  out.x = best.x;
+  out.uncertainty = replays.intervals(out, relaxation, dt_fitted, problem);
   return out;
 }
 

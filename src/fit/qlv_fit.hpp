@@ -9,6 +9,7 @@
 
 #include "fit/lab_curve.hpp"
 #include "fit/optimizer.hpp"
+#include "fit/uncertainty.hpp"
 #include "material/qlv_ogden_damage.hpp"
 
 namespace dermadyn::fit {
@@ -34,6 +35,12 @@ struct QlvFitOptions {
   /// The search runs on each curve thinned to this fraction of its ranges (thinned(): curves
   /// of more than kThinAbove points; 0: every point); the reports are on every point.
   double thin_fraction = 1e-3;
+  /// Each curve of a family weighs the same in the fit (its points' weights scaled by the
+  /// family's mean sample count over the curve's): n specimens count equally whatever their
+  /// lengths. false: every sample counts the same (a long record outweighs a short one).
+  bool equal_curve_weights = true;
+  /// The level of the parameters' intervals (linearised; see uncertainty.hpp).
+  double confidence = 0.95;
 };
 
 struct CurveFit {
@@ -50,7 +57,15 @@ struct QlvFit {
   std::vector<CurveFit> curves;
   double objective;
   int evaluations;
+  /// Intervals and correlations of the searched vector, in the order mu_1..mu_N,
+  /// alpha_1..alpha_N, g_1..g_P (names "mu_1_MPa", "alpha_1", "g_1", ...): linearised.
+  Uncertainty uncertainty;
+  std::vector<double> x; ///< the searched vector at the minimum, in that order
 };
+
+/// The names of the searched vector for `ogden_terms` terms and `prony_terms` rates.
+[[nodiscard]] std::vector<std::string> qlv_parameter_names(int ogden_terms,
+                                                           std::size_t prony_terms);
 
 /// Throws std::invalid_argument without curves of both families, for fewer than 1 or more
 /// than 4 Ogden terms, or no Prony rates.

@@ -1,0 +1,254 @@
+// g++ 12 reports Eigen's AVX-512 kernels for dynamic-size matrices as "maybe uninitialized"
+// (a false positive inside avx512fintrin.h; -Wuninitialized in the sanitizer build).
+#if defined(__GNUC__) && !defined(__clang__) // GCC's own warning (clang, the fuzz build, lacks it)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+
+#include "fit/uncertainty.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+namespace dermadyn::fit {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool admissible(const std::vector<double>& r, std::size_t n) {
+  return r.size() == n &&
+         std::all_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); });
+}
+
+/// dr/dx_j by central differences, one-sided where x_j +- h leaves the bounds; empty when the
+/// law cannot follow at any of the points needed.
+std::vector<double> jacobian_column(const LinearisedProblem& p, const std::vector<double>& r0,
+                                    std::size_t j) {
+  const double h = p.step[j];
+  const bool up = p.x[j] + h <= p.upper[j];
+  const bool down = p.x[j] - h >= p.lower[j];
+  std::vector<double> plus = p.x;
+  std::vector<double> minus = p.x;
+  plus[j] += up ? h : 0.0;
+  minus[j] -= down ? h : 0.0;
+  const std::vector<double> rp = up ? p.residuals(plus) : r0;
+  const std::vector<double> rm = down ? p.residuals(minus) : r0;
+  const double span = plus[j] - minus[j];
+  if (span <= 0.0 || !admissible(rp, r0.size()) || !admissible(rm, r0.size())) {
+    return {};
+  }
+  std::vector<double> column(r0.size());
+  for (std::size_t i = 0; i < r0.size(); ++i) {
+    column[i] = (rp[i] - rm[i]) / span;
+  }
+  return column;
+}
+
+/// Value, standard error, interval and correlations from a covariance (NaN rows stay NaN).
+Uncertainty from_covariance(const Eigen::MatrixXd& v, const LinearisedProblem& p, double z) {
+  Uncertainty out;
+  const auto n = static_cast<std::size_t>(v.rows());
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    const double se = v(jj, jj) >= 0.0 ? std::sqrt(v(jj, jj)) : kNaN;
+    const double lo = std::isfinite(se) ? std::max(p.lower[j], p.x[j] - z * se) : kNaN;
+    const double hi = std::isfinite(se) ? std::min(p.upper[j], p.x[j] + z * se) : kNaN;
+    out.parameters.push_back({p.names[j], p.x[j], se, lo, hi});
+  }
+  out.correlation.assign(n, std::vector<double>(n, kNaN));
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double sj = out.parameters[j].standard_error;
+      const double sk = out.parameters[k].standard_error;
+      if (std::isfinite(sj) && std::isfinite(sk) && sj > 0.0 && sk > 0.0) {
+        out.correlation[j][k] =
+            v(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) / (sj * sk);
+      }
+    }
+  }
+  return out;
+}
+
+/// A^+ of the unit-diagonal-scaled A, with the parameters involved in a direction the data do
+/// not determine marked.
+Eigen::MatrixXd scaled_pseudo_inverse(const Eigen::MatrixXd& a, std::vector<bool>& undetermined) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const double cut = 1e-10 * lambda.cwiseAbs().maxCoeff();
+  Eigen::MatrixXd inverse = Eigen::MatrixXd::Zero(a.rows(), a.cols());
+  for (Eigen::Index k = 0; k < lambda.size(); ++k) {
+    const Eigen::VectorXd u = eig.eigenvectors().col(k);
+    if (lambda(k) > cut) {
+      inverse += u * u.transpose() / lambda(k);
+      continue;
+    }
+    for (Eigen::Index j = 0; j < u.size(); ++j) {
+      if (std::abs(u(j)) > 1e-3) {
+        undetermined[static_cast<std::size_t>(j)] = true;
+      }
+    }
+  }
+  return inverse;
+}
+
+void check_lengths(const LinearisedProblem& p) {
+  const std::size_t n = p.x.size();
+  if (p.lower.size() != n || p.upper.size() != n || p.step.size() != n || p.names.size() != n ||
+      p.objective_weight.size() != p.score_variance.size()) {
+    throw std::invalid_argument("linearised_intervals: expected inputs of equal lengths");
+  }
+}
+
+} // namespace
+
+ResidualStatistics residual_statistics(std::span<const double> r) {
+  const std::size_t n = r.size();
+  double ss = 0.0;
+  for (const double v : r) {
+    ss += v * v;
+  }
+  const double variance = n > 0 ? ss / static_cast<double>(n) : 0.0;
+  if (n < 16 || variance <= 0.0) {
+    return {variance, 1.0};
+  }
+  const auto b = static_cast<std::size_t>(std::sqrt(static_cast<double>(n)));
+  const std::size_t batches = n / b;
+  double sum_means2 = 0.0;
+  for (std::size_t k = 0; k < batches; ++k) {
+    double s = 0.0;
+    for (std::size_t i = k * b; i < (k + 1) * b; ++i) {
+      s += r[i];
+    }
+    const double mean = s / static_cast<double>(b);
+    sum_means2 += mean * mean;
+  }
+  const double tau = static_cast<double>(b) * sum_means2 / static_cast<double>(batches) / variance;
+  return {variance, std::max(1.0, tau)};
+}
+
+double normal_quantile(double confidence) {
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw std::invalid_argument(
+        fmt::format("confidence: expected a level in (0, 1), found {}", confidence));
+  }
+  // z with erf(z / sqrt 2) = confidence, by bisection (erf is monotonic; 200 halvings of
+  // [0, 40] reach the double's resolution).
+  double lo = 0.0;
+  double hi = 40.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erf(mid / std::sqrt(2.0)) < confidence ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Uncertainty linearised_intervals(const LinearisedProblem& p, double confidence) {
+  check_lengths(p);
+  const double z = normal_quantile(confidence);
+  const auto n = static_cast<Eigen::Index>(p.x.size());
+  const std::vector<double> r0 = p.residuals(p.x);
+  std::vector<bool> undetermined(p.x.size(), false);
+  if (!admissible(r0, p.objective_weight.size())) { // nothing to linearise: all undetermined
+    Uncertainty out = from_covariance(Eigen::MatrixXd::Constant(n, n, kNaN), p, z);
+    out.confidence = confidence;
+    out.method = "linearised at the minimum: the law cannot follow the curves there";
+    return out;
+  }
+  Eigen::MatrixXd jac(static_cast<Eigen::Index>(r0.size()), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::vector<double> column = jacobian_column(p, r0, static_cast<std::size_t>(j));
+    undetermined[static_cast<std::size_t>(j)] = column.empty();
+    for (Eigen::Index i = 0; i < jac.rows(); ++i) {
+      jac(i, j) = column.empty() ? 0.0 : column[static_cast<std::size_t>(i)];
+    }
+  }
+  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), jac.rows());
+  const Eigen::Map<const Eigen::VectorXd> b(p.score_variance.data(), jac.rows());
+  Eigen::MatrixXd info = jac.transpose() * a.asDiagonal() * jac;
+  const Eigen::MatrixXd score = jac.transpose() * b.asDiagonal() * jac;
+  Eigen::VectorXd d = info.diagonal().cwiseSqrt();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!(d(j) > 0.0)) {
+      undetermined[static_cast<std::size_t>(j)] = true;
+      d(j) = 1.0;
+    }
+  }
+  const Eigen::MatrixXd inverse = scaled_pseudo_inverse(
+      d.asDiagonal().inverse() * info * d.asDiagonal().inverse(), undetermined);
+  const Eigen::MatrixXd scaled_score = d.asDiagonal().inverse() * score * d.asDiagonal().inverse();
+  Eigen::MatrixXd v =
+      d.asDiagonal().inverse() * (inverse * scaled_score * inverse) * d.asDiagonal().inverse();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (undetermined[static_cast<std::size_t>(j)]) {
+      v.row(j).setConstant(kNaN);
+      v.col(j).setConstant(kNaN);
+    }
+  }
+  Uncertainty out = from_covariance(v, p, z);
+  out.confidence = confidence;
+  out.method = "linearised at the minimum (Wald intervals from the sandwich covariance, each "
+               "record's residual variance and autocorrelation time by batch means)";
+  return out;
+}
+
+Uncertainty bootstrap_intervals(const std::vector<std::vector<double>>& samples,
+                                const std::vector<double>& x, const std::vector<std::string>& names,
+                                double confidence) {
+  (void)normal_quantile(confidence); // checks the level
+  const std::size_t n = x.size();
+  if (samples.size() < 2 || names.size() != n ||
+      std::any_of(samples.begin(), samples.end(),
+                  [n](const std::vector<double>& s) { return s.size() != n; })) {
+    throw std::invalid_argument("bootstrap_intervals: expected at least 2 samples of the "
+                                "parameter vector's length");
+  }
+  const auto m = static_cast<double>(samples.size());
+  std::vector<double> mean(n, 0.0);
+  for (const std::vector<double>& s : samples) {
+    for (std::size_t j = 0; j < n; ++j) {
+      mean[j] += s[j] / m;
+    }
+  }
+  Eigen::MatrixXd v =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (const std::vector<double>& s : samples) {
+    for (std::size_t j = 0; j < n; ++j) {
+      for (std::size_t k = 0; k < n; ++k) {
+        v(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) +=
+            (s[j] - mean[j]) * (s[k] - mean[k]) / (m - 1.0);
+      }
+    }
+  }
+  LinearisedProblem bounds; // for from_covariance's names and values; the intervals are replaced
+  bounds.x = x;
+  bounds.names = names;
+  bounds.lower.assign(n, -std::numeric_limits<double>::infinity());
+  bounds.upper.assign(n, std::numeric_limits<double>::infinity());
+  Uncertainty out = from_covariance(v, bounds, normal_quantile(confidence));
+  for (std::size_t j = 0; j < n; ++j) {
+    std::vector<double> column;
+    for (const std::vector<double>& s : samples) {
+      column.push_back(s[j]);
+    }
+    std::sort(column.begin(), column.end());
+    const auto at = [&](double q) { // linear interpolation between order statistics
+      const double pos = q * (m - 1.0);
+      const auto i = static_cast<std::size_t>(std::floor(pos));
+      const std::size_t k = std::min(i + 1, column.size() - 1);
+      return column[i] + (pos - static_cast<double>(i)) * (column[k] - column[i]);
+    };
+    out.parameters[j].lower = std::min(x[j], at(0.5 * (1.0 - confidence)));
+    out.parameters[j].upper = std::max(x[j], at(0.5 * (1.0 + confidence)));
+  }
+  out.confidence = confidence;
+  out.method = fmt::format("bootstrap over specimens ({} refits to curves drawn with "
+                           "replacement; percentile intervals)",
+                           samples.size());
+  return out;
+}
+
+} // namespace dermadyn::fit
