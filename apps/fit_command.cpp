@@ -14,6 +14,7 @@
 ///     dermadyn fit muscle --case relax.yaml --stiffening-alpha -20 --out m.yaml
 
 #include "apps/commands.hpp"
+#include "apps/fit_common.hpp"
 #include "calibrate/muscle_fit.hpp"
 #include "fit/compression_fit.hpp"
 #include "fit/damage_fit.hpp"
@@ -40,157 +41,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-struct FitArgs {
-  std::vector<std::string> relaxation;
-  std::vector<std::string> tension;
-  std::string one_tension;
-  std::string compression;
-  std::string params;
-  std::string base = "skin-average";
-  int ogden_terms = 1;
-  std::string signs = "free";
-  std::vector<double> prony_rates{0.1, 1.0, 10.0, 100.0, 1000.0};
-  std::string tension_range = "max-tangent";
-  int starts = 8;
-  int max_evaluations = 4000;
-  double thin_percent = 0.1;
-  std::string points;
-  std::string x_column = "x";
-  std::string y_column = "y";
-  std::string material = "skin-average";
-  double noise_percent = 2.0;
-  unsigned long long seed = 1;
-  std::string out;
-};
-
-/// A YAML double-quoted scalar's content: backslashes and quotes escaped.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '\\' || c == '"') {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out;
-}
-
-std::string utc_now() {
-  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
-}
-
-material::QlvOgdenDamageParameters skin_parameters(const std::string& which, const char* flag) {
-  const material::Material m = io::resolve_material(which);
-  const auto* skin = std::get_if<material::QlvOgdenDamage>(&m);
-  if (skin == nullptr) {
-    throw io::InputError(flag, 0, "law", "a qlv-ogden-damage material",
-                         fmt::format("{} ({})", which, material::law_key(m)));
-  }
-  return skin->parameters();
-}
-
-/// One line per curve: "file: N-RMSE x.xx % over n points".
-struct CurveReport {
-  std::string path;
-  double nrmse;
-  std::size_t points;
-  std::size_t searched_points = 0; ///< fewer than `points`: the search ran on them, thinned
-};
-
-/// ", searched on K thinned points" when the search replayed fewer points than the report.
-std::string searched_text(const CurveReport& e, const char* format) {
-  return e.searched_points > 0 && e.searched_points < e.points
-             ? fmt::format(fmt::runtime(format), e.searched_points)
-             : std::string();
-}
-
-/// The material file with its provenance block, and the curves for plotting.
-void write_result(
-    const FitArgs& a, const std::string& tool, const std::string& options,
-    const material::Material& m, const std::vector<CurveReport>& errors, double wall_s,
-    const std::vector<std::pair<const fit::LabCurve*, const std::vector<double>*>>& curves) {
-  std::string text = io::material_yaml(m);
-  text += fmt::format("provenance:  # how this file was made\n  tool: \"dermadyn fit {}\"\n"
-                      "  date: \"{}\"\n  options: \"{}\"\n  wall_s: {:.3g}\n  data:\n",
-                      tool, utc_now(), escaped(options), wall_s);
-  for (const CurveReport& e : errors) {
-    text += fmt::format("    - {{file: \"{}\", nrmse: {:.5g}, points: {}{}}}\n", escaped(e.path),
-                        e.nrmse, e.points, searched_text(e, ", searched_points: {}"));
-  }
-  io::write_file(a.out, text);
-  const fs::path dir = a.out + ".curves";
-  fs::create_directories(dir);
-  std::vector<std::string> names;
-  for (const auto& [curve, model] : curves) {
-    std::vector<double> padded = *model; // NaN where the law stopped early
-    padded.resize(curve->time_ms.size(), NAN);
-    std::string name = fs::path(curve->path).stem().string();
-    if (std::find(names.begin(), names.end(), name) != names.end()) {
-      name += fmt::format("-{}", names.size() + 1); // two files of one name in other folders
-    }
-    names.push_back(name);
-    io::write_table(dir / (name + ".csv"),
-                    {"time_ms", "stretch", "true_stress_MPa", "model_true_stress_MPa"},
-                    {curve->time_ms, curve->stretch, curve->true_stress_MPa, padded});
-  }
-  for (const CurveReport& e : errors) {
-    fmt::print("  {}: N-RMSE {:.2f} % over {} points{}\n", e.path, 100.0 * e.nrmse, e.points,
-               searched_text(e, " (the search on {} of them, thinned)"));
-  }
-  fmt::print("wrote {} and {}/ in {:.1f} s (plot: /usr/bin/python3 scripts/plot_fit.py --out "
-             "{}.png {})\n",
-             a.out, dir.string(), wall_s, a.out, dir.string());
-}
-
-std::vector<fit::LabCurve> read_all(const std::vector<std::string>& paths, fit::Family family) {
-  std::vector<fit::LabCurve> curves;
-  for (const std::string& p : paths) {
-    curves.push_back(fit::read_lab_curve(p, family));
-  }
-  return curves;
-}
-
-int run_qlv(const FitArgs& a) {
-  const auto start = Clock::now();
-  fit::QlvFitOptions o;
-  o.ogden_terms = a.ogden_terms;
-  o.signs = fit::parse_signs(a.signs);
-  o.prony_rates_per_s = a.prony_rates;
-  if (a.tension_range != "max-tangent" && a.tension_range != "all") {
-    throw io::InputError("--tension-range", 0, "tension-range", "max-tangent or all",
-                         "'" + a.tension_range + "'");
-  }
-  o.tension_range =
-      a.tension_range == "all" ? fit::TensionRange::all : fit::TensionRange::max_tangent;
-  o.base = skin_parameters(a.base, "--base");
-  o.base.name = fs::path(a.out).stem().string();
-  o.search = {a.starts, a.max_evaluations, 1e-8};
-  o.thin_fraction = a.thin_percent / 100.0;
-  const std::vector<fit::LabCurve> sr = read_all(a.relaxation, fit::Family::relaxation);
-  const std::vector<fit::LabCurve> dt = read_all(a.tension, fit::Family::tension);
-  fit::QlvFit f = fit::fit_qlv(sr, dt, o);
-  f.parameters.source = fmt::format(
-      "dermadyn fit qlv on {} relaxation and {} tension curves; density, Poisson ratio and the "
-      "damage block (switched off until `dermadyn fit damage`) from {}",
-      sr.size(), dt.size(), a.base);
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  std::vector<CurveReport> errors;
-  std::vector<std::pair<const fit::LabCurve*, const std::vector<double>*>> curves;
-  for (std::size_t i = 0; i < f.curves.size(); ++i) {
-    errors.push_back(
-        {f.curves[i].path, f.curves[i].nrmse, f.curves[i].points, f.curves[i].searched_points});
-    curves.emplace_back(i < sr.size() ? &sr[i] : &dt[i - sr.size()], &f.curves[i].model_stress_MPa);
-  }
-  fmt::print("fit qlv: {} evaluations; objective {:.4g}\n", f.evaluations, f.objective);
-  const std::string options =
-      fmt::format("--ogden-terms {} --signs {} --prony-rates-per-s {} --tension-range {} --base {} "
-                  "--starts {} --max-evaluations {} --thin-percent {}",
-                  a.ogden_terms, a.signs, fmt::join(a.prony_rates, ","), a.tension_range, a.base,
-                  a.starts, a.max_evaluations, a.thin_percent);
-  write_result(a, "qlv", options, material::QlvOgdenDamage(f.parameters), errors, wall, curves);
-  return 0;
-}
 
 int run_damage(const FitArgs& a) {
   const auto start = Clock::now();
@@ -439,7 +289,31 @@ void add_fit_command(CLI::App& app, Action& action) {
                   "its stretch range and peak stress (0: every point); reports use every point")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
-  qlv->add_option("--out", a->out, "the fitted material file (.yaml)")->required();
+  qlv->add_option("--combine", a->combine,
+                  "n specimens: all (every curve, each of a family with equal weight) | "
+                  "corridor (the arc-length corridor's mean of each family)")
+      ->capture_default_str();
+  qlv->add_flag("--bounds", a->bounds,
+                "also the upper- and lower-bound sets, fitted to the corridor's bounds "
+                "(OUT-upper.yaml, OUT-lower.yaml; at least 2 specimens of each family)");
+  qlv->add_option("--intervals", a->intervals,
+                  "linearised (the sandwich covariance at the minimum) | bootstrap (over "
+                  "specimens: at least 3 of each family)")
+      ->capture_default_str();
+  qlv->add_option("--resamples", a->resamples, "refits of the bootstrap")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 100000));
+  qlv->add_option("--seed", a->seed, "the bootstrap's draws")->capture_default_str();
+  qlv->add_option("--confidence", a->confidence, "level of the intervals")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 0.999));
+  qlv->add_flag("--no-plots", a->no_plots, "skip OUT.png (the report and material file only)");
+  qlv->add_option("--python", a->python, "the interpreter of scripts/plot_fit.py")
+      ->capture_default_str();
+  qlv->add_option("--out", a->out,
+                  "the fitted material file (.yaml); OUT.report.md, OUT.png and OUT.curves/ "
+                  "next to it")
+      ->required();
   common(qlv);
   qlv->callback([a, &action] { action = [a] { return run_qlv(*a); }; });
 

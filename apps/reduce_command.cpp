@@ -1,8 +1,10 @@
 /// dermadyn data reduce — raw tension records to stress-stretch curves, as the source's ch. 3
 /// reduced its dogbone tests: one specimen file per record (io/specimen_file.hpp: geometry,
 /// the record's columns and units, the load-cell filter), each reduced to
-/// `OUT/<specimen>.csv` (time_ms, stretch, force_N, eng_stress_MPa, true_stress_MPa: what
-/// `dermadyn fit` and `data metrics` read) with its tension metrics in the same pass
+/// `OUT/<specimen>.csv` (time_ms, stretch, force_N, eng_stress_MPa,
+/// true_stress_incompressible_MPa = F lambda / A0: what `dermadyn fit` and `data metrics` read;
+/// the fit replays the law's sigma J against it, fit/lab_curve.hpp) with its tension metrics in the
+/// same pass
 /// (`OUT/metrics.json`: `specimens`, each with its metrics, orientation, geometry and every
 /// repair made to its record; `anisotropy`, when specimens of both orientations to Langer's
 /// lines are there, each metric of the parallel ones against the perpendicular ones by the
@@ -39,8 +41,9 @@ nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& 
   const io::Specimen s = io::read_specimen(file);
   const data::ReducedCurve c = io::reduce_specimen(s);
   const std::filesystem::path csv = out / (s.name + ".csv");
-  io::write_table(csv, {"time_ms", "stretch", "force_N", "eng_stress_MPa", "true_stress_MPa"},
-                  {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa});
+  io::write_table(
+      csv, {"time_ms", "stretch", "force_N", "eng_stress_MPa", "true_stress_incompressible_MPa"},
+      {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa});
   nlohmann::json j{{"specimen", s.name},
                    {"file", file},
                    {"curve", csv.string()},

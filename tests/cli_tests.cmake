@@ -177,7 +177,7 @@ file(WRITE ${OUT}/fit_nan.csv "time_ms,stretch,true_stress_MPa\n0,1,0\n1,1.1,nan
 cli_test(fit_bad_nan nonzero "fit_nan.csv:3: key 'true_stress_MPa': expected a finite number, found 'nan'"
          fit damage --tension ${OUT}/fit_nan.csv --params skin-average --out ${OUT}/x.yaml)
 file(WRITE ${OUT}/fit_no_stress.csv "time_ms,stretch,force_N\n0,1,0\n1,1.1,1\n2,1.2,2\n")
-cli_test(fit_bad_column nonzero "fit_no_stress.csv:1: key 'true_stress_MPa': expected a column 'true_stress_MPa', found columns time_ms, stretch, force_N"
+cli_test(fit_bad_column nonzero "fit_no_stress.csv:1: key 'true_stress_MPa': expected a column 'true_stress_MPa' .axial Cauchy stress. or 'true_stress_incompressible_MPa' .F lambda / A0, as dermadyn data reduce writes., found columns time_ms, stretch, force_N"
          fit qlv --relaxation ${OUT}/fit_no_stress.csv --tension ${OUT}/fit_no_stress.csv --out ${OUT}/x.yaml)
 cli_test(fit_bad_signs nonzero "--signs: expected free, mu-positive, alpha-positive, all-positive or all-negative, found 'positive'"
          fit qlv --relaxation ${DATA}/case_se.yaml --tension ${DATA}/case_se.yaml --signs positive --out ${OUT}/x.yaml)
@@ -362,3 +362,17 @@ add_test(NAME cli.data_reduce_synthetic_lab
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reduce_cli.sh $<TARGET_FILE:dermadyn> ${OUT}
                  ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(cli.data_reduce_synthetic_lab PROPERTIES LABELS fast)
+
+# Several specimens to table 9's three sets (issue 27 point 4) with intervals (point 3): three
+# synthetic specimens (skin-average, -upper, -lower at 1 % noise) fitted to the corridor's mean
+# with a bootstrap over specimens, and to its bounds; the three sets' small-strain shear moduli
+# (sum mu alpha / 2) in the order lower < average < upper, each set with its report and plot.
+add_test(NAME cli.fit_specimens_corridor_bounds
+         COMMAND bash -c "set -e; d=${OUT}/specimens; rm -rf $d; for s in average upper lower; do ${DERMADYN} fit synthesize --material skin-$s --noise-percent 1 --seed 5 --out $d/$s > /dev/null; done; ${EXPECT} 0 'intervals: bootstrap over specimens .1[0-9] refits' -- ${DERMADYN} fit qlv --relaxation $d/average/relaxation.csv $d/upper/relaxation.csv $d/lower/relaxation.csv --tension $d/average/tension.csv $d/upper/tension.csv $d/lower/tension.csv --combine corridor --bounds --intervals bootstrap --resamples 10 --starts 1 --max-evaluations 800 --out $d/skin.yaml; for f in skin skin-upper skin-lower; do test -s $d/$f.yaml.report.md && test -s $d/$f.yaml.png && grep -q 'uncertainty:' $d/$f.yaml; done; ${PY} -c \"import re,sys; g=lambda f: (lambda t: float(re.search(r'mu_MPa: .([-0-9.e]+)', t).group(1))*float(re.search(r'alpha: .([-0-9.e]+)', t).group(1))/2)(open('$d/'+f+'.yaml').read()); lo,av,up=g('skin-lower'),g('skin'),g('skin-upper'); print(lo,av,up); sys.exit(not lo < av < up)\"")
+set_tests_properties(cli.fit_specimens_corridor_bounds PROPERTIES LABELS fast)
+cli_test(fit_bad_bootstrap_one_specimen nonzero "--intervals: key 'intervals': expected at least 3 relaxation and 3 tension curves for a bootstrap over specimens .or --intervals linearised., found 1 relaxation and 1 tension curves"
+         fit qlv --relaxation ${OUT}/fit_small.csv --tension ${OUT}/fit_small.csv --intervals bootstrap --out ${OUT}/x.yaml)
+cli_test(fit_bad_bounds_one_specimen nonzero "--bounds: key 'bounds': expected at least 2 relaxation and 2 tension curves"
+         fit qlv --relaxation ${OUT}/fit_small.csv --tension ${OUT}/fit_small.csv --bounds --out ${OUT}/x.yaml)
+cli_test(fit_bad_combine nonzero "--combine: key 'combine': expected all or corridor, found 'mean'"
+         fit qlv --relaxation ${OUT}/fit_small.csv --tension ${OUT}/fit_small.csv --combine mean --out ${OUT}/x.yaml)

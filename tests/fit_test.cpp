@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <random>
 
 namespace dermadyn::fit {
 namespace {
@@ -202,6 +203,49 @@ TEST(FitThinning, TheWeightedSumsOfAThinnedRecordAreTheRecordsSums) {
   const double on_thin = sse(thin, replay(other, thin));
   EXPECT_NEAR(on_thin / on_full, 1.0, 0.03) << on_thin << " against " << on_full;
   EXPECT_EQ(thinned(full, 0.0).time_ms.size(), full.time_ms.size()); // 0: every point
+}
+
+TEST(FitThinning, ANoisyRecordThinsToMeansThatAverageItsNoise) {
+  const material::Material truth = material::builtin("skin-average");
+  const LabCurve clean = full_rate_relaxation(truth);
+  LabCurve noisy = clean;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.002); // 0.2 % of a 1 MPa peak, as a load cell's
+  for (double& s : noisy.true_stress_MPa) {
+    s += noise(rng);
+  }
+  // At 0.1 % of the peak the bound is below the noise: sampling would keep most points. Each
+  // bound is at least 3 noise SDs, so it keeps few, and each is the mean of its samples.
+  const LabCurve thin = thinned(noisy, 1e-3);
+  ASSERT_LT(thin.time_ms.size(), clean.time_ms.size() / 20) << "of " << clean.time_ms.size();
+  const std::vector<double> model = replay(truth, thin);
+  double worst = 0.0; // the means' error in noise SDs of a mean of their samples
+  for (std::size_t i = 1; i + 1 < thin.time_ms.size(); ++i) {
+    const double sd_mean = 0.002 / std::sqrt(thin.weight_of(i));
+    worst = std::max(worst, std::abs(thin.true_stress_MPa[i] - model[i]) / std::max(sd_mean, 2e-4));
+  }
+  EXPECT_LT(worst, 6.0);
+}
+
+TEST(Fit, ACurveInTheIncompressibleMeasureIsReplayedAsSigmaJ) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "dermadyn_fit_incompressible_measure.csv").string();
+  {
+    std::ofstream f(path);
+    f << "time_ms,stretch,true_stress_incompressible_MPa\n0,1,0\n1,1.2,1\n2,1.4,4\n";
+  }
+  const LabCurve c = read_lab_curve(path, Family::tension);
+  EXPECT_EQ(c.measure, StressMeasure::incompressible);
+  const material::Material law = material::builtin("skin-average");
+  const point::PointRun run =
+      point::run_history(law, point::Lateral::free_uniaxial, c.time_ms, c.stretch);
+  const std::vector<double> model = replay(law, c);
+  ASSERT_EQ(model.size(), run.rows.size());
+  EXPECT_DOUBLE_EQ(model.back(), run.rows.back().true_stress_MPa * run.rows.back().J);
+  EXPECT_GT(run.rows.back().J, 1.04); // nu 0.435: the two measures differ by 4.5 % at 1.4
+  LabCurve cauchy = c;
+  cauchy.measure = StressMeasure::cauchy;
+  EXPECT_DOUBLE_EQ(replay(law, cauchy).back(), run.rows.back().true_stress_MPa);
 }
 
 } // namespace

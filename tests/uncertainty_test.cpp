@@ -132,6 +132,41 @@ TEST(Uncertainty, IntervalsHoldTheTruthUnderCorrelatedNoiseAndNaiveOnesDoNot) {
               covered, seeds, covered_naive);
 }
 
+TEST(Uncertainty, GaussNewtonFinishesALeastSquaresMinimumAndRespectsBounds) {
+  std::vector<double> y = ar1(40, 0.0, 0.1, 9);
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    y[i] += 2.0 - 0.05 * static_cast<double>(i);
+  }
+  LinearisedProblem p = line_problem(y, 0.01);
+  const auto sse = [&p](const std::vector<double>& q) {
+    double s = 0.0;
+    for (const double r : p.residuals(q)) {
+      s += r * r;
+    }
+    return s;
+  };
+  p.x = {1.5, 0.0}; // far from the minimum: one step of a linear problem reaches it
+  const std::vector<double> x = gauss_newton_polish(p, sse, 5);
+  const std::vector<double> exact = ols(y);
+  EXPECT_NEAR(x[0], exact[0], 1e-7);
+  EXPECT_NEAR(x[1], exact[1], 1e-9);
+  // With the slope bounded below at 0 and started there, it stays; the intercept moves to the
+  // mean, and its interval at the slope's bound is one-sided.
+  p.lower = {-1e9, 0.0};
+  p.x = {0.0, 0.0};
+  const std::vector<double> held = gauss_newton_polish(p, sse, 5);
+  EXPECT_EQ(held[1], 0.0);
+  double mean = 0.0;
+  for (const double v : y) {
+    mean += v / static_cast<double>(y.size());
+  }
+  EXPECT_NEAR(held[0], mean, 1e-7);
+  p.x = held;
+  const ParameterInterval slope = linearised_intervals(p, 0.95).parameters[1];
+  EXPECT_EQ(slope.lower, 0.0);
+  EXPECT_GT(slope.upper, 0.0);
+}
+
 TEST(Uncertainty, ADirectionTheDataDoNotDetermineLeavesNaN) {
   LinearisedProblem p;
   p.residuals = [](const std::vector<double>& q) { // only q0 + q1 matters; q2 is a line's slope

@@ -12,6 +12,14 @@ namespace dermadyn::fit {
 
 enum class Family { relaxation, tension, compression };
 
+/// What a curve's stress is: the axial Cauchy stress (force over the current section: the point
+/// driver's true_stress_MPa), or force times stretch over the original section, F lambda / A0
+/// (the lab's "true stress" under an assumed constant volume: `dermadyn data reduce`'s
+/// true_stress_incompressible_MPa). The law is compressible (nu 0.435: J = 1.05 at lam 1.47), so
+/// the two differ by J, and the replay gives the model's stress in the curve's own measure
+/// (sigma, or sigma J = P lambda).
+enum class StressMeasure { cauchy, incompressible };
+
 struct LabCurve {
   std::string path;
   Family family;
@@ -22,6 +30,7 @@ struct LabCurve {
   /// to each kept neighbour): the fit's sums weight each point by it, so that they stay sums
   /// over the record. Empty: every point is one sample.
   std::vector<double> weight = {};
+  StressMeasure measure = StressMeasure::cauchy;
   /// The weight of point i.
   [[nodiscard]] double weight_of(std::size_t i) const { return weight.empty() ? 1.0 : weight[i]; }
 };
@@ -31,17 +40,24 @@ inline constexpr std::size_t kThinAbove = 2000;
 
 /// The points of `curve` its piecewise-linear interpolation needs to keep every dropped point
 /// within `fraction` of the curve's stretch range (in stretch) and of its largest |stress| (in
-/// stress) (data::thin), with their weights; `curve` itself when it has at most kThinAbove
-/// points or `fraction` is 0.
+/// stress) (data::thin), with their weights. A uniformly sampled curve (a lab's record) is
+/// thinned within 3 noise SDs of each channel where that is more (the SD from the second
+/// differences, so that a noisy record is not kept whole), and each point but the first and
+/// last is the mean (time, stretch, stress) of the samples it stands for, so that their noise
+/// averages out; a curve of uneven steps (a model's output) keeps its samples as they are. `curve`
+/// itself when it has at most kThinAbove points or `fraction` is 0.
 [[nodiscard]] LabCurve thinned(const LabCurve& curve, double fraction);
 
 /// Reads a CSV with the point driver's columns `time_ms,stretch,true_stress_MPa` (others are
-/// ignored). Time must increase; the first row must be at stretch 1 (the unloaded specimen);
-/// times are shifted to start at 0. Throws io::InputError naming file, line and column.
+/// ignored), or `time_ms,stretch,true_stress_incompressible_MPa` (`dermadyn data reduce`'s: the
+/// curve's measure is then StressMeasure::incompressible). Time must increase; the first row must
+/// be at stretch 1 (the unloaded specimen); times are shifted to start at 0. Throws io::InputError
+/// naming file, line and column.
 [[nodiscard]] LabCurve read_lab_curve(const std::string& path, Family family);
 
-/// The axial true stress of `material` replayed along the curve's history (uniaxial: lateral
-/// stresses solved to zero), one value per point; shorter if the law cannot follow the path.
+/// The axial stress of `material` replayed along the curve's history (uniaxial: lateral
+/// stresses solved to zero), in the curve's measure (Cauchy sigma, or sigma J), one per point;
+/// shorter if the law cannot follow the path.
 [[nodiscard]] std::vector<double> replay(const material::Material& material, const LabCurve& curve);
 
 /// Normalised root-mean-square error RMSE / mean(|reference|) over the common points (the

@@ -266,9 +266,7 @@ struct Replays {
   [[nodiscard]] Uncertainty intervals(const QlvFit& fit, const std::vector<LabCurve>& sr,
                                       const std::vector<LabCurve>& dt,
                                       const Problem& problem) const {
-    LinearisedProblem lp;
-    lp.residuals = [this](const std::vector<double>& x) { return residuals(x); };
-    lp.objective_weight = a;
+    LinearisedProblem lp = linearised(fit.x, problem);
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::vector<double>& data =
           k < sr.size() ? sr[k].true_stress_MPa : dt[k - sr.size()].true_stress_MPa;
@@ -284,14 +282,39 @@ struct Replays {
                                     st.correlation_samples);
       }
     }
-    lp.x = fit.x;
+    return linearised_intervals(lp, o.confidence);
+  }
+
+  /// The least-squares problem at x (score variances left to the caller).
+  [[nodiscard]] LinearisedProblem linearised(const std::vector<double>& x,
+                                             const Problem& problem) const {
+    LinearisedProblem lp;
+    lp.residuals = [this](const std::vector<double>& y) { return residuals(y); };
+    lp.objective_weight = a;
+    lp.x = x;
     lp.lower = problem.lower;
     lp.upper = problem.upper;
     for (const double h : problem.initial_step) {
       lp.step.push_back(1e-3 * h);
     }
     lp.names = qlv_parameter_names(o.ogden_terms, o.prony_rates_per_s.size());
-    return linearised_intervals(lp, o.confidence);
+    return lp;
+  }
+
+  /// The search's minimum finished by Gauss-Newton steps within the constraints.
+  [[nodiscard]] std::vector<double> polished(const std::vector<double>& x,
+                                             const Problem& problem) const {
+    LinearisedProblem lp = linearised(x, problem);
+    lp.score_variance.assign(a.size(), 0.0);
+    const auto feasible_objective = [&](const std::vector<double>& y) {
+      for (const Inequality& c : problem.inequalities) {
+        if (c(y) > 0.0) {
+          return std::numeric_limits<double>::infinity();
+        }
+      }
+      return objective(y);
+    };
+    return gauss_newton_polish(lp, feasible_objective, 5);
   }
 };
 
@@ -347,7 +370,9 @@ QlvFit fit_qlv(const std::vector<LabCurve>& relaxation, const std::vector<LabCur
   Problem problem = search_space(o);
   problem.objective = [&](const std::vector<double>& x) { return replays.objective(x); };
   add_base_start(problem, o);
-  const Minimum best = minimize(problem, o.search);
+  Minimum best = minimize(problem, o.search);
+  best.x = replays.polished(best.x, problem);
+  best.value = replays.objective(best.x);
 
   QlvFit out = fitted(best, o, relaxation, tension, dt_fitted);
   for (std::size_t k = 0; k < out.curves.size(); ++k) {

@@ -17,11 +17,19 @@ void check_some(const std::vector<LabCurve>& curves, const char* what) {
   if (curves.empty()) {
     throw std::invalid_argument(fmt::format("{} corridor: expected at least one curve", what));
   }
+  for (const LabCurve& c : curves) {
+    if (c.measure != curves.front().measure) {
+      throw std::invalid_argument(fmt::format(
+          "{} corridor: expected curves of one stress measure, found {} (Cauchy true_stress_MPa) "
+          "and {} (true_stress_incompressible_MPa) of another",
+          what, curves.front().path, c.path));
+    }
+  }
 }
 
-LabCurve curve_of(const std::string& path, Family family, std::vector<double> t,
+LabCurve curve_of(const std::string& path, const LabCurve& like, std::vector<double> t,
                   std::vector<double> stretch, std::vector<double> stress) {
-  return {path, family, std::move(t), std::move(stretch), std::move(stress)};
+  return {path, like.family, std::move(t), std::move(stretch), std::move(stress), {}, like.measure};
 }
 
 } // namespace
@@ -61,9 +69,9 @@ SpecimenCorridor relaxation_corridor(const std::vector<LabCurve>& curves) {
     upper[i] = mean[i] + sd;
     lower[i] = mean[i] - sd;
   }
-  return {curve_of("relaxation-corridor-mean", Family::relaxation, t, stretch, mean),
-          curve_of("relaxation-corridor-upper", Family::relaxation, t, stretch, upper),
-          curve_of("relaxation-corridor-lower", Family::relaxation, t, stretch, lower)};
+  return {curve_of("relaxation-corridor-mean", curves.front(), t, stretch, mean),
+          curve_of("relaxation-corridor-upper", curves.front(), t, stretch, upper),
+          curve_of("relaxation-corridor-lower", curves.front(), t, stretch, lower)};
 }
 
 SpecimenCorridor tension_corridor(const std::vector<LabCurve>& curves,
@@ -74,16 +82,24 @@ SpecimenCorridor tension_corridor(const std::vector<LabCurve>& curves,
     xy.push_back({c.stretch, c.true_stress_MPa, c.time_ms});
   }
   const data::Corridor k = data::arc_length_corridor(xy, points_per_part);
-  const auto as_curve = [](const char* path, const data::XyCurve& c) {
-    return curve_of(path, Family::tension, c.t, c.x, c.y);
+  const auto as_curve = [&curves](const char* path, const data::XyCurve& c) {
+    return curve_of(path, curves.front(), c.t, c.x, c.y);
   };
   return {as_curve("tension-corridor-mean", k.average), as_curve("tension-corridor-upper", k.upper),
           as_curve("tension-corridor-lower", k.lower)};
 }
 
+QlvFit fit_specimens(const std::vector<LabCurve>& sr, const std::vector<LabCurve>& dt,
+                     const QlvFitOptions& options, Combine combine) {
+  if (combine == Combine::all) {
+    return fit_qlv(sr, dt, options);
+  }
+  return fit_qlv({relaxation_corridor(sr).average}, {tension_corridor(dt).average}, options);
+}
+
 Uncertainty bootstrap_qlv(const std::vector<LabCurve>& sr, const std::vector<LabCurve>& dt,
                           const QlvFitOptions& options, const QlvFit& fit, int resamples,
-                          std::uint64_t seed) {
+                          std::uint64_t seed, Combine combine) {
   if (sr.size() < 3 || dt.size() < 3 || resamples < 10) {
     throw std::invalid_argument(fmt::format(
         "bootstrap over specimens: expected at least 3 relaxation and 3 tension curves and 10 "
@@ -112,7 +128,7 @@ Uncertainty bootstrap_qlv(const std::vector<LabCurve>& sr, const std::vector<Lab
   for (std::ptrdiff_t b = 0; b < count; ++b) {
     const auto i = static_cast<std::size_t>(b);
     try {
-      samples[i] = fit_qlv(draws[i].first, draws[i].second, local).x;
+      samples[i] = fit_specimens(draws[i].first, draws[i].second, local, combine).x;
     } catch (const std::exception&) { // nothing may leave the parallel region
       samples[i].clear();
     }

@@ -73,23 +73,47 @@ Uncertainty from_covariance(const Eigen::MatrixXd& v, const LinearisedProblem& p
   return out;
 }
 
-/// A^+ of the unit-diagonal-scaled A, with the parameters involved in a direction the data do
-/// not determine marked.
-Eigen::MatrixXd scaled_pseudo_inverse(const Eigen::MatrixXd& a, std::vector<bool>& undetermined) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+/// A^+ of the unit-diagonal-scaled A over the parameters not `held` (their rows and columns
+/// zero), with the parameters involved in a direction the data do not determine marked.
+Eigen::MatrixXd scaled_pseudo_inverse(const Eigen::MatrixXd& a, const std::vector<bool>& held,
+                                      std::vector<bool>& undetermined) {
+  std::vector<Eigen::Index> free;
+  for (std::size_t j = 0; j < held.size(); ++j) {
+    if (!held[j]) {
+      free.push_back(static_cast<Eigen::Index>(j));
+    }
+  }
+  const auto m = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd inverse = Eigen::MatrixXd::Zero(a.rows(), a.cols());
+  if (m == 0) {
+    return inverse;
+  }
+  Eigen::MatrixXd sub(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index k = 0; k < m; ++k) {
+      sub(j, k) = a(free[static_cast<std::size_t>(j)], free[static_cast<std::size_t>(k)]);
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sub);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double cut = 1e-10 * lambda.cwiseAbs().maxCoeff();
-  Eigen::MatrixXd inverse = Eigen::MatrixXd::Zero(a.rows(), a.cols());
-  for (Eigen::Index k = 0; k < lambda.size(); ++k) {
+  Eigen::MatrixXd sub_inverse = Eigen::MatrixXd::Zero(m, m);
+  for (Eigen::Index k = 0; k < m; ++k) {
     const Eigen::VectorXd u = eig.eigenvectors().col(k);
     if (lambda(k) > cut) {
-      inverse += u * u.transpose() / lambda(k);
+      sub_inverse += u * u.transpose() / lambda(k);
       continue;
     }
-    for (Eigen::Index j = 0; j < u.size(); ++j) {
+    for (Eigen::Index j = 0; j < m; ++j) {
       if (std::abs(u(j)) > 1e-3) {
-        undetermined[static_cast<std::size_t>(j)] = true;
+        undetermined[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = true;
       }
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index k = 0; k < m; ++k) {
+      inverse(free[static_cast<std::size_t>(j)], free[static_cast<std::size_t>(k)]) =
+          sub_inverse(j, k);
     }
   }
   return inverse;
@@ -101,6 +125,112 @@ void check_lengths(const LinearisedProblem& p) {
       p.objective_weight.size() != p.score_variance.size()) {
     throw std::invalid_argument("linearised_intervals: expected inputs of equal lengths");
   }
+}
+
+/// The residuals at the minimum and their Jacobian.
+struct Linear {
+  bool admissible = false;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd jac;
+  std::vector<bool> undetermined; ///< no admissible difference for the parameter
+};
+
+Linear linearise(const LinearisedProblem& p) {
+  Linear lin;
+  const std::vector<double> r0 = p.residuals(p.x);
+  lin.admissible = admissible(r0, p.objective_weight.size());
+  if (!lin.admissible) {
+    return lin;
+  }
+  const auto n = static_cast<Eigen::Index>(p.x.size());
+  lin.r = Eigen::Map<const Eigen::VectorXd>(r0.data(), static_cast<Eigen::Index>(r0.size()));
+  lin.jac.resize(static_cast<Eigen::Index>(r0.size()), n);
+  lin.undetermined.assign(p.x.size(), false);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::vector<double> column = jacobian_column(p, r0, static_cast<std::size_t>(j));
+    lin.undetermined[static_cast<std::size_t>(j)] = column.empty();
+    for (Eigen::Index i = 0; i < lin.jac.rows(); ++i) {
+      lin.jac(i, j) = column.empty() ? 0.0 : column[static_cast<std::size_t>(i)];
+    }
+  }
+  return lin;
+}
+
+/// Parameters at (within 1e-9 of the range of) a bound.
+std::vector<bool> at_bound(const LinearisedProblem& p) {
+  std::vector<bool> active(p.x.size());
+  for (std::size_t j = 0; j < p.x.size(); ++j) {
+    const double tol = 1e-9 * (p.upper[j] - p.lower[j]);
+    active[j] = p.x[j] - p.lower[j] <= tol || p.upper[j] - p.x[j] <= tol;
+  }
+  return active;
+}
+
+/// A (info) and B (score) over the parameters not `held`, scaled to unit diagonal by d, and
+/// the parameters they cannot determine marked.
+struct Normal {
+  Eigen::MatrixXd inverse; ///< of the scaled A (pseudo-inverse; zero rows for held ones)
+  Eigen::MatrixXd score;   ///< scaled B
+  Eigen::VectorXd d;
+  std::vector<bool> undetermined;
+};
+
+Normal normal_equations(const Linear& lin, const LinearisedProblem& p,
+                        const std::vector<bool>& held) {
+  const auto n = lin.jac.cols();
+  Eigen::MatrixXd jac = lin.jac;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (held[static_cast<std::size_t>(j)]) {
+      jac.col(j).setZero();
+    }
+  }
+  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), jac.rows());
+  const Eigen::Map<const Eigen::VectorXd> b(p.score_variance.data(), jac.rows());
+  Normal ne;
+  ne.undetermined = lin.undetermined;
+  const Eigen::MatrixXd info = jac.transpose() * a.asDiagonal() * jac;
+  ne.d = info.diagonal().cwiseSqrt();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!(ne.d(j) > 0.0)) {
+      ne.undetermined[static_cast<std::size_t>(j)] = !held[static_cast<std::size_t>(j)];
+      ne.d(j) = 1.0;
+    }
+  }
+  const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
+  ne.inverse = scaled_pseudo_inverse(dinv * info * dinv, held, ne.undetermined);
+  ne.score = dinv * (jac.transpose() * b.asDiagonal() * jac) * dinv;
+  return ne;
+}
+
+/// The sandwich covariance of the parameters not `held` (NaN for the undetermined ones; zero
+/// for the held ones).
+Eigen::MatrixXd sandwich(const Linear& lin, const LinearisedProblem& p,
+                         const std::vector<bool>& held) {
+  const Normal ne = normal_equations(lin, p, held);
+  const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
+  Eigen::MatrixXd v = dinv * (ne.inverse * ne.score * ne.inverse) * dinv;
+  for (Eigen::Index j = 0; j < v.rows(); ++j) {
+    if (ne.undetermined[static_cast<std::size_t>(j)]) {
+      v.row(j).setConstant(kNaN);
+      v.col(j).setConstant(kNaN);
+    }
+  }
+  return v;
+}
+
+/// The Gauss-Newton step -A^+ J^T W r over the parameters not `held` (zero for those).
+Eigen::VectorXd gauss_newton_step(const Linear& lin, const LinearisedProblem& p,
+                                  const std::vector<bool>& held) {
+  const Normal ne = normal_equations(lin, p, held);
+  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), lin.jac.rows());
+  Eigen::MatrixXd jac = lin.jac;
+  for (Eigen::Index j = 0; j < jac.cols(); ++j) {
+    if (held[static_cast<std::size_t>(j)] || ne.undetermined[static_cast<std::size_t>(j)]) {
+      jac.col(j).setZero();
+    }
+  }
+  const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
+  return -(dinv * ne.inverse * dinv) * (jac.transpose() * (a.asDiagonal() * lin.r));
 }
 
 } // namespace
@@ -150,49 +280,65 @@ Uncertainty linearised_intervals(const LinearisedProblem& p, double confidence) 
   check_lengths(p);
   const double z = normal_quantile(confidence);
   const auto n = static_cast<Eigen::Index>(p.x.size());
-  const std::vector<double> r0 = p.residuals(p.x);
-  std::vector<bool> undetermined(p.x.size(), false);
-  if (!admissible(r0, p.objective_weight.size())) { // nothing to linearise: all undetermined
+  const Linear lin = linearise(p);
+  if (!lin.admissible) { // nothing to linearise: all undetermined
     Uncertainty out = from_covariance(Eigen::MatrixXd::Constant(n, n, kNaN), p, z);
     out.confidence = confidence;
     out.method = "linearised at the minimum: the law cannot follow the curves there";
     return out;
   }
-  Eigen::MatrixXd jac(static_cast<Eigen::Index>(r0.size()), n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const std::vector<double> column = jacobian_column(p, r0, static_cast<std::size_t>(j));
-    undetermined[static_cast<std::size_t>(j)] = column.empty();
-    for (Eigen::Index i = 0; i < jac.rows(); ++i) {
-      jac(i, j) = column.empty() ? 0.0 : column[static_cast<std::size_t>(i)];
+  // Every parameter free, also one at its bound: holding it there would narrow the others'
+  // intervals to those of a fit that knows it is 0, which understated the spread over 10 noise
+  // seeds up to 3.7 times (docs/theory.md section 10).
+  const std::vector<bool> active = at_bound(p);
+  Uncertainty out = from_covariance(sandwich(lin, p, std::vector<bool>(p.x.size(), false)), p, z);
+  for (std::size_t j = 0; j < p.x.size(); ++j) { // one-sided from the bound
+    ParameterInterval& e = out.parameters[j];
+    if (active[j] && std::isfinite(e.standard_error)) {
+      const bool low = p.x[j] - p.lower[j] <= p.upper[j] - p.x[j];
+      e.lower = low ? p.lower[j] : std::max(p.lower[j], p.x[j] - z * e.standard_error);
+      e.upper = low ? std::min(p.upper[j], p.x[j] + z * e.standard_error) : p.upper[j];
     }
   }
-  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), jac.rows());
-  const Eigen::Map<const Eigen::VectorXd> b(p.score_variance.data(), jac.rows());
-  Eigen::MatrixXd info = jac.transpose() * a.asDiagonal() * jac;
-  const Eigen::MatrixXd score = jac.transpose() * b.asDiagonal() * jac;
-  Eigen::VectorXd d = info.diagonal().cwiseSqrt();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (!(d(j) > 0.0)) {
-      undetermined[static_cast<std::size_t>(j)] = true;
-      d(j) = 1.0;
-    }
-  }
-  const Eigen::MatrixXd inverse = scaled_pseudo_inverse(
-      d.asDiagonal().inverse() * info * d.asDiagonal().inverse(), undetermined);
-  const Eigen::MatrixXd scaled_score = d.asDiagonal().inverse() * score * d.asDiagonal().inverse();
-  Eigen::MatrixXd v =
-      d.asDiagonal().inverse() * (inverse * scaled_score * inverse) * d.asDiagonal().inverse();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (undetermined[static_cast<std::size_t>(j)]) {
-      v.row(j).setConstant(kNaN);
-      v.col(j).setConstant(kNaN);
-    }
-  }
-  Uncertainty out = from_covariance(v, p, z);
   out.confidence = confidence;
   out.method = "linearised at the minimum (Wald intervals from the sandwich covariance, each "
-               "record's residual variance and autocorrelation time by batch means)";
+               "record's residual variance and autocorrelation time by batch means; one-sided "
+               "from a bound a parameter is at)";
   return out;
+}
+
+std::vector<double> gauss_newton_polish(const LinearisedProblem& p,
+                                        const std::function<double(const std::vector<double>&)>& f,
+                                        int iterations) {
+  check_lengths(p);
+  LinearisedProblem q = p;
+  double best = f(q.x);
+  for (int k = 0; k < iterations && std::isfinite(best); ++k) {
+    const Linear lin = linearise(q);
+    if (!lin.admissible) {
+      break;
+    }
+    const std::vector<bool> held = at_bound(q);
+    const Eigen::VectorXd step = gauss_newton_step(lin, q, held);
+    bool improved = false;
+    for (double scale = 1.0; scale > 0.03 && !improved; scale *= 0.5) {
+      std::vector<double> trial = q.x;
+      for (std::size_t j = 0; j < trial.size(); ++j) {
+        trial[j] = std::clamp(trial[j] + scale * step(static_cast<Eigen::Index>(j)), q.lower[j],
+                              q.upper[j]);
+      }
+      const double value = f(trial);
+      if (value < best) {
+        best = value;
+        q.x = trial;
+        improved = true;
+      }
+    }
+    if (!improved) {
+      break;
+    }
+  }
+  return q.x;
 }
 
 Uncertainty bootstrap_intervals(const std::vector<std::vector<double>>& samples,

@@ -65,12 +65,22 @@ struct LinearisedProblem {
 };
 
 /// Wald intervals x_j +- z sqrt(V_jj) from the sandwich covariance, with the Jacobian by central
-/// differences (one-sided where a step would leave the bounds). A direction of A that the data
-/// do not determine (eigenvalue below 1e-10 of the largest, after scaling A to unit diagonal)
-/// leaves NaN standard errors for the parameters it involves (all of them when the residuals at
-/// x are not one finite value per point). Throws std::invalid_argument for inputs of unequal
-/// lengths.
+/// differences (one-sided where a step would leave the bounds). The interval of a parameter at
+/// a bound (within 1e-9 of its range) is one-sided, from the bound to z times its SE. A direction
+/// of A that the data do not determine (eigenvalue below 1e-10 of the largest, after scaling A to
+/// unit diagonal) leaves NaN standard errors for the parameters it involves (all of them when the
+/// residuals at x are not one finite value per point). Throws std::invalid_argument for inputs of
+/// unequal lengths.
 [[nodiscard]] Uncertainty linearised_intervals(const LinearisedProblem& problem, double confidence);
+
+/// Gauss-Newton steps from problem.x on the parameters not at a bound, each clipped into the
+/// bounds and halved (at most 5 times) until `objective` (sum a_i r_i^2 or a multiple, +inf
+/// where not admissible) decreases; at most `iterations`, stopping at the first that does not
+/// help. A derivative-free search stops near the minimum, not at it: this finishes it.
+[[nodiscard]] std::vector<double>
+gauss_newton_polish(const LinearisedProblem& problem,
+                    const std::function<double(const std::vector<double>&)>& objective,
+                    int iterations);
 
 /// Standard errors (sample SD), percentile intervals (widened to hold `x` where they would not)
 /// and correlations of `samples`, one parameter vector per refit, about the full fit's `x`.
