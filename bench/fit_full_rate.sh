@@ -26,7 +26,7 @@ echo "records: relaxation $(($(wc -l < relaxation_5khz.csv) - 1)) rows, tension 
 for p in 1 0.3 0.1 0.03 0.01; do
   start=$(date +%s.%N)
   "$dermadyn" fit qlv --relaxation relaxation_5khz.csv --tension tension_5khz.csv \
-    --thin-percent "$p" --out "thin-$p.yaml" > "thin-$p.log"
+    --thin-percent "$p" --no-plots --out "thin-$p.yaml" > "thin-$p.log"
   wall=$(echo "$(date +%s.%N) - $start" | bc)
   printf 'thin %-5s %6.1f s  %s\n      mu %s alpha %s\n      g %s\n' "$p" "$wall" \
     "$(grep -o 'relaxation_5khz.csv: N-RMSE .*' "thin-$p.log")" \

@@ -133,11 +133,17 @@ LabCurve thinned(const LabCurve& curve, double fraction) {
   // A lab's record (uniformly sampled): a bound below its noise would keep every sample, so
   // each is at least 3 noise SDs, and each kept point is the mean of the samples it stands for.
   // A model's output (non-uniform steps) is noise-free and kept as sampled.
+  // A clean record (its noise below the bounds) is kept as sampled too: a mean over a window
+  // that spans a ramp's end moves the loading path (the 1.2 M-row bench's N-RMSE went from 2.6
+  // to 4.0 % with means everywhere).
   const bool record = uniformly_sampled(curve.time_ms);
-  const double stretch_tol =
-      std::max(fraction * std::max(*hi - *lo, 1e-12), record ? 3.0 * noise_sd(curve.stretch) : 0.0);
-  const double stress_tol = std::max(fraction * std::max(peak, 1e-12),
-                                     record ? 3.0 * noise_sd(curve.true_stress_MPa) : 0.0);
+  const double stretch_floor = record ? 3.0 * noise_sd(curve.stretch) : 0.0;
+  const double stress_floor = record ? 3.0 * noise_sd(curve.true_stress_MPa) : 0.0;
+  const double stretch_bound = fraction * std::max(*hi - *lo, 1e-12);
+  const double stress_bound = fraction * std::max(peak, 1e-12);
+  const bool noisy = stretch_floor > stretch_bound || stress_floor > stress_bound;
+  const double stretch_tol = std::max(stretch_bound, stretch_floor);
+  const double stress_tol = std::max(stress_bound, stress_floor);
   const std::vector<std::size_t> kept = data::thin(
       curve.time_ms, {{&curve.stretch, stretch_tol}, {&curve.true_stress_MPa, stress_tol}});
   LabCurve c{curve.path, curve.family, {}, {}, {}, {}, curve.measure};
@@ -145,8 +151,8 @@ LabCurve thinned(const LabCurve& curve, double fraction) {
     const std::size_t k = kept[s];
     const double before = s == 0 ? 0.5 : 0.5 * double(k - kept[s - 1]);
     const double after = s + 1 == kept.size() ? 0.5 : 0.5 * double(kept[s + 1] - k);
-    c.weight.push_back(before + after);              // the weights sum to the record's n points
-    if (!record || s == 0 || s + 1 == kept.size()) { // the ends as recorded (the first unloaded)
+    c.weight.push_back(before + after);             // the weights sum to the record's n points
+    if (!noisy || s == 0 || s + 1 == kept.size()) { // the ends as recorded (the first unloaded)
       c.time_ms.push_back(curve.time_ms[k]);
       c.stretch.push_back(curve.stretch[k]);
       c.true_stress_MPa.push_back(curve.true_stress_MPa[k]);

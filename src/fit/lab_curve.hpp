@@ -42,9 +42,10 @@ inline constexpr std::size_t kThinAbove = 2000;
 /// within `fraction` of the curve's stretch range (in stretch) and of its largest |stress| (in
 /// stress) (data::thin), with their weights. A uniformly sampled curve (a lab's record) is
 /// thinned within 3 noise SDs of each channel where that is more (the SD from the second
-/// differences, so that a noisy record is not kept whole), and each point but the first and
-/// last is the mean (time, stretch, stress) of the samples it stands for, so that their noise
-/// averages out; a curve of uneven steps (a model's output) keeps its samples as they are. `curve`
+/// differences, so that a noisy record is not kept whole), and where that floor set a bound
+/// each point but the first and last is the mean (time, stretch, stress) of the samples it
+/// stands for, so that their noise averages out; a clean record, and a curve of uneven steps (a
+/// model's output), keeps its samples as they are. `curve`
 /// itself when it has at most kThinAbove points or `fraction` is 0.
 [[nodiscard]] LabCurve thinned(const LabCurve& curve, double fraction);
 

@@ -1,11 +1,4 @@
-// g++ 12 reports Eigen's AVX-512 kernels for dynamic-size matrices as "maybe uninitialized"
-// (a false positive inside avx512fintrin.h; -Wuninitialized in the sanitizer build).
-#if defined(__GNUC__) && !defined(__clang__) // GCC's own warning (clang, the fuzz build, lacks it)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
-
-#include "fit/weibull_aft.hpp"
+#include "fit/weibull_aft.hpp" // brings fit/eigen_dense.hpp first
 
 #include "fit/optimizer.hpp"
 

@@ -10,7 +10,8 @@
 /// scaled for the search and the answer transformed back; the covariance is the inverse of the
 /// observed information (a central-difference Hessian of the log-likelihood).
 
-#include <Eigen/Dense>
+#include "fit/eigen_dense.hpp"
+
 #include <limits>
 #include <vector>
 
