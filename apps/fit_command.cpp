@@ -53,7 +53,7 @@ int run_damage(const FitArgs& a) {
              "failure stretch {:.4g}; N-RMSE {:.2f} % without damage, {:.2f} % with\n",
              d.initiation_stretch, f.tangent_initiation_stretch, d.d1, d.d2, d.failure_stretch,
              100.0 * f.nrmse_without_damage, 100.0 * f.nrmse_with_damage);
-  write_result(a, "damage", "--params " + a.params, material::QlvOgdenDamage(f.parameters),
+  write_result(a.out, "damage", "--params " + a.params, material::QlvOgdenDamage(f.parameters),
                {{dt.path, f.nrmse_with_damage, dt.time_ms.size()}}, wall,
                {{&dt, &f.model_stress_MPa}});
   return 0;
@@ -69,7 +69,7 @@ int run_compression(const FitArgs& a) {
   const material::OgdenTerm& t = f.parameters.ogden.terms.back();
   fmt::print("fit compression: mu {:.4g} MPa, alpha {:.4g} ({} evaluations)\n", t.mu_MPa, t.alpha,
              f.evaluations);
-  write_result(a, "compression",
+  write_result(a.out, "compression",
                fmt::format("--params {} --starts {} --max-evaluations {}", a.params, a.starts,
                            a.max_evaluations),
                material::QlvOgdenDamage(f.parameters), {{c.path, f.nrmse, c.time_ms.size()}}, wall,

@@ -50,7 +50,7 @@ material::QlvOgdenDamageParameters skin_parameters(const std::string& which, con
   return skin->parameters();
 }
 
-void write_result(const FitArgs& a, const std::string& tool, const std::string& options,
+void write_result(const std::string& out, const std::string& tool, const std::string& options,
                   const material::Material& m, const std::vector<CurveReport>& errors,
                   double wall_s, const std::vector<PlottedCurve>& curves,
                   const std::string& extra_provenance) {
@@ -63,8 +63,8 @@ void write_result(const FitArgs& a, const std::string& tool, const std::string& 
                         e.nrmse, e.points, searched_text(e, ", searched_points: {}"));
   }
   text += extra_provenance;
-  io::write_file(a.out, text);
-  const fs::path dir = a.out + ".curves";
+  io::write_file(out, text);
+  const fs::path dir = out + ".curves";
   fs::create_directories(dir);
   std::vector<std::string> names;
   for (const auto& [curve, model] : curves) {
@@ -85,7 +85,7 @@ void write_result(const FitArgs& a, const std::string& tool, const std::string& 
   }
   fmt::print("wrote {} and {}/ in {:.1f} s (plot: /usr/bin/python3 scripts/plot_fit.py --out "
              "{}.png {})\n",
-             a.out, dir.string(), wall_s, a.out, dir.string());
+             out, dir.string(), wall_s, out, dir.string());
 }
 
 std::vector<fit::LabCurve> read_all(const std::vector<std::string>& paths, fit::Family family) {

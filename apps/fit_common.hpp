@@ -66,11 +66,11 @@ struct CurveReport {
 /// A curve and the model's stress along it (shorter where the law stopped early).
 using PlottedCurve = std::pair<const fit::LabCurve*, const std::vector<double>*>;
 
-/// Writes a.out (the material file with a provenance block: tool, date, options, wall time,
+/// Writes `out` (the material file with a provenance block: tool, date, options, wall time,
 /// each curve's N-RMSE, then `extra_provenance`, YAML indented under provenance) and
-/// a.out.curves/NAME.csv (time_ms, stretch, true_stress_MPa, model_true_stress_MPa), and prints
+/// out.curves/NAME.csv (time_ms, stretch, true_stress_MPa, model_true_stress_MPa), and prints
 /// each curve's N-RMSE and the plot command.
-void write_result(const FitArgs& a, const std::string& tool, const std::string& options,
+void write_result(const std::string& out, const std::string& tool, const std::string& options,
                   const material::Material& m, const std::vector<CurveReport>& errors,
                   double wall_s, const std::vector<PlottedCurve>& curves,
                   const std::string& extra_provenance = "");

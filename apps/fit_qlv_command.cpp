@@ -10,20 +10,15 @@
 
 #include "apps/fit_common.hpp"
 #include "apps/fit_report.hpp"
+#include "apps/plot_script.hpp"
 #include "fit/qlv_fit.hpp"
 #include "fit/specimens.hpp"
 #include "io/input_error.hpp"
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <sys/wait.h>
-
-#ifndef DERMADYN_SCRIPTS_DIR
-#define DERMADYN_SCRIPTS_DIR "scripts"
-#endif
 
 namespace dermadyn::apps {
 namespace {
@@ -90,22 +85,6 @@ struct SetFit {
   double wall_s = 0.0;
 };
 
-/// Runs the plot script for one set's report; false (with a message) when it fails.
-bool plot(const FitArgs& a, const std::string& out) {
-  std::fflush(stdout);
-  const std::string command = fmt::format("'{}' '{}/plot_fit.py' --out '{}.png' '{}.curves'",
-                                          a.python, DERMADYN_SCRIPTS_DIR, out, out);
-  if (const int status = std::system(command.c_str()); status != 0) {
-    fmt::print(stderr,
-               "dermadyn: error: the fit's plot failed ({} exited with status {}: its message is "
-               "above); the material file and the report are written. The script needs "
-               "Debian's python3-matplotlib (scripts/install-deps.sh)\n",
-               command, WIFEXITED(status) ? WEXITSTATUS(status) : status);
-    return false;
-  }
-  return true;
-}
-
 std::string options_text(const FitArgs& a) {
   return fmt::format(
       "--ogden-terms {} --signs {} --prony-rates-per-s {} --tension-range {} --base {} "
@@ -137,14 +116,14 @@ bool write_set(const FitArgs& a, SetFit& s, std::size_t n_sr, std::size_t n_dt) 
   }
   fmt::print("fit qlv ({}): {} evaluations; objective {:.4g}\n", s.which, s.fit.evaluations,
              s.fit.objective);
-  FitArgs at = a;
-  at.out = s.out;
-  write_result(at, "qlv", options_text(a), material::QlvOgdenDamage(s.fit.parameters), errors,
+  write_result(s.out, "qlv", options_text(a), material::QlvOgdenDamage(s.fit.parameters), errors,
                s.wall_s, curves, uncertainty_yaml(s.fit.uncertainty));
   print_intervals(s.fit.uncertainty, a.prony_rates);
   write_report(s.out, {s.which, options_text(a), s.wall_s, a.prony_rates}, s.fit, errors);
   fmt::print("wrote {}.report.md\n", s.out);
-  return a.no_plots || plot(a, s.out);
+  return a.no_plots ||
+         run_plot_script(a.python, "plot_fit.py", {"--out", s.out + ".png", s.out + ".curves"},
+                         "the material file and the report");
 }
 
 } // namespace

@@ -8,22 +8,17 @@
 ///   dermadyn report baseline                   # baseline/report.md and its PNGs
 
 #include "apps/commands.hpp"
+#include "apps/plot_script.hpp"
 #include "io/folder_lock.hpp"
 #include "study/mpi.hpp"
 #include "study/report.hpp"
 #include "study/study_file.hpp"
 
 #include <chrono>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
-#include <sys/wait.h>
 #include <thread>
-
-#ifndef DERMADYN_SCRIPTS_DIR
-#define DERMADYN_SCRIPTS_DIR "scripts"
-#endif
 
 namespace dermadyn::apps {
 namespace {
@@ -115,18 +110,7 @@ int run_report(const ReportArgs& a) {
   if (a.no_plots) {
     return 0;
   }
-  std::fflush(stdout); // the report line before the script's
-  const std::string script = std::string(DERMADYN_SCRIPTS_DIR) + "/plot_study.py";
-  const std::string command = fmt::format("'{}' '{}' '{}'", a.python, script, a.dir);
-  if (const int status = std::system(command.c_str()); status != 0) {
-    fmt::print(stderr,
-               "dermadyn: error: the plots failed ({} exited with status {}: its message is "
-               "above); the tables and report.md are written. The script needs Debian's "
-               "python3-matplotlib (scripts/install-deps.sh)\n",
-               command, WIFEXITED(status) ? WEXITSTATUS(status) : status);
-    return 1;
-  }
-  return 0;
+  return run_plot_script(a.python, "plot_study.py", {a.dir}, "the tables and report.md") ? 0 : 1;
 }
 
 } // namespace

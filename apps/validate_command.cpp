@@ -8,18 +8,14 @@
 ///   dermadyn validate --material skin-average --material my-skin.yaml --study six --out val
 
 #include "apps/commands.hpp"
+#include "apps/plot_script.hpp"
 #include "validate/validate.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
-
-#ifndef DERMADYN_SCRIPTS_DIR
-#define DERMADYN_SCRIPTS_DIR "scripts"
-#endif
 
 namespace dermadyn::apps {
 namespace {
@@ -46,17 +42,9 @@ int run_validate(ValidateArgs a) {
              "scoreboard.md and scoreboard.json\n",
              b.rows.size(), inside, failed, b.wall_s, a.out);
   int status = failed > 0 ? 1 : 0;
-  if (!a.no_plots) {
-    std::fflush(stdout);
-    const std::string command =
-        fmt::format("'{}' '{}/plot_validation.py' '{}'", a.python, DERMADYN_SCRIPTS_DIR, a.out);
-    if (std::system(command.c_str()) != 0) {
-      fmt::print(stderr,
-                 "dermadyn: error: the plots failed ({}); the scoreboard is written. The "
-                 "script needs Debian's python3-matplotlib (scripts/install-deps.sh)\n",
-                 command);
-      status = 1;
-    }
+  if (!a.no_plots && !run_plot_script(a.python, "plot_validation.py", {a.out},
+                                      "scoreboard.md and scoreboard.json")) {
+    status = 1;
   }
   if (failed > 0) {
     fmt::print(stderr,

@@ -131,11 +131,10 @@ LabCurve thinned(const LabCurve& curve, double fraction) {
     peak = std::max(peak, std::abs(s));
   }
   // A lab's record (uniformly sampled): a bound below its noise would keep every sample, so
-  // each is at least 3 noise SDs, and each kept point is the mean of the samples it stands for.
-  // A model's output (non-uniform steps) is noise-free and kept as sampled.
-  // A clean record (its noise below the bounds) is kept as sampled too: a mean over a window
-  // that spans a ramp's end moves the loading path (the 1.2 M-row bench's N-RMSE went from 2.6
-  // to 4.0 % with means everywhere).
+  // each is at least 3 noise SDs, and where the noise set a bound each kept point is the mean
+  // of the samples it stands for. A clean record, and a model's output (non-uniform steps), is
+  // kept as sampled: a mean over a window that spans a ramp's end moves the loading path (the
+  // 1.2 M-row bench's N-RMSE went from 2.6 to 4.0 % with means everywhere).
   const bool record = uniformly_sampled(curve.time_ms);
   const double stretch_floor = record ? 3.0 * noise_sd(curve.stretch) : 0.0;
   const double stress_floor = record ? 3.0 * noise_sd(curve.true_stress_MPa) : 0.0;

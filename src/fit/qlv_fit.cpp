@@ -38,12 +38,11 @@ material::QlvOgdenDamageParameters trial(const std::vector<double>& x, const Qlv
   return p;
 }
 
-double sum_abs(const std::vector<LabCurve>& curves) {
+/// sum |sigma| over the curve's points, each weighted by the samples it stands for.
+double sum_abs(const LabCurve& c) {
   double s = 0.0;
-  for (const LabCurve& c : curves) {
-    for (std::size_t i = 0; i < c.true_stress_MPa.size(); ++i) {
-      s += c.weight_of(i) * std::abs(c.true_stress_MPa[i]);
-    }
+  for (std::size_t i = 0; i < c.true_stress_MPa.size(); ++i) {
+    s += c.weight_of(i) * std::abs(c.true_stress_MPa[i]);
   }
   return s;
 }
@@ -213,7 +212,7 @@ struct Replays {
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const double mean = k < n_sr ? mean_sr : mean_dt;
       curve_factor.push_back(o.equal_curve_weights ? mean / samples[k] : 1.0);
-      (k < n_sr ? s_sr : s_dt) += curve_factor[k] * sum_abs({curves[k]});
+      (k < n_sr ? s_sr : s_dt) += curve_factor[k] * sum_abs(curves[k]);
     }
     const double w_sr = std::max(s_sr, s_dt) / s_sr;
     const double w_dt = std::max(s_sr, s_dt) / s_dt;

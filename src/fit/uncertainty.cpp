@@ -42,16 +42,19 @@ std::vector<double> jacobian_column(const LinearisedProblem& p, const std::vecto
   return column;
 }
 
-/// Value, standard error, interval and correlations from a covariance (NaN rows stay NaN).
-Uncertainty from_covariance(const Eigen::MatrixXd& v, const LinearisedProblem& p, double z) {
+/// Values x, standard errors, Wald intervals x +- z SE clipped to [lower, upper] (at a bound:
+/// one-sided from it) and correlations from a covariance (NaN rows stay NaN).
+Uncertainty from_covariance(const Eigen::MatrixXd& v, const std::vector<double>& x,
+                            const std::vector<std::string>& names, const std::vector<double>& lower,
+                            const std::vector<double>& upper, double z) {
   Uncertainty out;
   const auto n = static_cast<std::size_t>(v.rows());
   for (std::size_t j = 0; j < n; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     const double se = v(jj, jj) >= 0.0 ? std::sqrt(v(jj, jj)) : kNaN;
-    const double lo = std::isfinite(se) ? std::max(p.lower[j], p.x[j] - z * se) : kNaN;
-    const double hi = std::isfinite(se) ? std::min(p.upper[j], p.x[j] + z * se) : kNaN;
-    out.parameters.push_back({p.names[j], p.x[j], se, lo, hi});
+    const double lo = std::isfinite(se) ? std::max(lower[j], x[j] - z * se) : kNaN;
+    const double hi = std::isfinite(se) ? std::min(upper[j], x[j] + z * se) : kNaN;
+    out.parameters.push_back({names[j], x[j], se, lo, hi});
   }
   out.correlation.assign(n, std::vector<double>(n, kNaN));
   for (std::size_t j = 0; j < n; ++j) {
@@ -276,24 +279,18 @@ Uncertainty linearised_intervals(const LinearisedProblem& p, double confidence) 
   const auto n = static_cast<Eigen::Index>(p.x.size());
   const Linear lin = linearise(p);
   if (!lin.admissible) { // nothing to linearise: all undetermined
-    Uncertainty out = from_covariance(Eigen::MatrixXd::Constant(n, n, kNaN), p, z);
+    Uncertainty out =
+        from_covariance(Eigen::MatrixXd::Constant(n, n, kNaN), p.x, p.names, p.lower, p.upper, z);
     out.confidence = confidence;
     out.method = "linearised at the minimum: the law cannot follow the curves there";
     return out;
   }
-  // Every parameter free, also one at its bound: holding it there would narrow the others'
-  // intervals to those of a fit that knows it is 0, which understated the spread over 10 noise
-  // seeds up to 3.7 times (docs/theory.md section 10).
-  const std::vector<bool> active = at_bound(p);
-  Uncertainty out = from_covariance(sandwich(lin, p, std::vector<bool>(p.x.size(), false)), p, z);
-  for (std::size_t j = 0; j < p.x.size(); ++j) { // one-sided from the bound
-    ParameterInterval& e = out.parameters[j];
-    if (active[j] && std::isfinite(e.standard_error)) {
-      const bool low = p.x[j] - p.lower[j] <= p.upper[j] - p.x[j];
-      e.lower = low ? p.lower[j] : std::max(p.lower[j], p.x[j] - z * e.standard_error);
-      e.upper = low ? std::min(p.upper[j], p.x[j] + z * e.standard_error) : p.upper[j];
-    }
-  }
+  // Every parameter free, also one at its bound (its clipped interval is then one-sided):
+  // holding it there would narrow the others' intervals to those of a fit that knows it is 0,
+  // which understated the spread over 10 noise seeds up to 3.7 times (docs/theory.md
+  // section 10).
+  Uncertainty out = from_covariance(sandwich(lin, p, std::vector<bool>(p.x.size(), false)), p.x,
+                                    p.names, p.lower, p.upper, z);
   out.confidence = confidence;
   out.method = "linearised at the minimum (Wald intervals from the sandwich covariance, each "
                "record's residual variance and autocorrelation time by batch means; one-sided "
@@ -363,12 +360,10 @@ Uncertainty bootstrap_intervals(const std::vector<std::vector<double>>& samples,
       }
     }
   }
-  LinearisedProblem bounds; // for from_covariance's names and values; the intervals are replaced
-  bounds.x = x;
-  bounds.names = names;
-  bounds.lower.assign(n, -std::numeric_limits<double>::infinity());
-  bounds.upper.assign(n, std::numeric_limits<double>::infinity());
-  Uncertainty out = from_covariance(v, bounds, normal_quantile(confidence));
+  const std::vector<double> above(n, std::numeric_limits<double>::infinity());
+  const std::vector<double> below(n, -std::numeric_limits<double>::infinity());
+  // The Wald intervals are replaced by the percentiles below.
+  Uncertainty out = from_covariance(v, x, names, below, above, normal_quantile(confidence));
   for (std::size_t j = 0; j < n; ++j) {
     std::vector<double> column;
     for (const std::vector<double>& s : samples) {
