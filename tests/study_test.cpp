@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <set>
 #include <sqlite3.h>
@@ -43,6 +44,40 @@ CaseResult synthetic(const CaseSpec& c) {
   r.failed = c.velocity_m_s >= threshold;
   r.max_damage = r.failed ? 0.45 : std::max(0.0, 0.45 * (2.0 * c.velocity_m_s / threshold - 1));
   return r;
+}
+
+using Outcome = std::function<CaseResult(const CaseSpec&)>;
+
+/// A synthetic impact for the secant: fails at and above `threshold`; below it the max damage
+/// grows as (v / threshold)^3 from a third of it to 0.45 at the threshold, and a failing run's
+/// reaches a little more the faster it is (0.54 far above, as in the built-in study); a
+/// failing impactor is left with the velocity that would have spent the energy of
+/// `energy_threshold`
+/// (the secant's first estimate: the true threshold when the two agree).
+Outcome impact(double threshold, double energy_threshold) {
+  return [=](const CaseSpec& c) {
+    const double v = c.velocity_m_s;
+    CaseResult r;
+    r.failed = v >= threshold;
+    const double x = std::max(0.0, (v / threshold - 1.0 / 3.0) * 1.5);
+    r.max_damage = r.failed ? 0.45 + 0.09 * (1.0 - threshold / v) : 0.45 * x * x * x;
+    r.impactor_rebound_m_s =
+        r.failed ? -std::sqrt(std::max(0.0, v * v - energy_threshold * energy_threshold)) : 0.1;
+    return r;
+  };
+}
+
+/// Runs the scheduler to the end; returns every case handed out, in order.
+std::vector<std::string> drive(Scheduler& s, const StudyDefinition& d, const Outcome& outcome,
+                               int at_most = 1 << 30) {
+  std::vector<std::string> ids;
+  while (!s.finished() && int(ids.size()) < at_most) {
+    const std::optional<CaseSpec> c = s.next();
+    EXPECT_TRUE(c.has_value()); // one worker: never waits
+    ids.push_back(case_id(d, *c));
+    s.record(*c, outcome(*c));
+  }
+  return ids;
 }
 
 /// Runs the scheduler to the end; returns every case handed out, in order.
@@ -86,7 +121,7 @@ TEST(StudyScheduler, BisectionBracketsTheThresholdWithinTolerance) {
     return it == s.results().end() ? nullptr : &it->second;
   };
   for (const auto& [mass, threshold] : {std::pair{1.0, 97.3}, std::pair{40.0, 23.1}}) {
-    const Bisection b = bisect(d, 0, mass, lookup);
+    const ThresholdSearch b = bisect(d, 0, mass, lookup);
     EXPECT_TRUE(b.wanted.empty());
     EXPECT_LT(b.lo_m_s, threshold);
     EXPECT_GE(b.hi_m_s, threshold);
@@ -121,7 +156,7 @@ TEST(StudyScheduler, BisectionEndsAtTheVelocitiesResolution) {
     const auto it = s.results().find(case_id(d, c));
     return it == s.results().end() ? nullptr : &it->second;
   };
-  const Bisection b = bisect(d, 0, 1, lookup);
+  const ThresholdSearch b = bisect(d, 0, 1, lookup);
   EXPECT_TRUE(b.wanted.empty());
   EXPECT_EQ(std::nextafter(b.lo_m_s, 1000.0), b.hi_m_s);
   EXPECT_EQ(b.hi_m_s, 97.3);
@@ -160,7 +195,7 @@ TEST(StudyScheduler, RunsTheLowerBoundOnlyWhenTheSearchEndsNextToIt) {
     const auto it = s2.results().find(case_id(d, c));
     return it == s2.results().end() ? nullptr : &it->second;
   };
-  const Bisection b = bisect(d, 0, 40, lookup);
+  const ThresholdSearch b = bisect(d, 0, 40, lookup);
   EXPECT_EQ(b.path, (std::vector<double>{39, 31, 27, 25, 24, 23}));
   EXPECT_EQ(b.lo_m_s, 23.0);
   EXPECT_EQ(b.hi_m_s, 24.0);
@@ -207,7 +242,7 @@ TEST(StudyScheduler, HandsOutTheUpperBoundThenItsMidpointsThenWaits) {
 
 /// Runs the scheduler with up to `workers` cases at a time, each taking one step; returns the
 /// steps to the end.
-int drive_in_steps(Scheduler& s, int workers) {
+int drive_in_steps(Scheduler& s, int workers, const Outcome& outcome = synthetic) {
   int steps = 0;
   while (!s.finished()) {
     std::vector<CaseSpec> running;
@@ -223,7 +258,7 @@ int drive_in_steps(Scheduler& s, int workers) {
       break;
     }
     for (const CaseSpec& c : running) {
-      s.record(c, synthetic(c));
+      s.record(c, outcome(c));
     }
     ++steps;
   }
@@ -245,14 +280,14 @@ TEST(StudyScheduler, IdleWorkersRunTheNextMidpointsWithoutChangingTheSearch) {
       return it == s.results().end() ? nullptr : &it->second;
     };
   };
-  const Bisection b1 = bisect(d, 0, 40, lookup(one, d));
+  const ThresholdSearch b1 = bisect(d, 0, 40, lookup(one, d));
   EXPECT_EQ(int(b1.path.size()), serial); // one worker runs the path only
   // The upper bound and the first midpoint run together; then each step settles at least
   // one midpoint and, when the speculative one was the right guess, two.
   EXPECT_LT(parallel, serial - 2) << "serial " << serial << " steps";
   EXPECT_GT(two.results().size(), one.results().size()) << "speculative cases were run";
   for (const Scheduler* s : {&two, &three}) {
-    const Bisection b = bisect(d, 0, 40, lookup(*s, d));
+    const ThresholdSearch b = bisect(d, 0, 40, lookup(*s, d));
     EXPECT_EQ(b.lo_m_s, b1.lo_m_s);
     EXPECT_EQ(b.hi_m_s, b1.hi_m_s);
     EXPECT_EQ(b.path, b1.path);
@@ -268,6 +303,169 @@ TEST(StudyScheduler, IdleWorkersRunTheNextMidpointsWithoutChangingTheSearch) {
   }
   std::printf("measured: speculative bisection, one search: %d steps on 1 worker, %d on 2\n",
               serial, parallel);
+}
+
+/// The searches of one mass on an outcome, on one worker: the cases run and the bracket.
+std::pair<std::size_t, ThresholdSearch> one_search(StudyDefinition d, SearchMethod method,
+                                                   const Outcome& outcome) {
+  d.search = method;
+  d.masses_g = {10};
+  Scheduler s(d, {});
+  const std::size_t cases = drive(s, d, outcome).size();
+  const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
+    const auto it = s.results().find(case_id(d, c));
+    return it == s.results().end() ? nullptr : &it->second;
+  };
+  EXPECT_LE(int(cases), s.planned());
+  return {cases, search(d, 0, 10, lookup)};
+}
+
+TEST(StudySecant, BracketsTheThresholdWithinToleranceInFewerCases) {
+  const StudyDefinition d = small_study(Mode::threshold);
+  std::size_t secant_cases = 0;
+  std::size_t bisection_cases = 0;
+  // Thresholds across the range, with the energy estimate right (a heavy impactor: the search
+  // ends in three runs) and 30 % low (a light one, whose skin fails before the energy says:
+  // the bisection's count, or one or two more).
+  for (const double threshold : {11.1, 23.1, 49.2, 59.9, 97.3}) {
+    for (const double energy_share : {1.0, 0.7}) {
+      const Outcome outcome = impact(threshold, energy_share * threshold);
+      const auto [n, b] = one_search(d, SearchMethod::secant, outcome);
+      const auto [n_bisection, b_bisection] = one_search(d, SearchMethod::bisection, outcome);
+      EXPECT_TRUE(b.wanted.empty());
+      EXPECT_LT(b.lo_m_s, threshold) << threshold << " " << energy_share;
+      EXPECT_GE(b.hi_m_s, threshold) << threshold << " " << energy_share;
+      EXPECT_LE(b.hi_m_s - b.lo_m_s, d.tolerance_m_s);
+      if (energy_share == 1.0) {
+        EXPECT_LE(n, 3u) << threshold;
+        secant_cases += n;
+        bisection_cases += n_bisection;
+      } else {
+        EXPECT_LE(n, n_bisection + 2) << threshold;
+      }
+      // The bracket's velocities are on the search's grid of 1/64 m/s: short case ids.
+      EXPECT_EQ(std::fmod(b.lo_m_s * 64.0, 1.0), 0.0) << case_id(d, {0, 10, b.lo_m_s});
+      EXPECT_EQ(std::fmod(b.hi_m_s * 64.0, 1.0), 0.0) << case_id(d, {0, 10, b.hi_m_s});
+    }
+  }
+  std::printf("measured: 5 searches with a true energy estimate, on 1 worker: secant %zu cases, "
+              "bisection %zu\n",
+              secant_cases, bisection_cases);
+}
+
+TEST(StudySecant, TheSecantOfTwoRunsNearFailureClosesTheBracket) {
+  // No energy estimate (the impactor stopped at the failure: sqrt(v^2 - 0) = v, refuted by the
+  // bracket at once): bisection until two runs below lie near failure (41.25 and 59.375 m/s,
+  // damage growing linearly), then the secant's two runs either side of its estimate.
+  const StudyDefinition d = small_study(Mode::threshold);
+  const double threshold = 61.3;
+  const Outcome linear = [&](const CaseSpec& c) {
+    CaseResult r = impact(threshold, 0.0)(c);
+    r.impactor_rebound_m_s = r.failed ? 0.0 : 0.1;
+    r.max_damage = r.failed ? 0.45 : std::max(0.0, 0.45 * (c.velocity_m_s - 10.0) / 51.3);
+    return r;
+  };
+  const auto [n, b] = one_search(d, SearchMethod::secant, linear);
+  const auto [n_bisection, b_bisection] = one_search(d, SearchMethod::bisection, linear);
+  EXPECT_LT(b.lo_m_s, threshold);
+  EXPECT_GE(b.hi_m_s, threshold);
+  EXPECT_LE(n + 3, n_bisection);
+}
+
+TEST(StudySecant, AMisleadingEstimateStillEndsWithinTwiceTheBisection) {
+  // Damage that tells the secant nothing useful: flat under the threshold, or falling; the
+  // energy estimate far off either way. The bisection steps bound the search.
+  const StudyDefinition d = small_study(Mode::threshold);
+  const double threshold = 37.7;
+  const std::vector<Outcome> outcomes = {
+      [&](const CaseSpec& c) {
+        CaseResult r = impact(threshold, 5.0)(c);
+        r.max_damage = r.failed ? 0.45 : 0.2;
+        return r;
+      },
+      [&](const CaseSpec& c) {
+        CaseResult r = impact(threshold, 140.0)(c);
+        r.max_damage = r.failed ? 0.45 : 0.44 * (1.0 - c.velocity_m_s / threshold) + 0.001;
+        return r;
+      },
+      [&](const CaseSpec& c) {
+        CaseResult r = impact(threshold, 0.0)(c);
+        r.max_damage = r.failed ? 0.9 : 0.01 * c.velocity_m_s / threshold;
+        return r;
+      }};
+  const int halvings = int(std::ceil(std::log2(145.0)));
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto [n, b] = one_search(d, SearchMethod::secant, outcomes[i]);
+    EXPECT_LT(b.lo_m_s, threshold) << i;
+    EXPECT_GE(b.hi_m_s, threshold) << i;
+    EXPECT_LE(b.hi_m_s - b.lo_m_s, d.tolerance_m_s) << i;
+    EXPECT_LE(int(n), 2 + 2 * halvings) << i;
+  }
+}
+
+TEST(StudySecant, StepsAimBelowTheEstimateOrCloseTheBracket) {
+  const StudyDefinition d = small_study(Mode::threshold); // tolerance 1
+  // 0.49 below the estimate, on the grid of 1/64.
+  EXPECT_EQ(secant_step(d, 20, 60, 40, {140, 40}), 40 - 31.0 / 64);
+  // An estimate next to lo: above it, which closes the bracket if it fails.
+  EXPECT_EQ(secant_step(d, 39.8, 60, 40, {140, 20.2}), 40 + 31.0 / 64);
+  // An estimate next to hi: below it, which closes the bracket if it does not fail.
+  EXPECT_EQ(secant_step(d, 20, 40.2, 40, {140, 20.2}), 40 - 31.0 / 64);
+  // An estimate 0.3 above lo, so that below is out of the bracket: above, which closes it.
+  EXPECT_EQ(secant_step(d, 20, 60, 20.3, {140, 40}), 20.796875); // 20.7844 on the grid
+  // 0.6 above lo: below, held a quarter tolerance inside the bracket.
+  EXPECT_EQ(secant_step(d, 20, 60, 20.6, {140, 40}), 20.25);
+  // An estimate the bracket refutes: the midpoint.
+  EXPECT_EQ(secant_step(d, 20, 60, 100, {140, 40}), 40);
+  EXPECT_EQ(secant_step(d, 20, 60, -5, {140, 40}), 40);
+  // No estimate, or two steps that did not halve the bracket: the midpoint.
+  EXPECT_EQ(secant_step(d, 20, 60, NAN, {140, 40}), 40);
+  EXPECT_EQ(secant_step(d, 20, 60, 41, {70, 50, 40}), 40);
+  EXPECT_EQ(secant_step(d, 20, 60, 41, {90, 50, 40}), 41 - 31.0 / 64);
+}
+
+TEST(StudySecant, IdleWorkersRunPredictedStepsWithoutChangingTheSearch) {
+  StudyDefinition d = small_study(Mode::threshold);
+  d.search = SearchMethod::secant;
+  d.masses_g = {40};
+  const Outcome outcome = impact(11.1, 9.0);
+  Scheduler one(d, {});
+  const int serial = drive_in_steps(one, 1, outcome);
+  Scheduler two(d, {});
+  const int parallel = drive_in_steps(two, 2, outcome);
+  const auto lookup = [](const Scheduler& s, const StudyDefinition& study) {
+    return [&s, &study](const CaseSpec& c) -> const CaseResult* {
+      const auto it = s.results().find(case_id(study, c));
+      return it == s.results().end() ? nullptr : &it->second;
+    };
+  };
+  const ThresholdSearch b1 = search(d, 0, 40, lookup(one, d));
+  const ThresholdSearch b2 = search(d, 0, 40, lookup(two, d));
+  EXPECT_EQ(int(b1.path.size()), serial);
+  EXPECT_EQ(b2.path, b1.path);
+  EXPECT_EQ(b2.lo_m_s, b1.lo_m_s);
+  EXPECT_EQ(b2.hi_m_s, b1.hi_m_s);
+  EXPECT_LE(parallel, serial);
+  EXPECT_GT(two.results().size(), one.results().size()) << "speculative cases were run";
+  std::printf("measured: speculative secant, one search: %d steps on 1 worker, %d on 2\n", serial,
+              parallel);
+}
+
+TEST(StudySecant, ResumeContinuesWithoutRepeating) {
+  StudyDefinition d = small_study(Mode::threshold);
+  d.search = SearchMethod::secant;
+  const Outcome outcome = [](const CaseSpec& c) {
+    return impact(c.mass_g < 10 ? 97.3 : 23.1, c.mass_g < 10 ? 70.0 : 23.1)(c);
+  };
+  Scheduler whole(d, {});
+  const std::vector<std::string> all = drive(whole, d, outcome);
+  Scheduler first(d, {});
+  const std::vector<std::string> before = drive(first, d, outcome, 4);
+  Scheduler resumed(d, first.results());
+  const std::vector<std::string> after = drive(resumed, d, outcome);
+  std::vector<std::string> joined = before;
+  joined.insert(joined.end(), after.begin(), after.end());
+  EXPECT_EQ(joined, all);
 }
 
 TEST(StudyAnalysis, InjuryResponseRecoversAWeibull) {
@@ -332,6 +530,21 @@ TEST(StudyStore, RoundTripAndOneRowPerCase) {
   EXPECT_EQ(back.masses_g, d.masses_g);
   EXPECT_EQ(back.mode, Mode::threshold);
   EXPECT_EQ(back.configurations[0].case_keys, d.configurations[0].case_keys);
+  EXPECT_EQ(back.search, SearchMethod::bisection);
+  StudyDefinition secant = d;
+  secant.search = SearchMethod::secant;
+  ResultsStore(file).save_study(secant);
+  EXPECT_EQ(ResultsStore(file).study().search, SearchMethod::secant);
+  // A store from before the secant search has no key: its searches were bisections.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "UPDATE study SET definition_json = "
+                         "json_remove(definition_json, '$.threshold_search')",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_EQ(ResultsStore(file).study().search, SearchMethod::bisection);
   std::filesystem::remove(file);
 }
 
@@ -528,6 +741,10 @@ TEST(StudyFile, NewStudyReadsBack) {
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("region: rectus-abdominis"), std::string::npos);
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("mesh_size_mm: 3"), std::string::npos);
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("velocity_m_s: 35"), std::string::npos);
+  EXPECT_EQ(s.search, SearchMethod::bisection);
+  std::ofstream(file) << study_yaml({{"threshold_search", "secant"}});
+  EXPECT_EQ(read_study(file.string()).search, SearchMethod::secant);
+  EXPECT_THROW((void)study_yaml({{"threshold_search", "golden"}}), io::InputError);
   std::filesystem::remove(file);
 }
 
@@ -551,6 +768,7 @@ TEST(StudyFile, RefusesWithLineAndKey) {
   refuses(head + "configurations: []\n", 7, "configurations");
   refuses(head + "case: 3\nconfigurations:\n  - name: a\n", 7, "case");
   refuses("mode: sweep\n" + head.substr(13) + "configurations:\n  - name: a\n", 1, "mode");
+  refuses(head + "threshold_search: newton\nconfigurations:\n  - name: a\n", 7, "threshold_search");
   const std::string one = "configurations:\n  - name: a\n";
   std::string fine = head;
   fine.replace(fine.find("tolerance_m_s: 1"), 16, "tolerance_m_s: 1e-12");

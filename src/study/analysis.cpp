@@ -27,7 +27,7 @@ double momentum_density_Ns_cm2(double mass_g, double velocity_m_s, double radius
 
 std::vector<CaseRow> study_rows(const StudyDefinition& study,
                                 const std::map<std::string, CaseResult>& results) {
-  // The store's ids of this study's grid and of any bisection velocity: match by prefix. A
+  // The store's ids of this study's grid and of any search velocity: match by prefix. A
   // threshold search keeps the cases of its path only: the speculative cases that workers
   // ran while they would have waited depend on the number of workers.
   const auto lookup = [&](const CaseSpec& c) -> const CaseResult* {
@@ -39,7 +39,7 @@ std::vector<CaseRow> study_rows(const StudyDefinition& study,
     for (const double m : study.masses_g) {
       std::set<std::string> path;
       if (study.mode == Mode::threshold) {
-        for (const double v : bisect(study, k, m, lookup).path) {
+        for (const double v : search(study, k, m, lookup).path) {
           path.insert(case_id(study, {k, m, v}));
         }
       }

@@ -172,6 +172,7 @@ nlohmann::json to_json(const StudyDefinition& s) {
   j["velocity_max_m_s"] = s.velocity_max_m_s;
   j["velocity_step_m_s"] = s.velocity_step_m_s;
   j["threshold_tolerance_m_s"] = s.tolerance_m_s;
+  j["threshold_search"] = s.search == SearchMethod::secant ? "secant" : "bisection";
   j["case"] = s.case_keys;
   for (const Configuration& c : s.configurations) {
     j["configurations"].push_back(
@@ -189,6 +190,9 @@ StudyDefinition from_json(const nlohmann::json& j) {
   s.velocity_max_m_s = j.at("velocity_max_m_s").get<double>();
   s.velocity_step_m_s = j.at("velocity_step_m_s").get<double>();
   s.tolerance_m_s = j.at("threshold_tolerance_m_s").get<double>();
+  // A store written before the secant search has no key: its searches were bisections.
+  s.search = j.value("threshold_search", "bisection") == "secant" ? SearchMethod::secant
+                                                                  : SearchMethod::bisection;
   s.case_keys = j.at("case").get<std::vector<std::pair<std::string, std::string>>>();
   for (const auto& c : j.at("configurations")) {
     s.configurations.push_back(

@@ -1,5 +1,7 @@
 #include "study/scheduler.hpp"
 
+#include "study/search_bracket.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -7,15 +9,6 @@
 
 namespace dermadyn::study {
 namespace {
-
-/// Whether a bracket (lo, hi) is still wider than the tolerance: bisect and speculate must
-/// agree on it, or the speculative velocities would not be the ones the search asks for.
-/// A bracket whose midpoint rounds onto an end (adjacent doubles) is closed whatever the
-/// tolerance: its midpoint is already a known velocity, and asking for it again would never end.
-bool still_open(const StudyDefinition& study, double lo, double hi) {
-  const double mid = 0.5 * (lo + hi);
-  return hi - lo > study.tolerance_m_s * (1.0 + 1e-12) && lo < mid && mid < hi;
-}
 
 /// The midpoints of the brackets `open` and of their halves that a search may want next,
 /// whichever way the pending cases come out, breadth first; known results prune the halves
@@ -47,9 +40,15 @@ std::vector<double> speculate(const StudyDefinition& study,
 
 } // namespace
 
-Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
-                 const ResultLookup& lookup) {
-  Bisection b{{}, NAN, NAN, false, {}, {}};
+ThresholdSearch search(const StudyDefinition& study, int configuration, double mass_g,
+                       const ResultLookup& lookup) {
+  return study.search == SearchMethod::secant ? secant_search(study, configuration, mass_g, lookup)
+                                              : bisect(study, configuration, mass_g, lookup);
+}
+
+ThresholdSearch bisect(const StudyDefinition& study, int configuration, double mass_g,
+                       const ResultLookup& lookup) {
+  ThresholdSearch b{{}, NAN, NAN, false, {}, {}};
   const auto at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
   const double v_min = study.velocity_min_m_s;
   const double v_max = study.velocity_max_m_s;
@@ -93,20 +92,7 @@ Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
     }
     (r->failed ? b.hi_m_s : b.lo_m_s) = mid;
   }
-  if (b.lo_m_s == v_min) { // every midpoint failed: does the lowest velocity?
-    const CaseResult* bottom = at(v_min);
-    if (!bottom) {
-      b.wanted.push_back(v_min);
-      return b;
-    }
-    b.path.push_back(v_min);
-    if (!bottom->ok) {
-      b.error = true;
-    } else if (bottom->failed) {
-      b.hi_m_s = v_min; // fails at the lowest velocity already
-      b.lo_m_s = NAN;
-    }
-  }
+  end_at_lower_bound(study, at, b);
   return b;
 }
 
@@ -139,7 +125,7 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
           }
         }
       } else {
-        const Bisection b = bisect(study_, k, m, lookup);
+        const ThresholdSearch b = search(study_, k, m, lookup);
         for (const double v : b.wanted) {
           out.push_back({k, m, v});
         }
@@ -192,7 +178,8 @@ int Scheduler::planned() const {
   const double span = study_.velocity_max_m_s - study_.velocity_min_m_s;
   const int halvings =
       span > study_.tolerance_m_s ? int(std::ceil(std::log2(span / study_.tolerance_m_s))) : 0;
-  return chains * (2 + halvings);
+  // The secant's guarantee: a bisection step whenever two steps did not halve the bracket.
+  return chains * (2 + (study_.search == SearchMethod::secant ? 2 : 1) * halvings);
 }
 
 } // namespace dermadyn::study

@@ -1,15 +1,15 @@
 #pragma once
 /// @file scheduler.hpp
 /// Which case runs next. Matrix mode hands out every case once; threshold mode runs, per
-/// (configuration, mass), the upper matrix bound and then bisects the velocity between the
-/// highest one that did not fail and the lowest one that did, down to the tolerance; the lower
-/// bound stands in as "does not fail" and is run only if every midpoint failed. A worker
-/// that no search needs runs a midpoint a search may need next (Bisection::speculative), so
-/// the last searches do not run one case at a time; the analyses read only each search's
-/// path, so the results do not depend on the number of workers. The
-/// decisions are a pure function of the results so far, so a resumed study replays the finished
-/// cases from the store and continues exactly where it stopped. Not thread-safe: the runner's
-/// coordinator guards it.
+/// (configuration, mass), the upper matrix bound and then narrows the bracket between the
+/// highest velocity that did not fail and the lowest one that did, down to the tolerance, by
+/// the study's SearchMethod (secant or bisection); the lower bound stands in as "does not
+/// fail" and is run only if the search ends next to it. A worker that no search needs runs a
+/// velocity a search may want next (ThresholdSearch::speculative), so the last searches do
+/// not run one case at a time; the analyses read only each search's path, so the results do
+/// not depend on the number of workers. The decisions are a pure function of the results so
+/// far, so a resumed study replays the finished cases from the store and continues exactly
+/// where it stopped. Not thread-safe: the runner's coordinator guards it.
 
 #include "study/study.hpp"
 
@@ -22,30 +22,42 @@ namespace dermadyn::study {
 
 using ResultLookup = std::function<const CaseResult*(const CaseSpec&)>;
 
-/// State of one bisection, from the results known so far.
-struct Bisection {
+/// State of one threshold search, from the results known so far.
+struct ThresholdSearch {
   std::vector<double> wanted; ///< velocities to run before the search can go on (empty: done)
   /// Highest velocity known not to fail (NaN: none). While the search runs, the lower bound
   /// stands in until a midpoint does not fail or the search ends next to it and runs it.
   double lo_m_s;
   double hi_m_s;      ///< lowest velocity known to fail (NaN: none)
   bool error = false; ///< a run of the search stopped on a numerical failure
-  /// The velocities whose results the search has used: the upper bound, each midpoint, then
-  /// the lower bound if it was needed.
+  /// The velocities whose results the search has used: the upper bound, each step, then the
+  /// lower bound if it was needed.
   std::vector<double> path;
-  /// While the upper bound or a midpoint is wanted: the midpoints the search may want next
-  /// (with the upper bound pending, as if it fails), whichever way the pending ones come out,
-  /// nearest first (up to kSpeculativeCases). Running them on workers that would otherwise
-  /// wait does not change the search: it asks for the same velocities and finds some already
-  /// run.
+  /// While a velocity is wanted: those the search may want next, whichever way the pending
+  /// ones come out, nearest first (up to kSpeculativeCases). For a bisection they are exact;
+  /// the secant's depend on the pending runs' damage, taken as its estimate predicts. Running
+  /// them on workers that would otherwise wait does not change the search: it asks for the
+  /// velocities it asks for and finds some already run.
   std::vector<double> speculative;
 };
 
-/// The most speculative velocities one search offers at a time (two levels of midpoints).
+/// The most speculative velocities one search offers at a time (two levels of outcomes).
 inline constexpr std::size_t kSpeculativeCases = 6;
 
-[[nodiscard]] Bisection bisect(const StudyDefinition& study, int configuration, double mass_g,
-                               const ResultLookup& lookup);
+/// The search of the study's SearchMethod.
+[[nodiscard]] ThresholdSearch search(const StudyDefinition& study, int configuration, double mass_g,
+                                     const ResultLookup& lookup);
+/// SearchMethod::bisection.
+[[nodiscard]] ThresholdSearch bisect(const StudyDefinition& study, int configuration, double mass_g,
+                                     const ResultLookup& lookup);
+/// SearchMethod::secant.
+[[nodiscard]] ThresholdSearch secant_search(const StudyDefinition& study, int configuration,
+                                            double mass_g, const ResultLookup& lookup);
+/// The secant's next velocity in the bracket (lo, hi), both ends known, from its estimate of
+/// the threshold (NaN: none); `widths` the bracket's widths after each step so far, the first
+/// being before any. Exposed for its tests.
+[[nodiscard]] double secant_step(const StudyDefinition& study, double lo, double hi,
+                                 double estimate, const std::vector<double>& widths);
 
 class Scheduler {
 public:

@@ -2,8 +2,8 @@
 /// @file study.hpp
 /// An impact study (source ch. 8): configurations (a body region, an impactor, a skin set, each
 /// a set of sam-impact case keys) crossed with impactor masses and velocities, run either as the
-/// whole matrix or as a threshold search (bisection on velocity per mass). Cases are named by
-/// stable ids ("baseline/m40g/v12.5ms") so a results store can tell which are done.
+/// whole matrix or as a threshold search (secant or bisection on velocity per mass). Cases are
+/// named by stable ids ("baseline/m40g/v12.5ms") so a results store can tell which are done.
 
 #include <string>
 #include <utility>
@@ -12,6 +12,20 @@
 namespace dermadyn::study {
 
 enum class Mode { matrix, threshold };
+
+/// How a threshold search picks its next velocity (study key `threshold_search`). Both end
+/// with the threshold bracketed within the tolerance; they differ in how many cases that takes.
+enum class SearchMethod {
+  /// Aims at an estimate of the threshold: the secant through the two highest runs that did
+  /// not fail, on their max damage against velocity, to the damage at failure; before two
+  /// such runs exist, the impact energy the lowest failing run had spent at its failure. A
+  /// bisection step whenever two steps did not halve the bracket bounds it at twice the
+  /// bisection's count.
+  secant,
+  /// The midpoint of the bracket every step: the default, faster than the secant on the
+  /// built-in study as a whole (docs/performance.md), and the search of stores before it.
+  bisection,
+};
 
 /// One column of the study: a name and the sam-impact keys that differ from the set-up's
 /// defaults (text, already checked against the set-up's declarations).
@@ -29,7 +43,8 @@ struct StudyDefinition {
   double velocity_min_m_s = 5.0;
   double velocity_max_m_s = 150.0;
   double velocity_step_m_s = 5.0;
-  double tolerance_m_s = 1.0; ///< threshold mode: bracket width at which bisection stops
+  double tolerance_m_s = 1.0; ///< threshold mode: bracket width at which the search stops
+  SearchMethod search = SearchMethod::bisection; ///< threshold mode: how the search moves
   /// sam-impact keys for every configuration (a configuration's own keys win).
   std::vector<std::pair<std::string, std::string>> case_keys;
   std::vector<Configuration> configurations;

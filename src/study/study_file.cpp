@@ -126,13 +126,23 @@ Mode mode_of(const std::string& text, const std::function<void()>& fail) {
   return Mode::threshold;
 }
 
+SearchMethod search_of(const std::string& text, const std::function<void()>& fail) {
+  if (text == "bisection") {
+    return SearchMethod::bisection;
+  }
+  if (text != "secant") {
+    fail();
+  }
+  return SearchMethod::secant;
+}
+
 } // namespace
 
 StudyDefinition read_study(const std::string& path) {
   const io::YamlFile file(path);
   const io::YamlMap root = file.root();
   root.allow_only({"mode", "masses_g", "velocity_min_m_s", "velocity_max_m_s", "velocity_step_m_s",
-                   "threshold_tolerance_m_s", "case", "configurations"});
+                   "threshold_tolerance_m_s", "threshold_search", "case", "configurations"});
   StudyDefinition s;
   s.source = path;
   const std::string mode = root.text("mode");
@@ -157,6 +167,11 @@ StudyDefinition read_study(const std::string& path) {
   s.velocity_max_m_s = root.number("velocity_max_m_s");
   s.velocity_step_m_s = root.number("velocity_step_m_s");
   s.tolerance_m_s = root.number("threshold_tolerance_m_s");
+  if (root.has("threshold_search")) {
+    const std::string method = root.text("threshold_search");
+    s.search = search_of(
+        method, [&] { root.fail("threshold_search", "secant or bisection", "'" + method + "'"); });
+  }
   if (!(s.velocity_max_m_s > s.velocity_min_m_s)) {
     root.fail("velocity_max_m_s",
               fmt::format("more than velocity_min_m_s ({})", s.velocity_min_m_s),
@@ -265,6 +280,7 @@ std::string numbers_text(const std::vector<std::string>& parts) {
 std::string study_yaml(const KeyValues& assignments) {
   std::vector<std::string> configs = {"baseline"};
   std::string mode = "threshold";
+  std::string method = "bisection";
   std::string masses = fmt::format("[{}]", fmt::join(source_masses_g(), ", "));
   std::map<std::string, std::string> numbers = {{"velocity_min_m_s", "5"},
                                                 {"velocity_max_m_s", "150"},
@@ -288,6 +304,11 @@ std::string study_yaml(const KeyValues& assignments) {
         throw io::InputError("command line", 0, key, "matrix or threshold", "'" + value + "'");
       });
       mode = value;
+    } else if (key == "threshold_search") {
+      search_of(value, [&] {
+        throw io::InputError("command line", 0, key, "secant or bisection", "'" + value + "'");
+      });
+      method = value;
     } else if (key == "masses_g") {
       masses = numbers_text(split(value));
     } else if (numbers.count(key)) {
@@ -302,7 +323,8 @@ std::string study_yaml(const KeyValues& assignments) {
       if (!expected.empty()) {
         throw io::InputError("command line", 0, key,
                              "a study key (configurations, mode, masses_g, velocity_min_m_s, "
-                             "velocity_max_m_s, velocity_step_m_s, threshold_tolerance_m_s) or " +
+                             "velocity_max_m_s, velocity_step_m_s, threshold_tolerance_m_s, "
+                             "threshold_search) or " +
                                  expected,
                              found);
       }
@@ -315,7 +337,7 @@ std::string study_yaml(const KeyValues& assignments) {
          "# Run: dermadyn study FILE.yaml --out DIR   (mpirun -np N dermadyn study ... on a "
          "cluster)\n"
          "# Report: dermadyn report DIR\n";
-  out << fmt::format("mode: {}  # matrix: every mass x velocity; threshold: per mass, bisection on "
+  out << fmt::format("mode: {}  # matrix: every mass x velocity; threshold: per mass, a search on "
                      "velocity between the bounds\n",
                      mode);
   out << fmt::format("masses_g: {}  # impactor masses [g]\n", masses);
@@ -327,9 +349,13 @@ std::string study_yaml(const KeyValues& assignments) {
                      numbers["velocity_max_m_s"]);
   out << fmt::format("velocity_step_m_s: {}  # matrix velocity step [m/s]\n",
                      numbers["velocity_step_m_s"]);
-  out << fmt::format("threshold_tolerance_m_s: {}  # threshold mode: bisection stops when the "
+  out << fmt::format("threshold_tolerance_m_s: {}  # threshold mode: the search stops when the "
                      "bracket is this narrow [m/s]\n",
                      numbers["threshold_tolerance_m_s"]);
+  out << fmt::format("threshold_search: {}  # threshold mode: bisection (the bracket's midpoint) "
+                     "or secant (aims at an estimate from the runs' damage and impact energy: "
+                     "fewer runs for heavy, slow impactors)\n",
+                     method);
   out << "case:  # sam-impact keys for every configuration (dermadyn new sam-impact lists them)\n";
   for (const auto& [key, value] : common) {
     const setups::CaseKey* k = find_key(key);

@@ -8,6 +8,7 @@
 ///   velocity_max_m_s: 150
 ///   velocity_step_m_s: 5
 ///   threshold_tolerance_m_s: 1
+///   threshold_search: bisection     # bisection | secant (optional; bisection)
 ///   case: {mesh_size_mm: 2}         # sam-impact keys for every configuration
 ///   configurations:
 ///     - {name: baseline, region: pectoralis-major, impactor: sphere, impactor_radius_mm: 8.636,
@@ -30,8 +31,9 @@ namespace dermadyn::study {
 
 /// The complete study file for built-in configurations, every key written out with its unit
 /// and meaning. `assignments` are key=value pairs: `configurations` (comma-separated built-in
-/// names, or all), `mode`, `masses_g` (comma-separated), the velocity keys, and any sam-impact
-/// key, which goes to the `case` map; checked like file values (file "command line").
+/// names, or all), `mode`, `threshold_search`, `masses_g` (comma-separated), the velocity keys,
+/// and any sam-impact key, which goes to the `case` map; checked like file values (file
+/// "command line").
 [[nodiscard]] std::string
 study_yaml(const std::vector<std::pair<std::string, std::string>>& assignments);
 
