@@ -32,6 +32,7 @@ StudyDefinition small_study(Mode mode) {
   s.velocity_max_m_s = 150;
   s.velocity_step_m_s = 5;
   s.tolerance_m_s = 1;
+  s.search = SearchMethod::bisection; // the StudySecant tests set the secant
   s.configurations = {builtin_configuration("baseline")};
   return s;
 }
@@ -741,9 +742,9 @@ TEST(StudyFile, NewStudyReadsBack) {
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("region: rectus-abdominis"), std::string::npos);
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("mesh_size_mm: 3"), std::string::npos);
   EXPECT_NE(case_file_text(s, {5, 40, 35}).find("velocity_m_s: 35"), std::string::npos);
-  EXPECT_EQ(s.search, SearchMethod::bisection);
-  std::ofstream(file) << study_yaml({{"threshold_search", "secant"}});
-  EXPECT_EQ(read_study(file.string()).search, SearchMethod::secant);
+  EXPECT_EQ(s.search, SearchMethod::secant);
+  std::ofstream(file) << study_yaml({{"threshold_search", "bisection"}});
+  EXPECT_EQ(read_study(file.string()).search, SearchMethod::bisection);
   EXPECT_THROW((void)study_yaml({{"threshold_search", "golden"}}), io::InputError);
   std::filesystem::remove(file);
 }

@@ -5,13 +5,15 @@
 //  - with two runs below the threshold near failure (damage at least half the damage at
 //    failure Df, the least max damage of the failing runs; the two highest, va < vb, with
 //    Da < Db): the secant vb + (Df - Db) (vb - va) / (Db - Da);
-//  - else the impact energy the lowest failing run had spent when the skin failed,
-//    sqrt(v^2 - u^2) with u its impactor's velocity at the failure, while no later run refutes
-//    it (one below it that did not fail, far from failure). For a heavy, slow impactor the
-//    energy to failure barely depends on the velocity, so this lands near the threshold from
-//    the upper bound's run alone (40 g on the built-in study: 11.6 m/s, the threshold
-//    11.0-11.2); for a light, fast one it is off (10 g: 4.8 m/s, the threshold 35.5), and
-//    the bisection's steps take over.
+//  - else the impact energy the lowest failing run had spent when the skin failed, as a
+//    velocity sqrt(v^2 - u^2) with u its impactor's velocity at the failure, while it stands:
+//    the upper bound's for one aimed step, a later one where it agrees with the one before
+//    it within the tolerance, and in either case while no run below refutes it (one that did
+//    not fail, far from failure). For a heavy, slow impactor the energy to failure barely
+//    depends on the velocity, so this lands near the threshold from the upper bound's run
+//    alone (40 g on the built-in study: 11.6 m/s, the threshold 11.0-11.2); for a light,
+//    fast one it is off (10 g: 4.8 m/s, the threshold 35.5), and the bisection's steps take
+//    over.
 // The step tries a velocity 0.49 tolerance below the estimate (or above it, where that closes
 // the bracket on its own), so that two runs either side of a good estimate close the bracket.
 // Where there is no estimate, or the bracket refutes it (it lies outside), or two steps did
@@ -45,15 +47,28 @@ double on_grid(const StudyDefinition& study, double v) {
   return std::round(v / grid) * grid;
 }
 
+/// The impact energy a failing run at v had spent when the skin failed, as a velocity:
+/// sqrt(v^2 - u^2), u its impactor's velocity at the end of the run (minus its "rebound"),
+/// which is its velocity at the failure. NaN where u is not below v.
+double energy_velocity(double v, const CaseResult& r) {
+  const double left = std::max(0.0, -r.impactor_rebound_m_s);
+  return left < v ? std::sqrt(v * v - left * left) : NAN;
+}
+
 /// The estimate (NaN: none): the secant through the two highest damaged runs below the
 /// threshold when both are near failure (damage at least half the damage at failure, where it
 /// grows smoothly; further down the max damage moves in steps as the element that holds it
-/// changes, and a long extrapolation goes far astray); else the energy estimate of the lowest
-/// failing run, `at_hi`, while it stands: that run is the search's latest (`hi_is_latest`), or
-/// the run at lo since, aimed below the estimate, found the skin near failure
-/// (`damage_at_lo`); a run far from failure refutes it.
-double threshold_estimate(const std::vector<std::pair<double, double>>& damaged,
-                          double damage_at_failure, double hi, const CaseResult& at_hi,
+/// changes, and a long extrapolation goes far astray); else `energy`, the energy velocity of
+/// the lowest failing run, while it stands:
+/// - that run is the upper bound's, or its energy velocity agrees within the tolerance with
+///   that of the failing run before it, `previous_energy` (where the energy to failure
+///   changes with the velocity, successive ones walk down from above instead, a step each);
+/// - and it is the search's latest run (`hi_is_latest`), or the run at lo since, aimed below
+///   the estimate, found the skin near failure (`damage_at_lo`): one far from failure
+///   refutes it.
+double threshold_estimate(const StudyDefinition& study,
+                          const std::vector<std::pair<double, double>>& damaged,
+                          double damage_at_failure, double energy, double previous_energy,
                           bool hi_is_latest, double damage_at_lo) {
   const double near_failure = 0.5 * damage_at_failure;
   if (damaged.size() >= 2) {
@@ -63,13 +78,9 @@ double threshold_estimate(const std::vector<std::pair<double, double>>& damaged,
       return vb + (damage_at_failure - db) * (vb - va) / (db - da);
     }
   }
-  if (!hi_is_latest && damage_at_lo < near_failure) {
-    return NAN;
-  }
-  // The energy to failure: the impactor's velocity at the end of a failing run (minus its
-  // "rebound") is its velocity when the skin failed.
-  const double left = std::max(0.0, -at_hi.impactor_rebound_m_s);
-  return left < hi ? std::sqrt(hi * hi - left * left) : NAN;
+  const bool agrees =
+      std::isnan(previous_energy) || std::abs(energy - previous_energy) <= study.tolerance_m_s;
+  return agrees && (hi_is_latest || damage_at_lo >= near_failure) ? energy : NAN;
 }
 
 SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) {
@@ -97,10 +108,11 @@ SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) 
   s.damage_at_failure = top->max_damage;
   std::vector<std::pair<double, double>> damaged; // (v, D) of the runs below, D > 0
   std::vector<double> widths{v_max - v_min};
-  const CaseResult* lowest_failing = top;
+  double energy = energy_velocity(v_max, *top); // of the lowest failing run
+  double previous_energy = NAN;                 // of the one before it (none: the top)
   bool hi_is_latest = true;
   while (still_open(study, b.lo_m_s, b.hi_m_s)) {
-    s.estimate = threshold_estimate(damaged, s.damage_at_failure, b.hi_m_s, *lowest_failing,
+    s.estimate = threshold_estimate(study, damaged, s.damage_at_failure, energy, previous_energy,
                                     hi_is_latest, s.damage_at_lo);
     const double v = secant_step(study, b.lo_m_s, b.hi_m_s, s.estimate, widths);
     const CaseResult* r = at(v);
@@ -116,7 +128,8 @@ SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) 
     hi_is_latest = r->failed;
     if (r->failed) {
       b.hi_m_s = v;
-      lowest_failing = r;
+      previous_energy = energy;
+      energy = energy_velocity(v, *r);
       s.damage_at_failure = std::min(s.damage_at_failure, r->max_damage);
     } else {
       b.lo_m_s = v;

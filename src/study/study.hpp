@@ -14,17 +14,16 @@ namespace dermadyn::study {
 enum class Mode { matrix, threshold };
 
 /// How a threshold search picks its next velocity (study key `threshold_search`). Both end
-/// with the threshold bracketed within the tolerance; they differ in how many cases that takes.
+/// with the threshold bracketed within the tolerance; they differ in how many cases that takes
+/// (docs/performance.md: on the built-in study 483 s of cases against 546 s).
 enum class SearchMethod {
-  /// Aims at an estimate of the threshold: the secant through the two highest runs that did
-  /// not fail, on their max damage against velocity, to the damage at failure; before two
-  /// such runs exist, the impact energy the lowest failing run had spent at its failure. A
-  /// bisection step whenever two steps did not halve the bracket bounds it at twice the
-  /// bisection's count.
+  /// The default. Aims at an estimate of the threshold: the secant through the two highest
+  /// runs near failure that did not fail, on their max damage against velocity, to the
+  /// damage at failure; or the impact energy the lowest failing run had spent at its failure,
+  /// where it stands (secant_search.cpp). A bisection step whenever two steps did not halve
+  /// the bracket bounds it at twice the bisection's count.
   secant,
-  /// The midpoint of the bracket every step: the default, faster than the secant on the
-  /// built-in study as a whole (docs/performance.md), and the search of stores before it.
-  bisection,
+  bisection, ///< the midpoint of the bracket every step (the search of stores before secant)
 };
 
 /// One column of the study: a name and the sam-impact keys that differ from the set-up's
@@ -44,7 +43,7 @@ struct StudyDefinition {
   double velocity_max_m_s = 150.0;
   double velocity_step_m_s = 5.0;
   double tolerance_m_s = 1.0; ///< threshold mode: bracket width at which the search stops
-  SearchMethod search = SearchMethod::bisection; ///< threshold mode: how the search moves
+  SearchMethod search = SearchMethod::secant; ///< threshold mode: how the search moves
   /// sam-impact keys for every configuration (a configuration's own keys win).
   std::vector<std::pair<std::string, std::string>> case_keys;
   std::vector<Configuration> configurations;

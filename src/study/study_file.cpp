@@ -280,7 +280,7 @@ std::string numbers_text(const std::vector<std::string>& parts) {
 std::string study_yaml(const KeyValues& assignments) {
   std::vector<std::string> configs = {"baseline"};
   std::string mode = "threshold";
-  std::string method = "bisection";
+  std::string method = "secant";
   std::string masses = fmt::format("[{}]", fmt::join(source_masses_g(), ", "));
   std::map<std::string, std::string> numbers = {{"velocity_min_m_s", "5"},
                                                 {"velocity_max_m_s", "150"},

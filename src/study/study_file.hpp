@@ -8,7 +8,7 @@
 ///   velocity_max_m_s: 150
 ///   velocity_step_m_s: 5
 ///   threshold_tolerance_m_s: 1
-///   threshold_search: bisection     # bisection | secant (optional; bisection)
+///   threshold_search: secant        # secant | bisection (optional; secant)
 ///   case: {mesh_size_mm: 2}         # sam-impact keys for every configuration
 ///   configurations:
 ///     - {name: baseline, region: pectoralis-major, impactor: sphere, impactor_radius_mm: 8.636,
