@@ -55,6 +55,8 @@ BENCHMARK(BM_SolverElementCycles)
     ->Args({40, 100, 2, 0, 0})
     ->Args({40, 20, 1, 1, 1})
     ->Args({40, 20, 1, 0, 1})
+    ->Args({10, 320, 1, 1, 1}) // 3,200 elements: states of 16 MB instead of 262 MB
+    ->Args({5, 1280, 1, 1, 1}) // 800 elements: 4 MB, within the caches
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

@@ -235,16 +235,21 @@ Mat3 lane_tensor(const tensor::LaneSymmetric& voigt, std::size_t l) {
 /// (point_deformation_gradients); dN[a][j][p] the points' shape-function gradients.
 [[gnu::always_inline]] inline tensor::LaneMatrix point_gradients(const Nodes8& x,
                                                                  const LaneNodes& dN) {
-  tensor::LaneMatrix F{};
-  for (std::size_t a = 0; a < 8; ++a) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double xi = x[a](static_cast<int>(i));
-      for (std::size_t j = 0; j < 3; ++j) {
+  // Entry by entry, a whole lane row accumulated over the nodes in order: the same sums as
+  // node by node (0 + x_0 dN_0 + x_1 dN_1 + ...), but GCC keeps each row in one register
+  // instead of the 24 scalars it made of the node-by-node loop.
+  tensor::LaneMatrix F;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      Lanes sum{};
+      for (std::size_t a = 0; a < 8; ++a) {
+        const double xi = x[a](static_cast<int>(i));
 #pragma GCC ivdep
         for (std::size_t p = 0; p < kLanes; ++p) {
-          F[3 * i + j][p] += xi * dN[a][j][p];
+          sum[p] += xi * dN[a][j][p];
         }
       }
+      F[3 * i + j] = sum;
     }
   }
   return F;
@@ -337,17 +342,24 @@ selective_forces_lanes(const material::LaneResponse& r, const tensor::LaneMatrix
     pressure_sum += pressure_volume[p];
   }
   const double mean_pressure = pressure_sum / g.volume_mm3;
+  // The points' terms of every force component in packed loops first, then each component's
+  // sum over the points in order: fused, GCC made the products scalar too.
+  std::array<Lanes, 24> terms;
   for (std::size_t a = 0; a < 8; ++a) {
     for (std::size_t i = 0; i < 3; ++i) {
-      Lanes t;
+      Lanes& t = terms[3 * a + i];
 #pragma GCC ivdep
       for (std::size_t p = 0; p < kLanes; ++p) {
         t[p] = W[3 * i][p] * dN[a][0][p] + W[3 * i + 1][p] * dN[a][1][p] +
                W[3 * i + 2][p] * dN[a][2][p];
       }
+    }
+  }
+  for (std::size_t a = 0; a < 8; ++a) {
+    for (std::size_t i = 0; i < 3; ++i) {
       double f = 0.0;
       for (std::size_t p = 0; p < kLanes; ++p) {
-        f += t[p];
+        f += terms[3 * a + i][p];
       }
       force[a](static_cast<int>(i)) = f + mean_pressure * g.b[a](static_cast<int>(i));
     }
