@@ -3,7 +3,8 @@
 # on a small study (1 configuration, 2 masses x 3 velocities, coarse mesh):
 #   workers    1 and 2 workers give the same cases.csv (no timing in it)
 #   mpi        mpirun -np 2 gives the same cases.csv as 1 worker
-#   threshold  the threshold search's bracket and the matrix bracket overlap, per mass
+#   threshold  the bisection's bracket and the matrix bracket overlap, per mass; the secant's
+#              bracket fails at its top and not at its bottom, within the tolerance
 #   resume     a study killed after some cases and run again loses and repeats none, and ends
 #              with the results of an uninterrupted run
 #   report     report.md and the five plots are written
@@ -15,8 +16,10 @@ cd "$out"
 
 # The one-point element on a 3 mm mesh (3 mm through the depth too): these checks test the
 # scheduling, store and workers, not the element, and it keeps them short under ASan.
-small() { # small MODE > file
-  "$dermadyn" new study mode="$1" masses_g=1,40 velocity_min_m_s=20 velocity_max_m_s=110 \
+small() { # small MODE [KEY=VALUE...] > file
+  local mode=$1
+  shift
+  "$dermadyn" new study mode="$mode" "$@" masses_g=1,40 velocity_min_m_s=20 velocity_max_m_s=110 \
     velocity_step_m_s=45 threshold_tolerance_m_s=8 mesh_size_mm=3 thickness_size_mm=0 coarse_size_mm=6 \
     element_formulation=one-point
 }
@@ -45,24 +48,35 @@ mpi)
   $py -c "import sqlite3,sys; w={r[0] for r in sqlite3.connect('mpi/results.sqlite').execute('select worker from cases')}; print(w); sys.exit(not ('rank1' in w and 'rank0/thread0' in w))"
   ;;
 threshold)
-  small threshold > threshold.yaml
+  # The bisection's brackets overlap the matrix's. The secant's need not: on this coarse mesh
+  # the 1 g skin fails at 59.25 m/s but not at 65 (failure is not monotonic in velocity here),
+  # and the secant's path meets that where the bisection's does not. Its brackets are checked
+  # on its own cases: the upper end failed, the lower did not, within the tolerance.
+  small threshold threshold_search=bisection > threshold.yaml
+  small threshold threshold_search=secant > secant.yaml
   "$dermadyn" study matrix.yaml --out m
   "$dermadyn" study threshold.yaml --out t
-  cases m > /dev/null && cases t > /dev/null
-  $py - m/thresholds.csv t/thresholds.csv <<'PY'
-import csv, math, sys
-m = {r["mass_g"]: r for r in csv.DictReader(open(sys.argv[1]))}
-t = {r["mass_g"]: r for r in csv.DictReader(open(sys.argv[2]))}
+  "$dermadyn" study secant.yaml --out s
+  cases m > /dev/null && cases t > /dev/null && cases s > /dev/null
+  $py - m/thresholds.csv t/thresholds.csv s/thresholds.csv s/results.sqlite <<'PY'
+import csv, sqlite3, sys
+m, t, s = ({r["mass_g"]: r for r in csv.DictReader(open(f))} for f in sys.argv[1:4])
+failed = {(mass, v): f for mass, v, f in sqlite3.connect(sys.argv[4]).execute(
+    "select mass_g, velocity_m_s, failed from cases")}
 ok = True
 for mass, a in m.items():
-    b = t[mass]
-    print(mass, a["status"], a["no_failure_m_s"], a["failure_m_s"], "|", b["status"], b["no_failure_m_s"], b["failure_m_s"])
-    if a["status"] != b["status"]:
+    b, c = t[mass], s[mass]
+    print(mass, a["status"], a["no_failure_m_s"], a["failure_m_s"], "|", b["status"],
+          b["no_failure_m_s"], b["failure_m_s"], "|", c["status"], c["no_failure_m_s"], c["failure_m_s"])
+    if a["status"] != b["status"] or a["status"] != c["status"]:
         ok = False
     elif a["status"] == "found":
-        lo_m, hi_m, lo_t, hi_t = (float(x) for x in (a["no_failure_m_s"], a["failure_m_s"], b["no_failure_m_s"], b["failure_m_s"]))
+        lo_m, hi_m, lo_t, hi_t, lo_s, hi_s = (float(x) for x in (
+            a["no_failure_m_s"], a["failure_m_s"], b["no_failure_m_s"], b["failure_m_s"],
+            c["no_failure_m_s"], c["failure_m_s"]))
         # Both brackets hold the threshold: they overlap (the search need not land on the grid).
         ok &= max(lo_m, lo_t) < min(hi_m, hi_t) and hi_t - lo_t <= 8.0
+        ok &= hi_s - lo_s <= 8.0 and failed[(float(mass), hi_s)] == 1 and failed[(float(mass), lo_s)] == 0
 ok &= any(r["status"] == "found" for r in t.values())
 sys.exit(not ok)
 PY
