@@ -75,8 +75,11 @@ void write_result(const std::string& out, const std::string& tool, const std::st
       name += fmt::format("-{}", names.size() + 1); // two files of one name in other folders
     }
     names.push_back(name);
-    io::write_table(dir / (name + ".csv"),
-                    {"time_ms", "stretch", "true_stress_MPa", "model_true_stress_MPa"},
+    // The stress columns are named by the curve's own measure, as its data file names it.
+    const std::string stress = curve->measure == fit::StressMeasure::incompressible
+                                   ? "true_stress_incompressible_MPa"
+                                   : "true_stress_MPa";
+    io::write_table(dir / (name + ".csv"), {"time_ms", "stretch", stress, "model_" + stress},
                     {curve->time_ms, curve->stretch, curve->true_stress_MPa, padded});
   }
   for (const CurveReport& e : errors) {

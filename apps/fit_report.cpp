@@ -133,7 +133,8 @@ void write_report(const std::string& out, const ReportContext& c, const fit::Qlv
                       e.searched_points > 0 ? e.searched_points : e.points, 100.0 * e.nrmse);
   }
   md += fmt::format("\nThe data and model curves are in `{}.curves/` (time_ms, stretch, "
-                    "true_stress_MPa, model_true_stress_MPa).\n",
+                    "true_stress_MPa and model_true_stress_MPa, or for a curve of F lambda / A0 "
+                    "true_stress_incompressible_MPa and model_true_stress_incompressible_MPa).\n",
                     name);
   io::write_file(out + ".report.md", md);
 }

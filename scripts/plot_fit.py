@@ -3,7 +3,8 @@
 time for curves with holds, stress vs stretch otherwise), under it the residual (model - data)
 over time, and the parameter table with its intervals when the material file has them
 (`dermadyn fit qlv`'s provenance uncertainty block). Reads the OUT.curves/ folders the fits
-write (columns time_ms, stretch, true_stress_MPa, model_true_stress_MPa).
+write (columns time_ms, stretch, true_stress_MPa, model_true_stress_MPa; or, for a curve of
+F lambda / A0, true_stress_incompressible_MPa and model_true_stress_incompressible_MPa).
 
   /usr/bin/python3 scripts/plot_fit.py --out fit.png qlv.yaml.curves [skin.yaml.curves ...]
 """
@@ -22,7 +23,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from csv_columns import read_columns  # noqa: E402
 
-COLUMNS = ["time_ms", "stretch", "true_stress_MPa", "model_true_stress_MPa"]
+COLUMNS = ["time_ms", "stretch"]
+# The stress columns by the curve's measure: Cauchy, or F lambda / A0 (data reduce's).
+MEASURES = ["true_stress_MPa", "true_stress_incompressible_MPa"]
+
+
+def stress_columns(path):
+    """The data and model stress columns of a curve file: the first measure whose pair is in
+    its header. Exits naming the file when neither is."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    for m in MEASURES:
+        if m in header and "model_" + m in header:
+            return m, "model_" + m
+    sys.exit(f"{path}:1: expected columns {' or '.join(m + ' and model_' + m for m in MEASURES)}, "
+             f"found {', '.join(header)}")
 
 
 def title(folder, path):
@@ -101,22 +116,23 @@ def main():
     top = [grid[2 * (k // cols)][k % cols] for k in range(rows * cols)]
     bottom = [grid[2 * (k // cols) + 1][k % cols] for k in range(rows * cols)]
     for ax, res, (folder, path) in zip(top, bottom, files):
-        c = read_columns(path, COLUMNS)
+        data, fitted = stress_columns(path)
+        c = read_columns(path, COLUMNS + [data, fitted])
         s = c["stretch"]
         holds = any(abs(s[i + 1] - s[i]) < 1e-12 for i in range(len(s) - 1))
         x = c["time_ms"] if holds else s
-        ax.plot(x, c["true_stress_MPa"], ".", ms=2, color="0.5", label="data")
-        model = [(xi, m) for xi, m in zip(x, c["model_true_stress_MPa"]) if not math.isnan(m)]
+        ax.plot(x, c[data], ".", ms=2, color="0.5", label="data")
+        model = [(xi, m) for xi, m in zip(x, c[fitted]) if not math.isnan(m)]
         ax.plot([m[0] for m in model], [m[1] for m in model], "r-", lw=1.2, label="model")
         if holds:
             ax.set_xscale("symlog", linthresh=100.0)
         ax.set_xlabel("time (ms)" if holds else "stretch")
-        ax.set_ylabel("true stress (MPa)")
+        ax.set_ylabel("true stress (MPa)" if data == MEASURES[0] else "F λ / A0 (MPa)")
         ax.set_title(title(folder, path), fontsize=9)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-        r = [(t, m - d) for t, m, d in zip(c["time_ms"], c["model_true_stress_MPa"],
-                                          c["true_stress_MPa"]) if not math.isnan(m)]
+        r = [(t, m - d) for t, m, d in zip(c["time_ms"], c[fitted], c[data])
+             if not math.isnan(m)]
         res.plot([p[0] for p in r], [p[1] for p in r], "-", lw=0.6, color="C0")
         res.axhline(0.0, color="0.3", lw=0.6)
         if holds:
