@@ -81,16 +81,9 @@ std::vector<std::string> drive(Scheduler& s, const StudyDefinition& d, const Out
   return ids;
 }
 
-/// Runs the scheduler to the end; returns every case handed out, in order.
+/// The same on the synthetic skin.
 std::vector<std::string> drive(Scheduler& s, const StudyDefinition& d, int at_most = 1 << 30) {
-  std::vector<std::string> ids;
-  while (!s.finished() && int(ids.size()) < at_most) {
-    const std::optional<CaseSpec> c = s.next();
-    EXPECT_TRUE(c.has_value()); // one worker: never waits
-    ids.push_back(case_id(d, *c));
-    s.record(*c, synthetic(*c));
-  }
-  return ids;
+  return drive(s, d, synthetic, at_most);
 }
 
 TEST(StudyDensities, SourceImpactorValues) {
