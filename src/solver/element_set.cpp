@@ -243,28 +243,44 @@ double ElementSet::element_forces(double material_dt_ms) {
   // velocities and element forces stay in its own cache.
   long packed = 0;
 #pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
-  for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
-                   end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
-       i < end; ++i) {
-    const ElementStates::WorkItem& item = states_.work()[i];
-    double item_stable = kInf;
-    if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
-      stable = std::min(stable, item_stable);
-      packed += static_cast<long>(tensor::kLanes);
-      continue;
-    }
-    const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
-    for (std::size_t e = item.first; e < last; ++e) {
-      double element_stable = kInf;
-      std::optional<std::string> error = element_force(e, material_dt_ms, element_stable, packed);
-      if (error) {
-#pragma omp critical(dermadyn_element_error)
-        if (static_cast<std::ptrdiff_t>(e) < first_bad) {
-          first_bad = static_cast<std::ptrdiff_t>(e);
-          message = std::move(*error);
-        }
+  {
+    std::array<Hex8Gradient, tensor::kLanes> gradients; // of elements gradients_first...
+    std::size_t gradients_first = 0;
+    std::size_t gradients_count = 0;
+    for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
+                     end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
+         i < end; ++i) {
+      const ElementStates::WorkItem& item = states_.work()[i];
+      double item_stable = kInf;
+      if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
+        stable = std::min(stable, item_stable);
+        packed += static_cast<long>(tensor::kLanes);
+        continue;
       }
-      stable = std::min(stable, element_stable);
+      // A run of selective elements takes its mean gradients in lanes, eight at a time.
+      const Hex8Gradient* gradient = nullptr;
+      if (!item.packed && elements_[item.first].quadrature >= 0) {
+        if (item.first < gradients_first || item.first >= gradients_first + gradients_count) {
+          gradients_first = item.first;
+          gradients_count = selective_run(i, end);
+          gradients_in_lanes(gradients_first, gradients_count, gradients);
+        }
+        gradient = &gradients[item.first - gradients_first];
+      }
+      const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
+      for (std::size_t e = item.first; e < last; ++e) {
+        double element_stable = kInf;
+        std::optional<std::string> error =
+            element_force(e, material_dt_ms, element_stable, packed, gradient);
+        if (error) {
+#pragma omp critical(dermadyn_element_error)
+          if (static_cast<std::ptrdiff_t>(e) < first_bad) {
+            first_bad = static_cast<std::ptrdiff_t>(e);
+            message = std::move(*error);
+          }
+        }
+        stable = std::min(stable, element_stable);
+      }
     }
   }
   packed_element_cycles_ += packed;
@@ -399,7 +415,8 @@ std::optional<std::string> ElementSet::selective_stress(std::size_t e, const Nod
 }
 
 std::optional<std::string> ElementSet::element_force(std::size_t e, double material_dt_ms,
-                                                     double& stable, long& packed) {
+                                                     double& stable, long& packed,
+                                                     const Hex8Gradient* gradient) {
   const Controls& c = controls_;
   element_hourglass_power_[e] = 0.0;
   element_bulk_power_[e] = 0.0;
@@ -413,7 +430,7 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
     x[a] = x_->data()[ref.nodes[a]];
     v[a] = v_->data()[ref.nodes[a]];
   }
-  const Hex8Gradient g = hex8_gradient(x);
+  const Hex8Gradient g = gradient != nullptr ? *gradient : hex8_gradient(x);
   if (!(g.volume_mm3 > 0.0)) {
     return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
                        "hint: refine the mesh, raise the hourglass coefficient or lower the "
@@ -496,6 +513,43 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
   }
   stable = stable_step(g.volume_mm3, bb, bulk.speed, wave); // element_physics.hpp
   return std::nullopt;
+}
+
+std::size_t ElementSet::selective_run(std::size_t i, std::size_t end) const {
+  const std::size_t first = states_.work()[i].first;
+  std::size_t n = 0;
+  while (n < tensor::kLanes && i + n < end) {
+    const ElementStates::WorkItem& item = states_.work()[i + n];
+    if (item.packed || item.first != first + n || elements_[item.first].quadrature < 0) {
+      break;
+    }
+    ++n;
+  }
+  return n;
+}
+
+void ElementSet::gradients_in_lanes(std::size_t first, std::size_t count,
+                                    std::array<Hex8Gradient, tensor::kLanes>& out) const {
+  LaneNodes x;
+  const Vec3* x_now = x_->data();
+  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+    const ElementRef& ref = elements_[first + std::min(l, count - 1)]; // the last repeated
+    for (std::size_t a = 0; a < 8; ++a) {
+      const Vec3& p = x_now[static_cast<std::size_t>(ref.nodes[a])];
+      for (std::size_t d = 0; d < 3; ++d) {
+        x[a][d][l] = p(static_cast<int>(d));
+      }
+    }
+  }
+  LaneNodes b;
+  tensor::Lanes volume;
+  hex8_gradient_lanes(x, b, volume);
+  for (std::size_t l = 0; l < count; ++l) {
+    out[l].volume_mm3 = volume[l];
+    for (std::size_t a = 0; a < 8; ++a) {
+      out[l].b[a] = Vec3(b[a][0][l], b[a][1][l], b[a][2][l]);
+    }
+  }
 }
 
 void ElementSet::gather(std::vector<Vec3>& force) const {

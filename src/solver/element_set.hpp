@@ -120,7 +120,14 @@ private:
   /// ran packed; returns an error message for an inverted element, a failed material update or
   /// a non-finite stress.
   std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
-                                           long& packed);
+                                           long& packed, const Hex8Gradient* gradient = nullptr);
+  /// hex8_gradient of the `count` (1 to tensor::kLanes) elements from `first` at the current
+  /// nodes, lane by lane (hex8_gradient_lanes: the same bits), into out[0, count).
+  void gradients_in_lanes(std::size_t first, std::size_t count,
+                          std::array<Hex8Gradient, tensor::kLanes>& out) const;
+  /// How many work items from `i` (below `end`) are single selective elements numbered on from
+  /// item i's, up to tensor::kLanes: those whose gradients run as one lane group.
+  [[nodiscard]] std::size_t selective_run(std::size_t i, std::size_t end) const;
   /// selective_stress with the eight points as lanes (F, F-bar, the packed law, the forces),
   /// for an element whose states are Storage::point_lanes; false, having changed nothing but
   /// the element's new states, where a point needs the point law (an inverted point, a law out
