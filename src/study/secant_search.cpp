@@ -150,7 +150,11 @@ SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) 
 /// that does not fail, with the damage on the line from the run at lo to the estimate.
 CaseResult predicted(const SecantState& s, double v, bool fails) {
   CaseResult r;
-  const double at_failure = std::isnan(s.damage_at_failure) ? 0.45 : s.damage_at_failure;
+  // The upper bound's run sets the damage at failure before anything is speculated; a store
+  // that lost it (NULL) falls back on the built-in skins' value near the threshold.
+  constexpr double kTypicalDamageAtFailure = 0.45;
+  const double at_failure =
+      std::isnan(s.damage_at_failure) ? kTypicalDamageAtFailure : s.damage_at_failure;
   r.failed = fails;
   if (fails) {
     r.max_damage = at_failure;
