@@ -24,7 +24,9 @@ for method in bisection secant; do
   echo
   echo "## $method: $(tail -n 1 "$dir/study.log" | sed 's/; wrote.*//'), wall ${wall} s"
   echo "mass_g cases case_time_s"
-  sqlite3 -separator ' ' "$dir/results.sqlite" \
-    "SELECT mass_g, COUNT(*), ROUND(SUM(wall_s), 1) FROM cases GROUP BY mass_g ORDER BY mass_g"
+  /usr/bin/python3 -c 'import sqlite3, sys
+for row in sqlite3.connect(sys.argv[1]).execute("SELECT mass_g, COUNT(*), ROUND(SUM(wall_s), 1) "
+                                                "FROM cases GROUP BY mass_g ORDER BY mass_g"):
+    print(*row)' "$dir/results.sqlite"
   sed -n '/^## Failure thresholds/,/^!\[/p' "$dir/report.md" | grep '^|' || true
 done
