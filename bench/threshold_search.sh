@@ -19,7 +19,7 @@ for method in bisection secant; do
   "$dermadyn" new study threshold_search="$method" > "$dir/study.yaml"
   start=$(date +%s.%N)
   "$dermadyn" study "$dir/study.yaml" --out "$dir" > "$dir/study.log" 2>&1
-  wall=$(echo "$(date +%s.%N) - $start" | bc)
+  wall=$(/usr/bin/python3 -c "print(f'{$(date +%s.%N) - $start:.1f}')")
   "$dermadyn" report "$dir" > /dev/null 2>&1 || true
   echo
   echo "## $method: $(tail -n 1 "$dir/study.log" | sed 's/; wrote.*//'), wall ${wall} s"
