@@ -49,45 +49,24 @@ ThresholdSearch search(const StudyDefinition& study, int configuration, double m
 ThresholdSearch bisect(const StudyDefinition& study, int configuration, double mass_g,
                        const ResultLookup& lookup) {
   ThresholdSearch b{{}, NAN, NAN, false, {}, {}};
-  const auto at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
+  const VelocityLookup at = [&](double v) { return lookup(CaseSpec{configuration, mass_g, v}); };
   const double v_min = study.velocity_min_m_s;
   const double v_max = study.velocity_max_m_s;
-  // The upper bound first: a case that fails is short (it ends at the erosion), and it decides
-  // whether there is a threshold in the range at all.
-  const CaseResult* top = at(v_max);
-  if (!top) {
-    b.wanted.push_back(v_max);
-    // Meanwhile the first midpoints, as if it fails (none once the first is known).
-    if (!at(0.5 * (v_min + v_max))) {
+  if (start_at_upper_bound(study, at, b) == nullptr) {
+    // While the upper bound is pending: the first midpoints, as if it fails (none once the
+    // first is known).
+    if (!b.wanted.empty() && !at(0.5 * (v_min + v_max))) {
       b.speculative = speculate(study, {{v_min, v_max}}, at);
     }
     return b;
   }
-  b.path.push_back(v_max);
-  if (!top->ok) {
-    b.error = true;
-    return b;
-  }
-  if (!top->failed) {
-    b.lo_m_s = v_max; // no failure within the bounds
-    return b;
-  }
-  // The lower bound stands in as the highest velocity that does not fail and is run only if
-  // the search ends next to it: it is the slowest case of the search (no erosion, so it runs
-  // until the impactor stops), and any midpoint that does not fail makes it redundant.
-  b.hi_m_s = v_max;
-  b.lo_m_s = v_min;
   while (still_open(study, b.lo_m_s, b.hi_m_s)) {
     const double mid = 0.5 * (b.lo_m_s + b.hi_m_s);
-    const CaseResult* r = at(mid);
+    const CaseResult* r = step_at(at, mid, b);
     if (!r) {
-      b.wanted.push_back(mid);
-      b.speculative = speculate(study, {{mid, b.hi_m_s}, {b.lo_m_s, mid}}, at);
-      return b;
-    }
-    b.path.push_back(mid);
-    if (!r->ok) {
-      b.error = true;
+      if (!b.wanted.empty()) {
+        b.speculative = speculate(study, {{mid, b.hi_m_s}, {b.lo_m_s, mid}}, at);
+      }
       return b;
     }
     (r->failed ? b.hi_m_s : b.lo_m_s) = mid;

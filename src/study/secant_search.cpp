@@ -89,22 +89,10 @@ SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) 
   b = ThresholdSearch{{}, NAN, NAN, false, {}, {}};
   const double v_min = study.velocity_min_m_s;
   const double v_max = study.velocity_max_m_s;
-  const CaseResult* top = at(v_max);
-  if (!top) {
-    b.wanted.push_back(v_max);
+  const CaseResult* top = start_at_upper_bound(study, at, b);
+  if (top == nullptr) {
     return s;
   }
-  b.path.push_back(v_max);
-  if (!top->ok) {
-    b.error = true;
-    return s;
-  }
-  if (!top->failed) {
-    b.lo_m_s = v_max; // no failure within the bounds
-    return s;
-  }
-  b.hi_m_s = v_max;
-  b.lo_m_s = v_min; // stands in, as in the bisection
   s.damage_at_failure = top->max_damage;
   std::vector<std::pair<double, double>> damaged; // (v, D) of the runs below, D > 0
   std::vector<double> widths{v_max - v_min};
@@ -115,14 +103,8 @@ SecantState secant_core(const StudyDefinition& study, const VelocityLookup& at) 
     s.estimate = threshold_estimate(study, damaged, s.damage_at_failure, energy, previous_energy,
                                     hi_is_latest, s.damage_at_lo);
     const double v = secant_step(study, b.lo_m_s, b.hi_m_s, s.estimate, widths);
-    const CaseResult* r = at(v);
+    const CaseResult* r = step_at(at, v, b);
     if (!r) {
-      b.wanted.push_back(v);
-      return s;
-    }
-    b.path.push_back(v);
-    if (!r->ok) {
-      b.error = true;
       return s;
     }
     hi_is_latest = r->failed;
