@@ -28,16 +28,14 @@ COLUMNS = ["time_ms", "stretch"]
 MEASURES = ["true_stress_MPa", "true_stress_incompressible_MPa"]
 
 
-def stress_columns(path):
-    """The data and model stress columns of a curve file: the first measure whose pair is in
-    its header. Exits naming the file when neither is."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
+def stress_columns(path, columns):
+    """The data and model stress columns of a curve file's `columns`: the first measure whose
+    pair is there. Exits naming the file when neither is."""
     for m in MEASURES:
-        if m in header and "model_" + m in header:
+        if m in columns and "model_" + m in columns:
             return m, "model_" + m
     sys.exit(f"{path}:1: expected columns {' or '.join(m + ' and model_' + m for m in MEASURES)}, "
-             f"found {', '.join(header)}")
+             f"found {', '.join(columns)}")
 
 
 def title(folder, path):
@@ -116,8 +114,8 @@ def main():
     top = [grid[2 * (k // cols)][k % cols] for k in range(rows * cols)]
     bottom = [grid[2 * (k // cols) + 1][k % cols] for k in range(rows * cols)]
     for ax, res, (folder, path) in zip(top, bottom, files):
-        data, fitted = stress_columns(path)
-        c = read_columns(path, COLUMNS + [data, fitted])
+        c = read_columns(path, COLUMNS)
+        data, fitted = stress_columns(path, c)
         s = c["stretch"]
         holds = any(abs(s[i + 1] - s[i]) < 1e-12 for i in range(len(s) - 1))
         x = c["time_ms"] if holds else s
