@@ -41,9 +41,16 @@ nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& 
   const io::Specimen s = io::read_specimen(file);
   const data::ReducedCurve c = io::reduce_specimen(s);
   const std::filesystem::path csv = out / (s.name + ".csv");
+  const data::RecordScaleErrors e = data::record_scale_errors(c, s.geometry, !s.crosshead());
   io::write_table(
       csv, {"time_ms", "stretch", "force_N", "eng_stress_MPa", "true_stress_incompressible_MPa"},
-      {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa});
+      {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa},
+      {fmt::format("dermadyn data reduce of {}: the errors this whole record shares, as relative "
+                   "SDs (fit/lab_curve.hpp)",
+                   file),
+       fmt::format("stretch_scale_sd: {:.6g}", e.stretch_scale_sd),
+       fmt::format("extension_scale_sd: {:.6g}", e.extension_scale_sd),
+       fmt::format("stress_scale_sd: {:.6g}", e.stress_scale_sd)});
   nlohmann::json j{{"specimen", s.name},
                    {"file", file},
                    {"curve", csv.string()},
@@ -51,6 +58,13 @@ nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& 
                    {"width_mm", s.geometry.width_mm},
                    {"thickness_mm", s.geometry.thickness_mm},
                    {"initial_gauge_mm", c.initial_gauge_mm},
+                   {"initial_gauge_sd_mm", c.initial_gauge_sd_mm},
+                   {"rest_samples", c.rest_samples},
+                   {"width_sd_mm", s.geometry.width_sd_mm},
+                   {"thickness_sd_mm", s.geometry.thickness_sd_mm},
+                   {"stretch_scale_sd", e.stretch_scale_sd},
+                   {"extension_scale_sd", e.extension_scale_sd},
+                   {"stress_scale_sd", e.stress_scale_sd},
                    {"rows", c.time_ms.size()},
                    {"repairs", nlohmann::json::array()}};
   for (const data::ReduceNote& n : c.notes) {

@@ -5,14 +5,17 @@
 # by scripts/synthetic_lab.py (load cell in kN and two noisy gauge markers with dropouts; the
 # relaxation at 5 kHz, filtered at 500 Hz; the tension at 100 kHz, filtered at 10 kHz), each
 # seed its own noise; `dermadyn data reduce`; `dermadyn fit qlv`; then, per parameter, in how
-# many seeds the reported 95 % interval holds skin-average's value. Exit status 0 when every
-# parameter is inside its interval in at least 90 % of the seeds (issue 27's target); prints the
-# table either way. Not in CTest: it does not meet the target yet (docs/performance.md, "Fit
-# intervals"); about 14 s a seed on 2 cores.
+# many seeds the reported 95 % interval holds skin-average's value, the mean of the fits, their
+# SD over seeds and the median reported SE. Exit status 0 when every parameter is inside its
+# interval in at least 90 % of the seeds (issue 27's target); prints the table either way.
+# LAB_OPTIONS passes options to synthetic_lab.py for both records (e.g. "--rest-ms 10
+# --section-sd-mm 0.02": a rest before the test, a caliper's error on the section); DERMADYN
+# names the program (default build/release's). In CTest as bench.fit_intervals_coverage (label
+# slow, 50 seeds); about 7.5 s a seed on 2 cores (docs/performance.md, "Fit intervals").
 #   bash bench/fit_intervals_coverage.sh 50      # after cmake --build --preset release
 set -euo pipefail
 cd "$(dirname "$0")/.."
-dermadyn=$PWD/build/release/apps/dermadyn scripts=$PWD/scripts seeds=${1:-50}
+dermadyn=${DERMADYN:-$PWD/build/release/apps/dermadyn} scripts=$PWD/scripts seeds=${1:-50}
 out=$PWD/out/bench-fit-intervals
 rm -rf "$out" && mkdir -p "$out"
 cd "$out"
@@ -23,9 +26,9 @@ cd "$out"
 start=$(date +%s)
 for s in $(seq 1 "$seeds"); do
   /usr/bin/python3 "$scripts/synthetic_lab.py" truth_sr.csv "lab/sr$s" --seed "$s" \
-    --cutoff-hz 500 --name "sr-$s" > /dev/null
+    --cutoff-hz 500 --name "sr-$s" ${LAB_OPTIONS:-} > /dev/null
   /usr/bin/python3 "$scripts/synthetic_lab.py" truth_dt.csv "lab/dt$s" --seed "$((s + 1000))" \
-    --rate-hz 100000 --cutoff-hz 10000 --name "dt-$s" > /dev/null
+    --rate-hz 100000 --cutoff-hz 10000 --name "dt-$s" ${LAB_OPTIONS:-} > /dev/null
   "$dermadyn" data reduce "lab/sr$s/specimen.yaml" "lab/dt$s/specimen.yaml" --out "reduced$s" \
     > "reduce$s.log"
   "$dermadyn" fit qlv --relaxation "reduced$s/sr-$s.csv" --tension "reduced$s/dt-$s.csv" \
@@ -41,6 +44,8 @@ alpha = float(re.search(r"alpha: \[([-0-9.e]+)\]", truth).group(1))
 g = [float(v) for v in re.search(r"\bg: \[([^]]*)\]", truth).group(1).split(",")]
 true = {"mu_1_MPa": mu, "alpha_1": alpha, **{f"g_{i + 1}": v for i, v in enumerate(g)}}
 inside = {k: 0 for k in true}
+values = {k: [] for k in true}
+errors = {k: [] for k in true}
 joint = 0
 pattern = re.compile(r"- \{name: (\w+), value: ([^,]+), standard_error: ([^,]+), "
                      r"lower: ([^,]+), upper: ([^}]+)\}")
@@ -51,13 +56,22 @@ for s in range(1, seeds + 1):
     for k, v in true.items():
         lo, hi = rows[k][2], rows[k][3]
         ok = lo <= v <= hi
+        values[k].append(rows[k][0])
+        errors[k].append(rows[k][1])
         inside[k] += ok
         every = every and ok
     joint += every
-print("| parameter | truth | seeds inside the 95 % interval |")
-print("|---|---|---|")
+def sd(v):
+    m = sum(v) / len(v)
+    return (sum((x - m) ** 2 for x in v) / max(len(v) - 1, 1)) ** 0.5
+print("| parameter | truth | seeds inside the 95 % interval | mean of the fits | SD over seeds "
+      "| median reported SE | SD / SE |")
+print("|---|---|---|---|---|---|---|")
 for k, v in true.items():
-    print(f"| {k} | {v:g} | {inside[k]} of {seeds} ({100 * inside[k] / seeds:.0f} %) |")
+    se = sorted(errors[k])[len(errors[k]) // 2]
+    print(f"| {k} | {v:g} | {inside[k]} of {seeds} ({100 * inside[k] / seeds:.0f} %) "
+          f"| {sum(values[k]) / seeds:.6g} | {sd(values[k]):.3g} | {se:.3g} "
+          f"| {sd(values[k]) / se:.2g} |")
 print(f"every parameter inside at once: {joint} of {seeds}")
 bad = [k for k in true if inside[k] < 0.9 * seeds]
 sys.exit("below 90 %: " + ", ".join(bad) if bad else 0)

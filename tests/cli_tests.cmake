@@ -375,6 +375,18 @@ set_tests_properties(cli.fit_specimens_corridor_bounds PROPERTIES LABELS fast)
 add_test(NAME cli.fit_curves_name_their_measure
          COMMAND bash -c "set -e; d=${OUT}/measure; rm -rf $d; ${DERMADYN} fit synthesize --material skin-average --seed 3 --out $d > /dev/null; sed '1s/true_stress_MPa/true_stress_incompressible_MPa/' $d/tension.csv > $d/tension_f.csv; ${DERMADYN} fit qlv --relaxation $d/relaxation.csv --tension $d/tension_f.csv --starts 1 --max-evaluations 200 --out $d/skin.yaml > /dev/null; head -n 1 $d/skin.yaml.curves/tension_f.csv | grep -qx 'time_ms,stretch,true_stress_incompressible_MPa,model_true_stress_incompressible_MPa'; head -n 1 $d/skin.yaml.curves/relaxation.csv | grep -qx 'time_ms,stretch,true_stress_MPa,model_true_stress_MPa'; test -s $d/skin.yaml.png")
 set_tests_properties(cli.fit_curves_name_their_measure PROPERTIES LABELS fast)
+# Curves that declare the errors their records share whole (as data reduce writes them) have
+# them propagated: the intervals' method names each, in the report and the material file, and
+# the SE of g_3 (the 10 /s term, which a gauge length moves most) grows.
+add_test(NAME cli.fit_propagates_declared_record_errors
+         COMMAND bash -c "set -e; d=${OUT}/declared; rm -rf $d; ${DERMADYN} fit synthesize --material skin-average --noise-percent 0.1 --seed 3 --out $d > /dev/null; for c in relaxation tension; do (echo '# stretch_scale_sd: 0.0005'; echo '# stress_scale_sd: 0.003'; cat $d/$c.csv) > $d/$c-e.csv; done; ${DERMADYN} fit qlv --relaxation $d/relaxation.csv --tension $d/tension.csv --starts 1 --max-evaluations 300 --no-plots --out $d/plain.yaml > /dev/null; ${EXPECT} 0 'with 4 systematic error.s. of records propagated to first order: relaxation-e: gauge length .0.05 %.; relaxation-e: section .0.3 %.; tension-e: gauge length' -- ${DERMADYN} fit qlv --relaxation $d/relaxation-e.csv --tension $d/tension-e.csv --starts 1 --max-evaluations 300 --no-plots --out $d/declared.yaml; grep -q 'systematic error' $d/declared.yaml; ${PY} -c \"import re,sys; se=lambda f: float(re.search(r'name: g_3, value: [^,]+, standard_error: ([^,]+)', open('$d/'+f+'.yaml').read()).group(1)); a,b=se('plain'),se('declared'); print(a,b); sys.exit(not b > 1.5*a)\"")
+set_tests_properties(cli.fit_propagates_declared_record_errors PROPERTIES LABELS fast)
+# Issue 27's synthetic lab, 50 seeds through reduce and fit: every parameter inside its 95 %
+# interval in at least 90 % of them (bench/fit_intervals_coverage.sh; about 6 min on 2 cores).
+add_test(NAME bench.fit_intervals_coverage
+         COMMAND env DERMADYN=$<TARGET_FILE:dermadyn>
+                 bash ${PROJECT_SOURCE_DIR}/bench/fit_intervals_coverage.sh 50)
+set_tests_properties(bench.fit_intervals_coverage PROPERTIES LABELS slow TIMEOUT 3600)
 cli_test(fit_bad_bootstrap_one_specimen nonzero "--intervals: key 'intervals': expected at least 3 relaxation and 3 tension curves for a bootstrap over specimens .or --intervals linearised., found 1 relaxation and 1 tension curves"
          fit qlv --relaxation ${OUT}/fit_small.csv --tension ${OUT}/fit_small.csv --intervals bootstrap --out ${OUT}/x.yaml)
 cli_test(fit_bad_bounds_one_specimen nonzero "--bounds: key 'bounds': expected at least 2 relaxation and 2 tension curves"

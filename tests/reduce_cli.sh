@@ -41,3 +41,23 @@ done
 "$dermadyn" data reduce par?/specimen.yaml perp?/specimen.yaml --out six | tee six.log
 grep -Eq "^  uts_MPa +parallel n 3 median .*perpendicular n 3 median .*: p = 0.1 [(]exact[)]" six.log ||
   { echo "the anisotropy check did not find p = 0.1 for the UTS"; exit 1; }
+
+# A record that starts at rest, with the section measured by a caliper of SD 0.02 mm: the
+# gauge length is the markers' mean over the rest, and the curve's file declares both errors
+# the whole record shares (what `dermadyn fit` propagates into its intervals).
+/usr/bin/python3 "$scripts/synthetic_lab.py" truth.csv rest --seed 9 --rest-ms 100 \
+  --section-sd-mm 0.02 --name rest > /dev/null
+"$dermadyn" data reduce rest/specimen.yaml --out restred | tee rest.log
+grep -q "rest: the markers at rest: the gauge length" rest.log || { echo "no rest said"; exit 1; }
+/usr/bin/python3 - <<'PY'
+import json, math, re, sys
+head = open("restred/rest.csv").read().split("time_ms,")[0]
+declared = {k: float(v) for k, v in re.findall(r"^# (\w+_sd): (\S+)$", head, re.M)}
+entry = json.load(open("restred/metrics.json"))["specimens"][0]
+section = math.hypot(0.02 / entry["width_mm"], 0.02 / entry["thickness_mm"])
+print("declared", declared, "rest samples", entry["rest_samples"])
+ok = (abs(declared["stress_scale_sd"] - section) < 1e-5 and 400 <= entry["rest_samples"] <= 500
+      and 0 < declared["stretch_scale_sd"] < 0.25 * 0.005 * math.sqrt(2) / 20
+      and declared["extension_scale_sd"] == 0 and abs(entry["initial_gauge_mm"] - 20) < 0.002)
+sys.exit(0 if ok else "the rest's gauge length or the declared errors are not as expected")
+PY

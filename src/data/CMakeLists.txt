@@ -3,5 +3,5 @@ add_library(dermadyn_signal STATIC second_order_sections.cpp cfc_filter.cpp butt
 target_include_directories(dermadyn_signal PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(dermadyn_signal PUBLIC fmt::fmt)
 add_library(dermadyn_data STATIC interpolate.cpp tension_metrics.cpp corridor.cpp nrmse.cpp
-  iso18571.cpp rank_sum.cpp reduce.cpp thin.cpp)
+  iso18571.cpp rank_sum.cpp reduce.cpp thin.cpp noise_sd.cpp)
 target_link_libraries(dermadyn_data PUBLIC dermadyn_signal fmt::fmt)

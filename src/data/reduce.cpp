@@ -2,6 +2,7 @@
 
 #include "data/butterworth.hpp"
 #include "data/cfc_filter.hpp"
+#include "data/noise_sd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,19 @@ std::vector<double> low_pass(const std::vector<double>& x, double fs_hz, const R
     return zero_phase_lowpass(x, fs_hz, f.order, f.cutoff_hz);
   default:
     return x;
+  }
+}
+
+/// The samples a filter spreads a change over: a period of its cut-off (the CFC pair's -3 dB
+/// point is 1.667 CFC Hz); 1 without a filter.
+std::size_t filter_spread(double fs_hz, const ReduceFilter& f) {
+  switch (f.kind) {
+  case ReduceFilter::Kind::cfc:
+    return static_cast<std::size_t>(std::ceil(fs_hz / (1.667 * f.cfc_class)));
+  case ReduceFilter::Kind::butterworth:
+    return static_cast<std::size_t>(std::ceil(fs_hz / f.cutoff_hz));
+  default:
+    return 1;
   }
 }
 
@@ -99,6 +113,39 @@ void refuse_clipped(const std::vector<double>& force_N, std::size_t samples) {
   }
 }
 
+MarkerGauge marker_gauge(const std::vector<double>& raw, const std::vector<double>& filtered,
+                         std::size_t guard) {
+  const double noise = noise_sd(raw);
+  std::size_t onset = 0;
+  while (onset < filtered.size() && std::abs(filtered[onset] - filtered.front()) <= 5.0 * noise) {
+    ++onset;
+  }
+  const std::size_t rest = onset > guard ? onset - guard : 0;
+  if (rest < 16) {
+    return {filtered.front(), noise, 0};
+  }
+  double mean = 0.0;
+  for (std::size_t i = 0; i < rest; ++i) {
+    mean += raw[i];
+  }
+  mean /= static_cast<double>(rest);
+  double ss = 0.0;
+  for (std::size_t i = 0; i < rest; ++i) {
+    ss += (raw[i] - mean) * (raw[i] - mean);
+  }
+  const auto m = static_cast<double>(rest);
+  return {mean, std::sqrt(ss / (m - 1.0) / m), rest};
+}
+
+RecordScaleErrors record_scale_errors(const ReducedCurve& c, const SpecimenGeometry& g,
+                                      bool markers) {
+  RecordScaleErrors e;
+  (markers ? e.stretch_scale_sd : e.extension_scale_sd) =
+      c.initial_gauge_sd_mm / c.initial_gauge_mm;
+  e.stress_scale_sd = std::hypot(g.width_sd_mm / g.width_mm, g.thickness_sd_mm / g.thickness_mm);
+  return e;
+}
+
 ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
                     const ReduceOptions& options) {
   const bool markers = record.displacement_mm.empty();
@@ -124,6 +171,7 @@ ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
   } else {
     length = record.displacement_mm;
   }
+  const std::vector<double> raw_length = length;
   const double fs = sample_rate_hz(record.time_ms);
   try {
     out.force_N = low_pass(record.force_N, fs, options.filter);
@@ -132,20 +180,33 @@ ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
     throw RecordError{0, fmt::format("the record, sampled at {:.6g} Hz, cannot be filtered so: {}",
                                      fs, e.what())};
   }
-  const double gauge = markers ? length.front() : geometry.gauge_length_mm;
+  const MarkerGauge g = markers
+                            ? marker_gauge(raw_length, length, filter_spread(fs, options.filter))
+                            : MarkerGauge{geometry.gauge_length_mm, geometry.gauge_length_sd_mm, 0};
+  const double gauge = g.length_mm;
   if (!(gauge > 0.0)) {
     throw RecordError{0, fmt::format("the markers' separation at the first sample must be "
                                      "positive (marker b beyond marker a), found {} mm",
                                      gauge)};
   }
   out.initial_gauge_mm = gauge;
+  out.initial_gauge_sd_mm = g.sd_mm;
+  out.rest_samples = g.rest_samples;
+  if (g.rest_samples > 0) {
+    out.notes.push_back({0, g.rest_samples - 1,
+                         fmt::format("the markers at rest: the gauge length, {:.6g} mm (SE {:.2g} "
+                                     "mm), is their mean separation here, and the stretch 1",
+                                     gauge, g.sd_mm)});
+  }
   const double area = geometry.width_mm * geometry.thickness_mm;
   out.time_ms = std::move(record.time_ms);
   out.stretch.resize(n);
   out.eng_stress_MPa.resize(n);
   out.true_stress_MPa.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    out.stretch[i] = markers ? length[i] / gauge : 1.0 + length[i] / gauge;
+    out.stretch[i] = !markers             ? 1.0 + length[i] / gauge
+                     : i < g.rest_samples ? 1.0
+                                          : length[i] / gauge;
     out.eng_stress_MPa[i] = out.force_N[i] / area;
     out.true_stress_MPa[i] = out.eng_stress_MPa[i] * out.stretch[i];
   }

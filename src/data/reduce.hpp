@@ -18,6 +18,11 @@ struct SpecimenGeometry {
   double gauge_length_mm = 0.0; ///< crosshead records: the length the stretch is taken over
   double width_mm = 0.0;
   double thickness_mm = 0.0;
+  /// The SDs of those measurements (a caliper's, a thickness gauge's), 0 where not declared:
+  /// errors common to the whole record, which the fit propagates (fit/record_errors.hpp).
+  double gauge_length_sd_mm = 0.0;
+  double width_sd_mm = 0.0;
+  double thickness_sd_mm = 0.0;
 };
 
 /// A raw record: time, force and either a displacement or two marker positions per sample.
@@ -61,9 +66,39 @@ struct ReducedCurve {
   std::vector<double> force_N; ///< filtered
   std::vector<double> eng_stress_MPa;
   std::vector<double> true_stress_MPa; ///< force over the current section, incompressible
-  double initial_gauge_mm = 0.0;       ///< markers: their filtered separation at the first sample
+  double initial_gauge_mm = 0.0;       ///< the length the stretch is taken over (marker_gauge())
+  double initial_gauge_sd_mm = 0.0;    ///< its standard error (declared, for a crosshead)
+  std::size_t rest_samples = 0;        ///< markers: the samples of the record's rest, at stretch 1
   std::vector<ReduceNote> notes;
 };
+
+/// The markers' gauge length and its standard error.
+struct MarkerGauge {
+  double length_mm;
+  double sd_mm;
+  std::size_t rest_samples; ///< 0: no rest found
+};
+
+/// The gauge length from the markers' raw separation (dropouts bridged) and the same filtered:
+/// - a record that starts at rest (16 samples or more before the filtered separation moves
+///   5 noise SDs from its first value, less the filter's spread, `guard` samples): the mean
+///   raw separation over the rest, with SE = its SD / sqrt(samples) (tracking noise
+///   uncorrelated from frame to frame);
+/// - otherwise the filtered separation at the first sample, with SE = the raw separation's
+///   noise SD (a zero-phase filter with odd extension keeps the end sample's noise).
+/// The noise SD is data::noise_sd of the raw separation.
+[[nodiscard]] MarkerGauge marker_gauge(const std::vector<double>& raw,
+                                       const std::vector<double>& filtered, std::size_t guard);
+
+/// The relative SDs of the errors the record carries whole: the gauge length's (as a scale of
+/// the stretch, markers, or of the extension lambda - 1, crosshead) and the section's.
+struct RecordScaleErrors {
+  double stretch_scale_sd = 0.0;
+  double extension_scale_sd = 0.0;
+  double stress_scale_sd = 0.0;
+};
+[[nodiscard]] RecordScaleErrors record_scale_errors(const ReducedCurve& curve,
+                                                    const SpecimenGeometry& geometry, bool markers);
 
 /// A bad record: `row` is the 0-based data row the problem starts at (the reader adds the
 /// file and its line).
@@ -87,7 +122,7 @@ void refuse_clipped(const std::vector<double>& force_N, std::size_t samples);
 
 /// Reduces `record` (time strictly increasing, uniformly sampled when filtered, at least three
 /// samples) of a specimen of `geometry`. Stretch: crosshead, 1 + d / gauge_length_mm; markers,
-/// (b - a) over its value at the first sample. Engineering stress F / (w t); true stress
+/// (b - a) over marker_gauge() (exactly 1 over the rest). Engineering stress F / (w t); true stress
 /// F lambda / (w t) (the volume kept, as the skin laws' near-incompressibility has it).
 /// Throws RecordError for dropouts it cannot bridge, a clipped load cell, a filter the sample
 /// rate cannot carry (a cut-off at or above the Nyquist frequency), and a geometry or gauge

@@ -1,5 +1,6 @@
 #include "fit/lab_curve.hpp"
 
+#include "data/noise_sd.hpp"
 #include "data/thin.hpp"
 #include "io/input_error.hpp"
 #include "io/table_csv.hpp"
@@ -7,11 +8,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <limits>
 
 namespace dermadyn::fit {
+
+namespace {
+
+/// The record's errors its file declares in '#' lines of the form `key: value`.
+RecordErrors record_errors(const io::Table& t) {
+  RecordErrors e;
+  const std::pair<const char*, double*> keys[] = {{"stretch_scale_sd", &e.stretch_scale_sd},
+                                                  {"extension_scale_sd", &e.extension_scale_sd},
+                                                  {"stress_scale_sd", &e.stress_scale_sd}};
+  for (const auto& [text, line] : t.comments) {
+    for (const auto& [key, value] : keys) {
+      const std::string prefix = std::string(key) + ":";
+      if (text.rfind(prefix, 0) != 0) {
+        continue;
+      }
+      const std::string found = text.substr(prefix.size());
+      char* end = nullptr;
+      *value = std::strtod(found.c_str(), &end);
+      if (end == found.c_str() || end[std::strspn(end, " \t")] != '\0' || !(*value >= 0.0) ||
+          !(*value < 1.0)) {
+        throw io::InputError(t.path, line, key, "a relative standard deviation from 0 to below 1",
+                             "'" + found + "'");
+      }
+    }
+  }
+  return e;
+}
+
+} // namespace
 
 LabCurve read_lab_curve(const std::string& path, Family family) {
   const io::Table t = io::read_table(path, {{"time_ms", "stretch"}, "time_ms", 3});
@@ -26,6 +58,7 @@ LabCurve read_lab_curve(const std::string& path, Family family) {
   LabCurve c{path, family, t.column("time_ms"), t.column("stretch"),
              t.column(cauchy ? "true_stress_MPa" : "true_stress_incompressible_MPa")};
   c.measure = cauchy ? StressMeasure::cauchy : StressMeasure::incompressible;
+  c.errors = record_errors(t);
   if (std::abs(c.stretch.front() - 1.0) > 1e-9) {
     throw io::InputError(path, 2, "stretch", "the first row at stretch 1 (the unloaded specimen)",
                          fmt::format("{}", c.stretch.front()));
@@ -74,25 +107,38 @@ double nrmse(const std::vector<double>& model, const std::vector<double>& refere
 
 namespace {
 
-/// A record's noise SD from its second differences at lag L, robustly: 1.4826 median
-/// |v[i+L] - 2 v[i] + v[i-L]| / sqrt 6 (noise of SD s, uncorrelated at lag L, gives such
-/// differences of SD s sqrt 6; a smooth signal's are near 0). The larger of lags 1 and 16, as a
-/// filtered record's noise is correlated over a few samples and its lag-1 differences small.
-double noise_sd(const std::vector<double>& v) {
-  double sd = 0.0;
-  for (const std::size_t lag : {std::size_t{1}, std::size_t{16}}) {
-    if (v.size() < 2 * lag + 1) {
-      continue;
-    }
-    std::vector<double> d2(v.size() - 2 * lag);
-    for (std::size_t i = 0; i < d2.size(); ++i) {
-      d2[i] = std::abs(v[i + 2 * lag] - 2.0 * v[i + lag] + v[i]);
-    }
-    const auto mid = d2.begin() + static_cast<std::ptrdiff_t>(d2.size() / 2);
-    std::nth_element(d2.begin(), mid, d2.end());
-    sd = std::max(sd, 1.4826 * *mid / std::sqrt(6.0));
+/// Centred means over 17 samples (fewer at the ends).
+std::vector<double> moving_mean(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  std::vector<double> prefix(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    prefix[i + 1] = prefix[i] + v[i];
   }
-  return sd;
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i >= 8 ? i - 8 : 0;
+    const std::size_t hi = std::min(n - 1, i + 8);
+    out[i] = (prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1);
+  }
+  return out;
+}
+
+/// A window's mean of a curved signal is not its value at the mean time: f(t) + f'' var(t) / 2
+/// (a decay's start, convex, reads high by up to a noise SD at the thinning's 3-SD bound, and
+/// the same way at every hold: 10 seeds of noisy stress put g_3 0.7 %, 3.5 SEs, above its true
+/// value). Each mean whose neighbours are means too takes off f'' var(t) / 2, with f'' the
+/// second divided difference of the three means (the uncorrected ones), in both channels.
+void remove_curvature_bias(LabCurve& c, const std::vector<double>& time_variance) {
+  const std::vector<double>& t = c.time_ms;
+  for (std::vector<double>* v : {&c.stretch, &c.true_stress_MPa}) {
+    const std::vector<double> y = *v;
+    for (std::size_t s = 2; s + 2 < t.size(); ++s) {
+      const double left = (y[s] - y[s - 1]) / (t[s] - t[s - 1]);
+      const double right = (y[s + 1] - y[s]) / (t[s + 1] - t[s]);
+      const double curvature = 2.0 * (right - left) / (t[s + 1] - t[s - 1]);
+      (*v)[s] -= 0.5 * curvature * time_variance[s];
+    }
+  }
 }
 
 /// Steps of one size (within 1 %): a sampled record, not a model's output.
@@ -136,16 +182,22 @@ LabCurve thinned(const LabCurve& curve, double fraction) {
   // kept as sampled: a mean over a window that spans a ramp's end moves the loading path (the
   // 1.2 M-row bench's N-RMSE went from 2.6 to 4.0 % with means everywhere).
   const bool record = uniformly_sampled(curve.time_ms);
-  const double stretch_floor = record ? 3.0 * noise_sd(curve.stretch) : 0.0;
-  const double stress_floor = record ? 3.0 * noise_sd(curve.true_stress_MPa) : 0.0;
   const double stretch_bound = fraction * std::max(*hi - *lo, 1e-12);
   const double stress_bound = fraction * std::max(peak, 1e-12);
-  const bool noisy = stretch_floor > stretch_bound || stress_floor > stress_bound;
-  const double stretch_tol = std::max(stretch_bound, stretch_floor);
-  const double stress_tol = std::max(stress_bound, stress_floor);
-  const std::vector<std::size_t> kept = data::thin(
-      curve.time_ms, {{&curve.stretch, stretch_tol}, {&curve.true_stress_MPa, stress_tol}});
-  LabCurve c{curve.path, curve.family, {}, {}, {}, {}, curve.measure};
+  const bool noisy = record && (3.0 * data::noise_sd(curve.stretch) > stretch_bound ||
+                                3.0 * data::noise_sd(curve.true_stress_MPa) > stress_bound);
+  // A noisy record is thinned on its moving means (the points go where the signal bends, not
+  // where a sample's noise crosses the bound, which biased the means), within 3 noise SDs of
+  // those means.
+  const std::vector<double> stretch = noisy ? moving_mean(curve.stretch) : curve.stretch;
+  const std::vector<double> stress =
+      noisy ? moving_mean(curve.true_stress_MPa) : curve.true_stress_MPa;
+  const double stretch_tol = std::max(stretch_bound, noisy ? 3.0 * data::noise_sd(stretch) : 0.0);
+  const double stress_tol = std::max(stress_bound, noisy ? 3.0 * data::noise_sd(stress) : 0.0);
+  const std::vector<std::size_t> kept =
+      data::thin(curve.time_ms, {{&stretch, stretch_tol}, {&stress, stress_tol}});
+  LabCurve c{curve.path, curve.family, {}, {}, {}, {}, curve.measure, curve.errors};
+  std::vector<double> time_variance(kept.size(), 0.0); // of each mean's samples
   for (std::size_t s = 0; s < kept.size(); ++s) {
     const std::size_t k = kept[s];
     const double before = s == 0 ? 0.5 : 0.5 * double(k - kept[s - 1]);
@@ -170,6 +222,14 @@ LabCurve thinned(const LabCurve& curve, double fraction) {
     c.time_ms.push_back(mean(curve.time_ms));
     c.stretch.push_back(mean(curve.stretch));
     c.true_stress_MPa.push_back(mean(curve.true_stress_MPa));
+    double spread = 0.0;
+    for (std::size_t i = first; i <= last; ++i) {
+      spread += (curve.time_ms[i] - c.time_ms.back()) * (curve.time_ms[i] - c.time_ms.back());
+    }
+    time_variance[s] = spread / static_cast<double>(last - first + 1);
+  }
+  if (noisy) {
+    remove_curvature_bias(c, time_variance);
   }
   return c;
 }

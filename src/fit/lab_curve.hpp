@@ -20,6 +20,15 @@ enum class Family { relaxation, tension, compression };
 /// (sigma, or sigma J = P lambda).
 enum class StressMeasure { cauchy, incompressible };
 
+/// Relative SDs of errors common to a whole record, each a measurement made once (GUM type B):
+/// 0 where the curve's file does not declare it. A curve file declares them in '#' lines above
+/// its header (`# stretch_scale_sd: 0.00035`), as `dermadyn data reduce` writes them.
+struct RecordErrors {
+  double stretch_scale_sd = 0.0;   ///< lambda read as lambda (1 + e): the markers' gauge length
+  double extension_scale_sd = 0.0; ///< lambda - 1 read as (lambda - 1)(1 + e): a set gauge length
+  double stress_scale_sd = 0.0;    ///< stress read as stress (1 + e): the section (w t)
+};
+
 struct LabCurve {
   std::string path;
   Family family;
@@ -31,6 +40,7 @@ struct LabCurve {
   /// over the record. Empty: every point is one sample.
   std::vector<double> weight = {};
   StressMeasure measure = StressMeasure::cauchy;
+  RecordErrors errors = {};
   /// The weight of point i.
   [[nodiscard]] double weight_of(std::size_t i) const { return weight.empty() ? 1.0 : weight[i]; }
 };
@@ -52,8 +62,10 @@ inline constexpr std::size_t kThinAbove = 2000;
 /// Reads a CSV with the point driver's columns `time_ms,stretch,true_stress_MPa` (others are
 /// ignored), or `time_ms,stretch,true_stress_incompressible_MPa` (`dermadyn data reduce`'s: the
 /// curve's measure is then StressMeasure::incompressible). Time must increase; the first row must
-/// be at stretch 1 (the unloaded specimen); times are shifted to start at 0. Throws io::InputError
-/// naming file, line and column.
+/// be at stretch 1 (the unloaded specimen); times are shifted to start at 0. The '#' lines above
+/// the header may declare the record's errors (RecordErrors: `# stress_scale_sd: 0.003`, a
+/// relative SD, 0 or more); other comments are ignored. Throws io::InputError naming file, line
+/// and column (or key).
 [[nodiscard]] LabCurve read_lab_curve(const std::string& path, Family family);
 
 /// The axial stress of `material` replayed along the curve's history (uniaxial: lateral

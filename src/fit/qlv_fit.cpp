@@ -1,5 +1,6 @@
 #include "fit/qlv_fit.hpp"
 
+#include "fit/record_errors.hpp"
 #include "fit/tangent.hpp"
 
 #include <algorithm>
@@ -261,7 +262,9 @@ struct Replays {
   }
 
   /// The linearised intervals at the fit: each curve's residual variance and autocorrelation
-  /// time from its whole record (the fitted part), b_i = (w c)^2 m_i sigma^2 tau.
+  /// time from its whole record (the fitted part), b_i = (w c)^2 m_i sigma_i^2 tau with
+  /// sigma_i^2 the residuals' mean square near the point (local_variance()); and the
+  /// errors each record declares whole (its gauge length, its section), propagated.
   [[nodiscard]] Uncertainty intervals(const QlvFit& fit, const std::vector<LabCurve>& sr,
                                       const std::vector<LabCurve>& dt,
                                       const Problem& problem) const {
@@ -275,12 +278,20 @@ struct Replays {
         r[i] = model[i] - data[i];
       }
       const ResidualStatistics st = residual_statistics(r);
+      const std::vector<double> local = local_variance(r);
+      const std::vector<double>& time = k < sr.size() ? sr[k].time_ms : dt[k - sr.size()].time_ms;
       const double wc = family_weight[k] * curve_factor[k];
       for (std::size_t i = 0; i < curves[k].time_ms.size(); ++i) {
-        lp.score_variance.push_back(wc * wc * curves[k].weight_of(i) * st.variance *
+        // The residual's mean square where the point is: the sample at or after its time.
+        const auto at = static_cast<std::size_t>(
+            std::lower_bound(time.begin(), time.end(), curves[k].time_ms[i]) - time.begin());
+        const double variance = local.empty() ? 0.0 : local[std::min(at, local.size() - 1)];
+        lp.score_variance.push_back(wc * wc * curves[k].weight_of(i) * variance *
                                     st.correlation_samples);
       }
     }
+    lp.systematic = record_systematic_errors(
+        material::Material(material::QlvOgdenDamage(trial(fit.x, o))), curves);
     return linearised_intervals(lp, o.confidence);
   }
 

@@ -34,8 +34,19 @@ std::size_t max_tangent_index(const std::vector<double>& stretch, const std::vec
   const std::size_t peak =
       static_cast<std::size_t>(std::max_element(stress.begin(), stress.end()) - stress.begin());
   const std::vector<double> slopes = trailing_slopes(stretch, stress, window);
+  // Only where the trailing window spans its whole width of stretch: before that a slope rests
+  // on a sliver of stretch (a record's rest at stretch 1 and its first moving samples), where
+  // the noise over a tiny change of stretch would pass for stiffness.
+  std::size_t first = 0;
+  while (first < peak && stretch[first] - stretch.front() < window) {
+    ++first;
+  }
+  if (stretch[first] - stretch.front() < window) {
+    first = 0; // a curve shorter than one window: every point
+  }
   return static_cast<std::size_t>(
-      std::max_element(slopes.begin(), slopes.begin() + static_cast<std::ptrdiff_t>(peak) + 1) -
+      std::max_element(slopes.begin() + static_cast<std::ptrdiff_t>(first),
+                       slopes.begin() + static_cast<std::ptrdiff_t>(peak) + 1) -
       slopes.begin());
 }
 

@@ -17,7 +17,8 @@ namespace dermadyn::fit {
                                                   const std::vector<double>& stress, double window);
 
 /// Index of the largest trailing slope among the points up to the largest stress (the
-/// loading branch): the damage initiation stretch lam* of the source's ch. 5.
+/// loading branch) whose stretch is `window` or more above the first point's (all of them on
+/// a curve that does not reach it): the damage initiation stretch lam* of the source's ch. 5.
 [[nodiscard]] std::size_t max_tangent_index(const std::vector<double>& stretch,
                                             const std::vector<double>& stress,
                                             double window = 0.03);

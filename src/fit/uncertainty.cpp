@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <limits>
 #include <stdexcept>
 
@@ -122,6 +123,12 @@ void check_lengths(const LinearisedProblem& p) {
       p.objective_weight.size() != p.score_variance.size()) {
     throw std::invalid_argument("linearised_intervals: expected inputs of equal lengths");
   }
+  for (const SystematicError& e : p.systematic) {
+    if (e.residual_step.size() != p.objective_weight.size()) {
+      throw std::invalid_argument("linearised_intervals: expected a systematic error's "
+                                  "residual steps as many as the points");
+    }
+  }
 }
 
 /// The residuals at the minimum and their Jacobian.
@@ -199,6 +206,21 @@ Normal normal_equations(const Linear& lin, const LinearisedProblem& p,
   return ne;
 }
 
+/// -A^+ J^T W g over the parameters not `held` (zero for those and the undetermined): the
+/// first-order change of the minimum when the residuals change by g.
+Eigen::VectorXd minimum_change(const Linear& lin, const LinearisedProblem& p, const Normal& ne,
+                               const std::vector<bool>& held, const Eigen::VectorXd& g) {
+  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), lin.jac.rows());
+  Eigen::MatrixXd jac = lin.jac;
+  for (Eigen::Index j = 0; j < jac.cols(); ++j) {
+    if (held[static_cast<std::size_t>(j)] || ne.undetermined[static_cast<std::size_t>(j)]) {
+      jac.col(j).setZero();
+    }
+  }
+  const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
+  return -(dinv * ne.inverse * dinv) * (jac.transpose() * (a.asDiagonal() * g));
+}
+
 /// The sandwich covariance of the parameters not `held` (NaN for the undetermined ones; zero
 /// for the held ones).
 Eigen::MatrixXd sandwich(const Linear& lin, const LinearisedProblem& p,
@@ -206,6 +228,11 @@ Eigen::MatrixXd sandwich(const Linear& lin, const LinearisedProblem& p,
   const Normal ne = normal_equations(lin, p, held);
   const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
   Eigen::MatrixXd v = dinv * (ne.inverse * ne.score * ne.inverse) * dinv;
+  for (const SystematicError& e : p.systematic) {
+    const Eigen::Map<const Eigen::VectorXd> g(e.residual_step.data(), lin.jac.rows());
+    const Eigen::VectorXd s = minimum_change(lin, p, ne, held, g);
+    v += s * s.transpose();
+  }
   for (Eigen::Index j = 0; j < v.rows(); ++j) {
     if (ne.undetermined[static_cast<std::size_t>(j)]) {
       v.row(j).setConstant(kNaN);
@@ -218,16 +245,7 @@ Eigen::MatrixXd sandwich(const Linear& lin, const LinearisedProblem& p,
 /// The Gauss-Newton step -A^+ J^T W r over the parameters not `held` (zero for those).
 Eigen::VectorXd gauss_newton_step(const Linear& lin, const LinearisedProblem& p,
                                   const std::vector<bool>& held) {
-  const Normal ne = normal_equations(lin, p, held);
-  const Eigen::Map<const Eigen::VectorXd> a(p.objective_weight.data(), lin.jac.rows());
-  Eigen::MatrixXd jac = lin.jac;
-  for (Eigen::Index j = 0; j < jac.cols(); ++j) {
-    if (held[static_cast<std::size_t>(j)] || ne.undetermined[static_cast<std::size_t>(j)]) {
-      jac.col(j).setZero();
-    }
-  }
-  const Eigen::MatrixXd dinv = ne.d.asDiagonal().inverse();
-  return -(dinv * ne.inverse * dinv) * (jac.transpose() * (a.asDiagonal() * lin.r));
+  return minimum_change(lin, p, normal_equations(lin, p, held), held, lin.r);
 }
 
 } // namespace
@@ -255,6 +273,40 @@ ResidualStatistics residual_statistics(std::span<const double> r) {
   }
   const double tau = static_cast<double>(b) * sum_means2 / static_cast<double>(batches) / variance;
   return {variance, std::max(1.0, tau)};
+}
+
+std::vector<double> local_variance(std::span<const double> r) {
+  const std::size_t n = r.size();
+  if (n < 16) {
+    const double variance = residual_statistics(r).variance;
+    return std::vector<double>(n, variance);
+  }
+  const auto b = static_cast<std::size_t>(std::sqrt(static_cast<double>(n)));
+  const std::size_t batches = n / b;
+  const auto batch_of = [&](std::size_t i) { return std::min(i / b, batches - 1); };
+  std::vector<double> sum(batches, 0.0);
+  std::vector<double> count(batches, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    sum[batch_of(i)] += r[i] * r[i];
+    count[batch_of(i)] += 1.0;
+  }
+  std::vector<double> smoothed(batches);
+  for (std::size_t k = 0; k < batches; ++k) {
+    const std::size_t lo = k >= 2 ? k - 2 : 0;
+    const std::size_t hi = std::min(batches - 1, k + 2);
+    double s = 0.0;
+    double c = 0.0;
+    for (std::size_t j = lo; j <= hi; ++j) {
+      s += sum[j];
+      c += count[j];
+    }
+    smoothed[k] = s / c;
+  }
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = smoothed[batch_of(i)];
+  }
+  return out;
 }
 
 double normal_quantile(double confidence) {
@@ -295,6 +347,15 @@ Uncertainty linearised_intervals(const LinearisedProblem& p, double confidence) 
   out.method = "linearised at the minimum (Wald intervals from the sandwich covariance, each "
                "record's residual variance and autocorrelation time by batch means; one-sided "
                "from a bound a parameter is at)";
+  if (!p.systematic.empty()) {
+    std::vector<std::string> names;
+    for (const SystematicError& e : p.systematic) {
+      names.push_back(e.name);
+    }
+    out.method += fmt::format(", with {} systematic error(s) of records propagated to first "
+                              "order: {}",
+                              names.size(), fmt::join(names, "; "));
+  }
   return out;
 }
 

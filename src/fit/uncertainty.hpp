@@ -46,9 +46,24 @@ struct ResidualStatistics {
 /// than 16 samples or zero residuals.
 [[nodiscard]] ResidualStatistics residual_statistics(std::span<const double> residuals);
 
+/// The residuals' mean square near each sample, for residuals whose size varies along the
+/// record (heteroscedastic: the stretch's noise passes into the model's stress through the
+/// tangent stiffness, so a hold at a high stretch is noisier than one at a low stretch): over
+/// the batches of residual_statistics (b = floor(sqrt(n)) samples, the last taking the rest),
+/// the mean of r^2 over the sample's batch and the two on either side. Every entry is the
+/// record's mean square for fewer than 16 samples.
+[[nodiscard]] std::vector<double> local_variance(std::span<const double> residuals);
+
 /// The two-sided standard normal quantile for `confidence` (0.95: 1.95996...); throws
 /// std::invalid_argument outside (0, 1).
 [[nodiscard]] double normal_quantile(double confidence);
+
+/// An error common to a whole record that no residual shows (a type-B uncertainty, GUM
+/// JCGM 100:2008 sec. 4.3): a record's gauge length or section measured once.
+struct SystematicError {
+  std::string name;                  ///< what it is, for the method text ("sr-1: gauge length")
+  std::vector<double> residual_step; ///< dr_i / de times the error's SD, one per point
+};
 
 /// A weighted least-squares problem at its minimum x.
 struct LinearisedProblem {
@@ -62,6 +77,10 @@ struct LinearisedProblem {
   std::vector<double> upper;
   std::vector<double> step; ///< finite-difference step per parameter (one-sided at a bound)
   std::vector<std::string> names;
+  /// Errors common to records, independent of each other and of the noise: each adds
+  /// s s^T to the covariance, s = -A^-1 J^T W g (g: its residual_step), the first-order change
+  /// of the minimum for one SD of the error.
+  std::vector<SystematicError> systematic = {};
 };
 
 /// Wald intervals x_j +- z sqrt(V_jj) from the sandwich covariance, with the Jacobian by central

@@ -46,6 +46,21 @@ double positive(const YamlMap& root, std::string_view key) {
   return v;
 }
 
+/// The SD `key` of a measurement of `value` mm: 0 or more and below the value; 0 where absent
+/// (nothing declared, nothing propagated).
+double measurement_sd(const YamlMap& root, std::string_view key, double value) {
+  if (!root.has(key)) {
+    return 0.0;
+  }
+  const double v = root.number(key);
+  if (!(v >= 0.0 && v < value)) {
+    root.fail(key,
+              fmt::format("a standard deviation from 0 to below the measurement, {} mm", value),
+              fmt::format("{}", v));
+  }
+  return v;
+}
+
 data::ReduceFilter filter_of(const YamlMap& root) {
   data::ReduceFilter f;
   const std::string name = root.has("filter") ? root.text("filter") : "none";
@@ -74,10 +89,13 @@ data::ReduceFilter filter_of(const YamlMap& root) {
 Specimen read_specimen(const std::string& path) {
   const YamlFile file(path);
   const YamlMap root = file.root();
-  root.allow_only({"specimen", "orientation", "width_mm", "thickness_mm", "gauge_length_mm",
-                   "record", "time_column", "force_column", "displacement_column",
-                   "marker_a_column", "marker_b_column", "time_unit", "force_unit", "length_unit",
-                   "filter", "filter_order", "filter_cutoff_hz", "max_dropout_samples"});
+  root.allow_only({"specimen",        "orientation",        "width_mm",
+                   "thickness_mm",    "gauge_length_mm",    "width_sd_mm",
+                   "thickness_sd_mm", "gauge_length_sd_mm", "record",
+                   "time_column",     "force_column",       "displacement_column",
+                   "marker_a_column", "marker_b_column",    "time_unit",
+                   "force_unit",      "length_unit",        "filter",
+                   "filter_order",    "filter_cutoff_hz",   "max_dropout_samples"});
   Specimen s;
   s.path = path;
   s.name = root.text("specimen");
@@ -96,6 +114,8 @@ Specimen read_specimen(const std::string& path) {
   }
   s.geometry.width_mm = positive(root, "width_mm");
   s.geometry.thickness_mm = positive(root, "thickness_mm");
+  s.geometry.width_sd_mm = measurement_sd(root, "width_sd_mm", s.geometry.width_mm);
+  s.geometry.thickness_sd_mm = measurement_sd(root, "thickness_sd_mm", s.geometry.thickness_mm);
   const bool crosshead = root.has("displacement_column");
   const bool markers = root.has("marker_a_column") || root.has("marker_b_column");
   if (crosshead == markers) {
@@ -106,8 +126,16 @@ Specimen read_specimen(const std::string& path) {
   }
   if (crosshead) {
     s.geometry.gauge_length_mm = positive(root, "gauge_length_mm");
+    s.geometry.gauge_length_sd_mm =
+        measurement_sd(root, "gauge_length_sd_mm", s.geometry.gauge_length_mm);
     s.length_columns = {root.text("displacement_column")};
   } else {
+    if (root.has("gauge_length_sd_mm")) {
+      root.fail("gauge_length_sd_mm",
+                "no gauge length SD with gauge markers (the reduction takes the gauge length and "
+                "its standard error from the markers' record)",
+                "a declared SD");
+    }
     s.length_columns = {root.text("marker_a_column"), root.text("marker_b_column")};
   }
   s.record_path =

@@ -8,6 +8,9 @@
 ///   width_mm: 6.35              # gauge section
 ///   thickness_mm: 3.669
 ///   gauge_length_mm: 33         # the length the crosshead's travel strains (crosshead only)
+///   width_sd_mm: 0.02           # the measurements' SDs (optional, 0 when absent): errors the
+///   thickness_sd_mm: 0.03       #   whole record shares, which the fit propagates into its
+///   gauge_length_sd_mm: 0.5     #   intervals (the gauge length's: crosshead only)
 ///   record: back3.csv           # the raw CSV, relative to this file
 ///   time_column: t              # the record's column names ...
 ///   force_column: load

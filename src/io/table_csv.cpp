@@ -87,6 +87,13 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
     if (!skipped(line)) {
       break;
     }
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) {
+      const auto first = line.find_first_not_of(" \t", hash + 1);
+      const auto last = line.find_last_not_of(" \t\r");
+      t.comments.push_back(
+          {first == std::string::npos ? "" : line.substr(first, last - first + 1), number});
+    }
   }
   if (skipped(line)) {
     throw InputError(t.path, number, "header", "a header line of column names", "an empty file");
@@ -142,7 +149,7 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
     t.lines.push_back(number);
   }
   if (rules.required_only) {
-    Table kept{t.path, {}, {}, std::move(t.lines)};
+    Table kept{t.path, {}, {}, std::move(t.lines), std::move(t.comments)};
     for (std::size_t i = 0; i < t.names.size(); ++i) {
       if (read[i]) {
         kept.names.push_back(t.names[i]);
@@ -159,8 +166,12 @@ Table read_table(const std::filesystem::path& path, const TableRules& rules) {
 }
 
 void write_table(const std::filesystem::path& path, const std::vector<std::string>& names,
-                 const std::vector<std::vector<double>>& columns) {
+                 const std::vector<std::vector<double>>& columns,
+                 const std::vector<std::string>& comments) {
   OutputFile out(path);
+  for (const std::string& c : comments) {
+    out << "# " << c << '\n';
+  }
   out << fmt::format("{}\n", fmt::join(names, ","));
   const std::size_t rows = columns.empty() ? 0 : columns[0].size();
   for (std::size_t r = 0; r < rows; ++r) {

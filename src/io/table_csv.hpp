@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dermadyn::io {
@@ -15,6 +16,8 @@ struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns; ///< columns[i] holds the values of names[i]
   std::vector<int> lines;                   ///< the file line (1-based) of each row, for messages
+  /// The '#' lines above the header: their text after the '#' (trimmed) and file line.
+  std::vector<std::pair<std::string, int>> comments = {};
 
   /// The column called `name`; InputError naming the file and the columns there are.
   [[nodiscard]] const std::vector<double>& column(const std::string& name) const;
@@ -43,9 +46,10 @@ struct TableRules {
 /// inf refused), a column that should increase and does not, or too few rows.
 [[nodiscard]] Table read_table(const std::filesystem::path& path, const TableRules& rules);
 
-/// Writes the columns (all of one length) under `names`; std::runtime_error naming the path
-/// if it cannot be written.
+/// Writes the columns (all of one length) under `names`, after `comments`, each a '#' line;
+/// std::runtime_error naming the path if it cannot be written.
 void write_table(const std::filesystem::path& path, const std::vector<std::string>& names,
-                 const std::vector<std::vector<double>>& columns);
+                 const std::vector<std::vector<double>>& columns,
+                 const std::vector<std::string>& comments = {});
 
 } // namespace dermadyn::io
