@@ -1,5 +1,5 @@
-// Errors a record carries whole (issue 27's intervals): a systematic error's share of the
-// linearised covariance against the closed form of a line whose data are scaled, the local
+// Errors a record carries whole (issue 27's intervals; a systematic error's share of the
+// linearised covariance is in uncertainty_test.cpp, beside the line it uses): the local
 // residual variance of a record whose noise changes, the errors a curve file declares (and a
 // bad one named), a stretch error's curve, the largest tangent of a record that starts at rest,
 // the thinned means of a decay without their curvature bias, and the markers' gauge length
@@ -29,54 +29,6 @@ std::vector<double> white(std::size_t n, double sigma, std::uint64_t seed) {
     v = w(rng);
   }
   return e;
-}
-
-TEST(RecordErrors, AScaleErrorOfTheDataAddsItsShareInQuadrature) {
-  // y = p0 + p1 x read with its scale wrong by e (SD 1 %): the least-squares line moves by
-  // e (p0, p1), so each SE^2 gains (0.01 p_j)^2 over the noise's.
-  const std::size_t n = 40;
-  std::vector<double> y = white(n, 0.05, 7);
-  for (std::size_t i = 0; i < n; ++i) {
-    y[i] += 2.0 + 0.5 * static_cast<double>(i);
-  }
-  LinearisedProblem p;
-  p.residuals = [y](const std::vector<double>& q) {
-    std::vector<double> r(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      r[i] = q[0] + q[1] * static_cast<double>(i) - y[i];
-    }
-    return r;
-  };
-  p.objective_weight.assign(n, 1.0);
-  p.score_variance.assign(n, 0.0025);
-  p.lower = {-1e9, -1e9};
-  p.upper = {1e9, 1e9};
-  p.step = {1e-3, 1e-3};
-  p.names = {"p0", "p1"};
-  p.x = {2.0, 0.5};
-  const Uncertainty noise_only = linearised_intervals(p, 0.95);
-  SystematicError scale{"scale", {}};
-  for (const double v : y) {
-    scale.residual_step.push_back(-0.01 * v); // r = model - y (1 + e)
-  }
-  p.systematic = {scale};
-  const Uncertainty both = linearised_intervals(p, 0.95);
-  // The least-squares line of y itself, which the scale error moves.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto x = static_cast<double>(i);
-    sx += x, sy += y[i], sxx += x * x, sxy += x * y[i];
-  }
-  const double slope = (double(n) * sxy - sx * sy) / (double(n) * sxx - sx * sx);
-  const double intercept = (sy - slope * sx) / double(n);
-  for (std::size_t j = 0; j < 2; ++j) {
-    const double shift = 0.01 * (j == 0 ? intercept : slope);
-    const double se0 = noise_only.parameters[j].standard_error;
-    EXPECT_NEAR(both.parameters[j].standard_error, std::sqrt(se0 * se0 + shift * shift), 1e-9);
-  }
-  EXPECT_NE(both.method.find("1 systematic error(s)"), std::string::npos) << both.method;
-  p.systematic[0].residual_step.pop_back();
-  EXPECT_THROW((void)linearised_intervals(p, 0.95), std::invalid_argument);
 }
 
 TEST(RecordErrors, TheLocalVarianceFollowsANoiseLevelThatChanges) {

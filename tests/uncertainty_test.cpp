@@ -82,11 +82,18 @@ std::vector<double> ols(const std::vector<double>& y) {
   return {(sy - slope * sx) / n, slope};
 }
 
-TEST(Uncertainty, WaldIntervalsOfALineAreOrdinaryLeastSquaresClosedForm) {
-  std::vector<double> y = ar1(50, 0.0, 0.3, 5);
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    y[i] += 1.0 + 0.5 * static_cast<double>(i);
+/// p0 + p1 i for i = 0..n-1 with white noise of SD sigma.
+std::vector<double> noisy_line(std::size_t n, double sigma, std::uint64_t seed, double p0,
+                               double p1) {
+  std::vector<double> y = ar1(n, 0.0, sigma, seed);
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] += p0 + p1 * static_cast<double>(i);
   }
+  return y;
+}
+
+TEST(Uncertainty, WaldIntervalsOfALineAreOrdinaryLeastSquaresClosedForm) {
+  const std::vector<double> y = noisy_line(50, 0.3, 5, 1.0, 0.5);
   LinearisedProblem p = line_problem(y, 0.09);
   p.x = ols(y);
   const Uncertainty u = linearised_intervals(p, 0.95);
@@ -101,6 +108,29 @@ TEST(Uncertainty, WaldIntervalsOfALineAreOrdinaryLeastSquaresClosedForm) {
   // corr(intercept, slope) = -mean x / sqrt(mean x^2).
   EXPECT_NEAR(u.correlation[0][1], -24.5 / std::sqrt(sum_x2 / n), 1e-9);
   EXPECT_DOUBLE_EQ(u.correlation[0][0], 1.0);
+}
+
+TEST(Uncertainty, AScaleErrorOfTheDataAddsItsShareInQuadrature) {
+  // y = p0 + p1 x read with its scale wrong by e (SD 1 %, a section measured once): the
+  // least-squares line moves by e (p0, p1), so each SE^2 gains (0.01 p_j)^2 over the noise's.
+  const std::vector<double> y = noisy_line(40, 0.05, 7, 2.0, 0.5);
+  LinearisedProblem p = line_problem(y, 0.0025);
+  p.x = ols(y);
+  const Uncertainty noise_only = linearised_intervals(p, 0.95);
+  SystematicError scale{"scale", {}};
+  for (const double v : y) {
+    scale.residual_step.push_back(-0.01 * v); // r = model - y (1 + e)
+  }
+  p.systematic = {scale};
+  const Uncertainty both = linearised_intervals(p, 0.95);
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double shift = 0.01 * p.x[j];
+    const double se0 = noise_only.parameters[j].standard_error;
+    EXPECT_NEAR(both.parameters[j].standard_error, std::sqrt(se0 * se0 + shift * shift), 1e-9);
+  }
+  EXPECT_NE(both.method.find("1 systematic error(s)"), std::string::npos) << both.method;
+  p.systematic[0].residual_step.pop_back();
+  EXPECT_THROW((void)linearised_intervals(p, 0.95), std::invalid_argument);
 }
 
 TEST(Uncertainty, IntervalsHoldTheTruthUnderCorrelatedNoiseAndNaiveOnesDoNot) {
