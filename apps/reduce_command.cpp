@@ -42,15 +42,16 @@ nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& 
   const data::ReducedCurve c = io::reduce_specimen(s);
   const std::filesystem::path csv = out / (s.name + ".csv");
   const data::RecordScaleErrors e = data::record_scale_errors(c, s.geometry, !s.crosshead());
+  std::vector<std::string> comments{
+      fmt::format("dermadyn data reduce of {}: the errors this whole record shares, as relative "
+                  "SDs (fit/lab_curve.hpp)",
+                  file)};
+  for (const auto& [key, field] : data::kRecordScaleErrorKeys) {
+    comments.push_back(fmt::format("{}: {:.6g}", key, e.*field));
+  }
   io::write_table(
       csv, {"time_ms", "stretch", "force_N", "eng_stress_MPa", "true_stress_incompressible_MPa"},
-      {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa},
-      {fmt::format("dermadyn data reduce of {}: the errors this whole record shares, as relative "
-                   "SDs (fit/lab_curve.hpp)",
-                   file),
-       fmt::format("stretch_scale_sd: {:.6g}", e.stretch_scale_sd),
-       fmt::format("extension_scale_sd: {:.6g}", e.extension_scale_sd),
-       fmt::format("stress_scale_sd: {:.6g}", e.stress_scale_sd)});
+      {c.time_ms, c.stretch, c.force_N, c.eng_stress_MPa, c.true_stress_MPa}, comments);
   nlohmann::json j{{"specimen", s.name},
                    {"file", file},
                    {"curve", csv.string()},
@@ -62,11 +63,11 @@ nlohmann::json reduce_one(const std::string& file, const std::filesystem::path& 
                    {"rest_samples", c.rest_samples},
                    {"width_sd_mm", s.geometry.width_sd_mm},
                    {"thickness_sd_mm", s.geometry.thickness_sd_mm},
-                   {"stretch_scale_sd", e.stretch_scale_sd},
-                   {"extension_scale_sd", e.extension_scale_sd},
-                   {"stress_scale_sd", e.stress_scale_sd},
                    {"rows", c.time_ms.size()},
                    {"repairs", nlohmann::json::array()}};
+  for (const auto& [key, field] : data::kRecordScaleErrorKeys) {
+    j[std::string(key)] = e.*field;
+  }
   for (const data::ReduceNote& n : c.notes) {
     j["repairs"].push_back(
         {{"first_row", n.first_row}, {"last_row", n.last_row}, {"what", n.what}});

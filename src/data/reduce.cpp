@@ -171,7 +171,7 @@ ReducedCurve reduce(RawRecord record, const SpecimenGeometry& geometry,
   } else {
     length = record.displacement_mm;
   }
-  const std::vector<double> raw_length = length;
+  const std::vector<double> raw_length = markers ? length : std::vector<double>{};
   const double fs = sample_rate_hz(record.time_ms);
   try {
     out.force_N = low_pass(record.force_N, fs, options.filter);

@@ -6,9 +6,12 @@
 /// displacement low-passed by one zero-phase filter (so neither lags the other); stretch,
 /// engineering and true stress. Units mm, ms, N, MPa (the reader converts declared units).
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace dermadyn::data {
@@ -90,13 +93,25 @@ struct MarkerGauge {
 [[nodiscard]] MarkerGauge marker_gauge(const std::vector<double>& raw,
                                        const std::vector<double>& filtered, std::size_t guard);
 
-/// The relative SDs of the errors the record carries whole: the gauge length's (as a scale of
-/// the stretch, markers, or of the extension lambda - 1, crosshead) and the section's.
+/// The relative SDs of the errors a record carries whole, each a measurement made once (GUM
+/// type B), 0 where not known: `data reduce` writes them as '#' lines above a curve's header
+/// (`# stretch_scale_sd: 0.00035`, kRecordScaleErrorKeys), and the fit reads them back
+/// (fit::LabCurve::errors) and propagates them (fit/record_errors.hpp).
 struct RecordScaleErrors {
-  double stretch_scale_sd = 0.0;
-  double extension_scale_sd = 0.0;
-  double stress_scale_sd = 0.0;
+  double stretch_scale_sd = 0.0;   ///< lambda read as lambda (1 + e): the markers' gauge length
+  double extension_scale_sd = 0.0; ///< lambda - 1 read as (lambda - 1)(1 + e): a set gauge length
+  double stress_scale_sd = 0.0;    ///< stress read as stress (1 + e): the section (w t)
 };
+
+/// Each error's key, as a curve file's '#' lines and metrics.json name it, and its field.
+inline constexpr std::array<std::pair<std::string_view, double RecordScaleErrors::*>, 3>
+    kRecordScaleErrorKeys{{{"stretch_scale_sd", &RecordScaleErrors::stretch_scale_sd},
+                           {"extension_scale_sd", &RecordScaleErrors::extension_scale_sd},
+                           {"stress_scale_sd", &RecordScaleErrors::stress_scale_sd}}};
+
+/// The record's errors: the gauge length's SE over its length (as a scale of the stretch,
+/// markers, or of the extension lambda - 1, crosshead) and the section's,
+/// hypot(sd_w / w, sd_t / t).
 [[nodiscard]] RecordScaleErrors record_scale_errors(const ReducedCurve& curve,
                                                     const SpecimenGeometry& geometry, bool markers);
 

@@ -19,24 +19,22 @@ namespace dermadyn::fit {
 namespace {
 
 /// The record's errors its file declares in '#' lines of the form `key: value`.
-RecordErrors record_errors(const io::Table& t) {
-  RecordErrors e;
-  const std::pair<const char*, double*> keys[] = {{"stretch_scale_sd", &e.stretch_scale_sd},
-                                                  {"extension_scale_sd", &e.extension_scale_sd},
-                                                  {"stress_scale_sd", &e.stress_scale_sd}};
+data::RecordScaleErrors record_errors(const io::Table& t) {
+  data::RecordScaleErrors e;
   for (const auto& [text, line] : t.comments) {
-    for (const auto& [key, value] : keys) {
+    for (const auto& [key, field] : data::kRecordScaleErrorKeys) {
       const std::string prefix = std::string(key) + ":";
       if (text.rfind(prefix, 0) != 0) {
         continue;
       }
       const std::string found = text.substr(prefix.size());
       char* end = nullptr;
-      *value = std::strtod(found.c_str(), &end);
-      if (end == found.c_str() || end[std::strspn(end, " \t")] != '\0' || !(*value >= 0.0) ||
-          !(*value < 1.0)) {
-        throw io::InputError(t.path, line, key, "a relative standard deviation from 0 to below 1",
-                             "'" + found + "'");
+      double& value = e.*field;
+      value = std::strtod(found.c_str(), &end);
+      if (end == found.c_str() || end[std::strspn(end, " \t")] != '\0' || !(value >= 0.0) ||
+          !(value < 1.0)) {
+        throw io::InputError(t.path, line, std::string(key),
+                             "a relative standard deviation from 0 to below 1", "'" + found + "'");
       }
     }
   }

@@ -3,6 +3,7 @@
 /// A measured (or synthetic) uniaxial lab curve: the loading history (time, stretch) that the
 /// fit replays through the material-point driver, and the true stress to match.
 
+#include "data/reduce.hpp"
 #include "material/material.hpp"
 
 #include <string>
@@ -20,15 +21,6 @@ enum class Family { relaxation, tension, compression };
 /// (sigma, or sigma J = P lambda).
 enum class StressMeasure { cauchy, incompressible };
 
-/// Relative SDs of errors common to a whole record, each a measurement made once (GUM type B):
-/// 0 where the curve's file does not declare it. A curve file declares them in '#' lines above
-/// its header (`# stretch_scale_sd: 0.00035`), as `dermadyn data reduce` writes them.
-struct RecordErrors {
-  double stretch_scale_sd = 0.0;   ///< lambda read as lambda (1 + e): the markers' gauge length
-  double extension_scale_sd = 0.0; ///< lambda - 1 read as (lambda - 1)(1 + e): a set gauge length
-  double stress_scale_sd = 0.0;    ///< stress read as stress (1 + e): the section (w t)
-};
-
 struct LabCurve {
   std::string path;
   Family family;
@@ -40,7 +32,8 @@ struct LabCurve {
   /// over the record. Empty: every point is one sample.
   std::vector<double> weight = {};
   StressMeasure measure = StressMeasure::cauchy;
-  RecordErrors errors = {};
+  /// The errors its record carries whole, as its file declares them (0: not declared).
+  data::RecordScaleErrors errors = {};
   /// The weight of point i.
   [[nodiscard]] double weight_of(std::size_t i) const { return weight.empty() ? 1.0 : weight[i]; }
 };
@@ -50,12 +43,13 @@ inline constexpr std::size_t kThinAbove = 2000;
 
 /// The points of `curve` its piecewise-linear interpolation needs to keep every dropped point
 /// within `fraction` of the curve's stretch range (in stretch) and of its largest |stress| (in
-/// stress) (data::thin), with their weights. A uniformly sampled curve (a lab's record) is
-/// thinned within 3 noise SDs of each channel where that is more (the SD from the second
-/// differences, so that a noisy record is not kept whole), and where that floor set a bound
-/// each point but the first and last is the mean (time, stretch, stress) of the samples it
-/// stands for, so that their noise averages out; a clean record, and a curve of uneven steps (a
-/// model's output), keeps its samples as they are. `curve`
+/// stress) (data::thin), with their weights. A uniformly sampled curve (a lab's record) whose
+/// noise (data::noise_sd) is more than a third of a bound is noisy: it is thinned on its
+/// 17-sample moving means, within 3 noise SDs of those means where that is more (so that the
+/// points go where the signal bends, not where a sample's noise crosses the bound), and each
+/// point but the first and last is the mean (time, stretch, stress) of the samples it stands
+/// for, less its curvature bias f'' var(t) / 2, so that their noise averages out; a clean
+/// record, and a curve of uneven steps (a model's output), keeps its samples as they are. `curve`
 /// itself when it has at most kThinAbove points or `fraction` is 0.
 [[nodiscard]] LabCurve thinned(const LabCurve& curve, double fraction);
 
@@ -63,9 +57,9 @@ inline constexpr std::size_t kThinAbove = 2000;
 /// ignored), or `time_ms,stretch,true_stress_incompressible_MPa` (`dermadyn data reduce`'s: the
 /// curve's measure is then StressMeasure::incompressible). Time must increase; the first row must
 /// be at stretch 1 (the unloaded specimen); times are shifted to start at 0. The '#' lines above
-/// the header may declare the record's errors (RecordErrors: `# stress_scale_sd: 0.003`, a
-/// relative SD, 0 or more); other comments are ignored. Throws io::InputError naming file, line
-/// and column (or key).
+/// the header may declare the record's errors (data::kRecordScaleErrorKeys: `# stress_scale_sd:
+/// 0.003`, a relative SD, 0 or more); other comments are ignored. Throws io::InputError naming
+/// file, line and column (or key).
 [[nodiscard]] LabCurve read_lab_curve(const std::string& path, Family family);
 
 /// The axial stress of `material` replayed along the curve's history (uniaxial: lateral

@@ -1,9 +1,9 @@
 #pragma once
 /// @file record_errors.hpp
-/// The errors a record carries whole (its RecordErrors: a gauge length or a section measured
-/// once) as the residuals' first-order change, for the linearised intervals (uncertainty.hpp):
-/// GUM's type-B evaluation (JCGM 100:2008 sec. 4.3, 5.1.2), each error independent of the
-/// others and of the noise.
+/// The errors a record carries whole (its data::RecordScaleErrors: a gauge length or a section
+/// measured once) as the residuals' first-order change, for the linearised intervals
+/// (uncertainty.hpp): GUM's type-B evaluation (JCGM 100:2008 sec. 4.3, 5.1.2), each error
+/// independent of the others and of the noise.
 
 #include "fit/lab_curve.hpp"
 #include "fit/uncertainty.hpp"
