@@ -47,7 +47,11 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
   study::ResultsStore store(std::filesystem::path(a.out) / "results.sqlite");
   study::check_store(s, store);
   store.save_study(s);
-  study::Coordinator coordinator(s, store, std::cerr);
+  std::vector<double> seconds_per_ms;
+  for (const study::ConfigurationCost& c : costs) {
+    seconds_per_ms.push_back(c.case_to_end_s() / c.end_time_ms);
+  }
+  study::Coordinator coordinator(s, store, std::cerr, seconds_per_ms);
   const int ranks = mpi ? mpi->size() : 1;
   fmt::print(stderr,
              "study {}: {} configuration(s), {} mass(es), {} cases, {} of them in the store; "
@@ -67,6 +71,8 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
     serve = [&] { study::serve_ranks(coordinator, *mpi); };
   }
   study::run_workers(coordinator, a.out, workers, mpi ? "rank0/" : "", serve);
+  const double idle = coordinator.idle_tail_s();
+  const double run_s = coordinator.elapsed_s();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("study: {} cases run, {} from the store; {} with skin failure, {} stopped on a "
@@ -74,6 +80,11 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
              "report {})\n",
              coordinator.cases_run(), coordinator.cases_from_store(), coordinator.skin_failures(),
              coordinator.errors(), wall, a.out, a.out);
+  if (coordinator.cases_run() > 0) {
+    fmt::print("study: the longest a worker waited at the end: {:.1f} s ({:.1f} % of the {:.1f} "
+               "s of running cases)\n",
+               idle, 100.0 * idle / std::max(run_s, 1e-9), run_s);
+  }
   if (coordinator.errors() > 0) {
     fmt::print(stderr,
                "dermadyn: warning: {} case(s) stopped on a numerical failure: see "

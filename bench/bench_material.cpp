@@ -8,7 +8,9 @@
 #include "material/material.hpp"
 
 #include <benchmark/benchmark.h>
+#include <memory>
 #include <random>
+#include <span>
 
 namespace {
 
@@ -78,6 +80,36 @@ void BM_EigenSymmetric(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EigenSymmetric);
+
+/// The packed Jacobi eigen-decomposition of C over 512 batches of kLanes points, `group`
+/// batches per call (tensor::eigen_symmetric_groups; 1: eigen_symmetric_lanes' chains one
+/// after the other). Items: points.
+void BM_JacobiLaneGroups(benchmark::State& state) {
+  using dermadyn::tensor::kLanes;
+  const std::size_t batches = 512;
+  const std::vector<Mat3> f = deformations(batches * kLanes);
+  std::vector<dermadyn::tensor::LaneSymmetric> c(batches);
+  for (std::size_t p = 0; p < f.size(); ++p) {
+    const Mat3 C = f[p].transpose() * f[p];
+    const std::array<double, 6> voigt{C(0, 0), C(1, 1), C(2, 2), C(1, 2), C(0, 2), C(0, 1)};
+    for (std::size_t k = 0; k < 6; ++k) {
+      c[p / kLanes][k][p % kLanes] = voigt[k];
+    }
+  }
+  const auto group = static_cast<std::size_t>(state.range(0));
+  std::vector<std::array<dermadyn::tensor::Lanes, 3>> values(group);
+  std::vector<dermadyn::tensor::LaneMatrix> vectors(group);
+  std::unique_ptr<bool[]> converged(new bool[group]);
+  for (auto _ : state) {
+    for (std::size_t b = 0; b + group <= batches; b += group) {
+      dermadyn::tensor::eigen_symmetric_groups(std::span(c).subspan(b, group), values, vectors,
+                                               std::span(converged.get(), group));
+      benchmark::DoNotOptimize(values[0][0][0]);
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batches * kLanes));
+}
+BENCHMARK(BM_JacobiLaneGroups)->Arg(1)->Arg(2)->Arg(4);
 
 /// The packed law (law_lanes.hpp): 8 points per call, as the solver's batches, for the set
 /// `name` (the transversely isotropic skin with its normal along z, the default).

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <memory>
 #include <random>
 
 namespace dermadyn::tensor {
@@ -127,6 +128,60 @@ TEST(Lanes, JacobiEigenDecompositionReportsNonConvergence) {
   LaneMatrix vectors;
   EXPECT_FALSE(eigen_symmetric_lanes(a, values, vectors, 1)); // one sweep is not enough
   EXPECT_TRUE(eigen_symmetric_lanes(a, values, vectors));
+}
+
+/// The Voigt lanes of kLanes tensors.
+LaneSymmetric voigt_lanes(const std::array<Mat3, kLanes>& c) {
+  LaneSymmetric a;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const std::array<double, 6> voigt{c[l](0, 0), c[l](1, 1), c[l](2, 2),
+                                      c[l](1, 2), c[l](0, 2), c[l](0, 1)};
+    for (std::size_t k = 0; k < 6; ++k) {
+      a[k][l] = voigt[k];
+    }
+  }
+  return a;
+}
+
+TEST(Lanes, GroupedJacobiIsEachBatchAloneBitForBit) {
+  // Six batches (a group of kLaneGroups and a part group) of different strains, one with a NaN
+  // lane that never converges: every other batch comes out as it does alone, to the bit.
+  std::mt19937 rng(16);
+  const std::array<double, 6> sizes{1.0e-3, 0.6, 0.05, 1.0e-2, 0.3, 0.6};
+  std::vector<LaneSymmetric> a(sizes.size());
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    std::array<Mat3, kLanes> c;
+    for (Mat3& m : c) {
+      m = random_c(rng, sizes[b]);
+    }
+    a[b] = voigt_lanes(c);
+  }
+  a[4][3][2] = NAN;
+  std::vector<std::array<Lanes, 3>> values(a.size());
+  std::vector<LaneMatrix> vectors(a.size());
+  std::unique_ptr<bool[]> converged(new bool[a.size()]);
+  eigen_symmetric_groups(a, values, vectors, std::span(converged.get(), a.size()));
+  for (std::size_t b = 0; b < a.size(); ++b) {
+    SCOPED_TRACE(b);
+    std::array<Lanes, 3> alone_values;
+    LaneMatrix alone_vectors;
+    const bool alone = eigen_symmetric_lanes(a[b], alone_values, alone_vectors);
+    EXPECT_EQ(converged[b], alone);
+    EXPECT_EQ(alone, b != 4);
+    if (!alone) {
+      continue;
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(values[b][k][l]),
+                  std::bit_cast<std::uint64_t>(alone_values[k][l]));
+      }
+      for (std::size_t k = 0; k < 9; ++k) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(vectors[b][k][l]),
+                  std::bit_cast<std::uint64_t>(alone_vectors[k][l]));
+      }
+    }
+  }
 }
 
 } // namespace
@@ -274,6 +329,56 @@ TEST(Lanes, PackedSubTissueLawFollowsThePointLaw) {
   hill.volumetric = Volumetric::hill;
   hill.ogden.poisson_ratio = 0.45;
   compare_with_point_law(Material(OgdenProny(hill)), 25);
+}
+
+TEST(Lanes, GroupedKinematicsGiveTheSameLawBitForBit) {
+  // The skin law from lane_kinematics of five batches at once against update_lanes from F, one
+  // batch at a time; one batch inverted is refused without touching the others.
+  const Material skin = builtin("skin-average");
+  const auto& law = std::get<QlvOgdenDamage>(skin);
+  const std::size_t size = law.state_layout().size();
+  std::vector<double> old_lanes(tensor::kLanes * size);
+  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+    lane_state_set(old_lanes.data(), l, law.state_layout().initial_state());
+  }
+  std::mt19937 rng(26);
+  std::uniform_real_distribution<double> u(-0.15, 0.15);
+  std::vector<tensor::LaneMatrix> F(5);
+  for (tensor::LaneMatrix& f : F) {
+    for (std::size_t k = 0; k < 9; ++k) {
+      for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+        f[k][l] = (k % 4 == 0 ? 1.0 : 0.0) + u(rng);
+      }
+    }
+  }
+  F[2][8][5] = -2.0; // det F < 0 in batch 2, lane 5
+  std::vector<LaneKinematics> k(F.size());
+  std::unique_ptr<bool[]> valid(new bool[F.size()]);
+  lane_kinematics(F, k, std::span(valid.get(), F.size()));
+  const StepFactors factors = step_factors(skin, 1.0e-3);
+  for (std::size_t b = 0; b < F.size(); ++b) {
+    SCOPED_TRACE(b);
+    std::vector<double> grouped_state(old_lanes.size());
+    std::vector<double> alone_state(old_lanes.size());
+    LaneResponse grouped;
+    LaneResponse alone;
+    const bool alone_ok =
+        update_lanes(skin, factors.prony, F[b], old_lanes.data(), alone_state.data(), alone);
+    EXPECT_EQ(valid[b], b != 2);
+    EXPECT_EQ(alone_ok, b != 2);
+    if (!valid[b]) {
+      continue;
+    }
+    ASSERT_TRUE(
+        update_lanes(skin, factors.prony, k[b], old_lanes.data(), grouped_state.data(), grouped));
+    for (std::size_t v = 0; v < 6; ++v) {
+      for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(grouped.cauchy_MPa[v][l]),
+                  std::bit_cast<std::uint64_t>(alone.cauchy_MPa[v][l]));
+      }
+    }
+    EXPECT_EQ(grouped_state, alone_state);
+  }
 }
 
 TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {

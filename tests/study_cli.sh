@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # study_cli.sh CHECK DERMADYN OUT — end-to-end checks of `dermadyn study` and `dermadyn report`
 # on a small study (1 configuration, 2 masses x 3 velocities, coarse mesh):
-#   workers    1 and 2 workers give the same cases.csv (no timing in it)
+#   workers    1 and 2 workers give the same cases.csv (no timing in it), and the run says how
+#              long a worker waited at the end
 #   mpi        mpirun -np 2 gives the same cases.csv as 1 worker
 #   threshold  the bisection's bracket and the matrix bracket overlap, per mass; the secant's
 #              bracket fails at its top and not at its bottom, within the tolerance
@@ -30,8 +31,10 @@ small matrix > matrix.yaml
 case $check in
 workers)
   "$dermadyn" study matrix.yaml --out w1 --workers 1
-  "$dermadyn" study matrix.yaml --out w2 --workers 2 2> w2.log
+  "$dermadyn" study matrix.yaml --out w2 --workers 2 2> w2.log > w2.out
   diff <(cases w1) <(cases w2)
+  # How long a worker waited at the end, against the time of the cases.
+  grep -Eq "^study: the longest a worker waited at the end: [0-9.]+ s \([0-9.]+ % of the [0-9.]+ s of running cases\)$" w2.out
   test "$(rows w1)" -eq 6
   # The size and cost before the first case; two workers' models over the limit are refused.
   grep -Eq "^  baseline: [0-9]+ elements \(0 selectively reduced\), about [0-9.]+ GiB; first step [0-9.e-]+ ms: about [0-9.]+ s of wall time per simulated ms" w2.log

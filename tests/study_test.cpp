@@ -105,6 +105,41 @@ TEST(StudyScheduler, MatrixRunsEveryCaseOnce) {
   EXPECT_EQ(s.planned(), 60);
 }
 
+TEST(StudyScheduler, MatrixHandsOutTheLongestExpectedCasesOfAllConfigurationsFirst) {
+  // Two configurations, the second three times the cost per simulated ms: its heavy, slow
+  // cases come first, the first's light, fast ones last, each case no longer than the one
+  // before (longest processing time first).
+  StudyDefinition d = small_study(Mode::matrix);
+  d.configurations.push_back(builtin_configuration("ra-sphere"));
+  const std::vector<double> per_ms{1.0, 3.0};
+  Scheduler s(d, {}, per_ms);
+  std::vector<CaseSpec> order;
+  while (!s.finished()) {
+    const std::optional<CaseSpec> c = s.next();
+    ASSERT_TRUE(c.has_value());
+    order.push_back(*c);
+    s.record(*c, synthetic(*c));
+  }
+  ASSERT_EQ(order.size(), 120u);
+  EXPECT_EQ(order.front().configuration, 1);
+  EXPECT_EQ(order.front().mass_g, 40);
+  EXPECT_EQ(order.front().velocity_m_s, 5);
+  EXPECT_EQ(order.back().configuration, 0);
+  EXPECT_EQ(order.back().mass_g, 1);
+  EXPECT_EQ(order.back().velocity_m_s, 150);
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const auto cost = [&](const CaseSpec& c) {
+      return expected_case_cost(per_ms[std::size_t(c.configuration)], c.mass_g, c.velocity_m_s);
+    };
+    EXPECT_GE(cost(order[i - 1]), cost(order[i])) << i;
+  }
+  // The cost's scaling: m^(2/5) v^(-1/5).
+  EXPECT_NEAR(expected_case_cost(2.0, 32.0, 1.0) / expected_case_cost(2.0, 1.0, 1.0), 4.0, 1e-12);
+  EXPECT_NEAR(expected_case_cost(1.0, 1.0, 32.0), 0.5, 1e-12);
+  // One cost per configuration, or none.
+  EXPECT_THROW(Scheduler(d, {}, {1.0}), std::logic_error);
+}
+
 TEST(StudyScheduler, BisectionBracketsTheThresholdWithinTolerance) {
   const StudyDefinition d = small_study(Mode::threshold);
   Scheduler s(d, {});

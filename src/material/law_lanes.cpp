@@ -11,22 +11,8 @@ using tensor::Lanes;
 
 namespace {
 
-/// principal_kinematics of every lane: J = det F, the squared principal stretches c_k and
-/// directions N_k of C = F^T F, ln lambda_k, ln J and R = F U^-1.
-struct Kinematics {
-  Lanes J;
-  Lanes log_J;
-  std::array<Lanes, 3> c;
-  std::array<Lanes, 3> log_stretch;
-  LaneMatrix N; ///< N[3 i + k]: component i of principal direction k
-  LaneMatrix R;
-};
-
-/// False if a lane is inverted, non-finite or its eigen-decomposition did not converge.
-bool kinematics(const LaneMatrix& F, Kinematics& k) {
-  // Kinematics: det F, C = F^T F, and its eigen-decomposition (principal_kinematics).
-  Lanes& J = k.J;
-  tensor::LaneSymmetric C;
+/// J = det F and C = F^T F of every lane; false if a lane is inverted or non-finite.
+bool stretch_tensor(const LaneMatrix& F, Lanes& J, tensor::LaneSymmetric& C) {
   int outside = 0;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -44,17 +30,18 @@ bool kinematics(const LaneMatrix& F, Kinematics& k) {
     }
     outside += J[l] > 0.0 && J[l] < 1.0e300 ? 0 : 1;
   }
-  if (outside > 0) {
-    return false;
-  }
-  std::array<Lanes, 3>& c = k.c;
-  tensor::LaneMatrix& N = k.N;
-  if (!tensor::eigen_symmetric_lanes(C, c, N)) {
-    return false;
-  }
+  return outside == 0;
+}
+
+/// ln lambda_k, ln J and R = F U^-1 (U^-1 = sum_k N_k N_k^T / lambda_k) from the
+/// eigen-decomposition in k; false if a squared stretch is not positive.
+bool finish_kinematics(const LaneMatrix& F, LaneKinematics& k) {
+  int outside = 0;
+  const std::array<Lanes, 3>& c = k.c;
+  const LaneMatrix& N = k.N;
   std::array<Lanes, 3>& log_stretch = k.log_stretch;
   Lanes& log_J = k.log_J;
-  tensor::LaneMatrix& R = k.R; // R = F U^-1, U^-1 = sum_k N_k N_k^T / lambda_k
+  LaneMatrix& R = k.R;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
     std::array<double, 3> inverse_stretch;
@@ -84,7 +71,6 @@ bool kinematics(const LaneMatrix& F, Kinematics& k) {
       }
     }
   }
-
   return outside == 0;
 }
 
@@ -93,7 +79,7 @@ bool kinematics(const LaneMatrix& F, Kinematics& k) {
 /// sum mu ((a - 1) l_k^a + (m a + 1) J^(-m a)), or where that is not positive (a term with
 /// mu a < 0 winning, far out) its bound sum |mu| (|a - 1| l_k^a + |m a + 1| J^(-m a))
 /// (OgdenHill::wave_modulus_bound). False for an exponent out of range.
-bool hill_principal(const OgdenHill& elastic, const Kinematics& k, std::array<Lanes, 3>& tau,
+bool hill_principal(const OgdenHill& elastic, const LaneKinematics& k, std::array<Lanes, 3>& tau,
                     Lanes& modulus) {
   std::array<Lanes, 3> wave{};
   std::array<Lanes, 3> bound{};
@@ -134,7 +120,7 @@ bool hill_principal(const OgdenHill& elastic, const Kinematics& k, std::array<La
 /// Ogden on the isochoric stretches plus K (J - 1 - ln J) (OgdenDecoupled::principal):
 /// deviatoric Kirchhoff stress, volumetric Kirchhoff pressure K (J - 1), the longitudinal
 /// modulus (or its bound where a term with mu a < 0 wins) and the shear modulus.
-bool decoupled_principal(const OgdenHillParameters& ogden, double K, const Kinematics& k,
+bool decoupled_principal(const OgdenHillParameters& ogden, double K, const LaneKinematics& k,
                          std::array<Lanes, 3>& dev, Lanes& volumetric, Lanes& modulus,
                          Lanes& shear) {
   std::array<Lanes, 3> iso;
@@ -311,7 +297,7 @@ void rotate_to_current(const LaneMatrix& R, const Lanes& kept, const std::array<
 }
 
 /// The largest principal stretch so far: max(state, lambda_max), written to the new state.
-void track_max_stretch(const Kinematics& k, const double* state_old, double* state_new,
+void track_max_stretch(const LaneKinematics& k, const double* state_old, double* state_new,
                        std::size_t at, Lanes& max_stretch) {
   const double* old = state_old + lane_state_index(at, 0);
   double* kept = state_new + lane_state_index(at, 0);
@@ -328,7 +314,7 @@ void track_max_stretch(const Kinematics& k, const double* state_old, double* sta
 /// ln lam_N^2), so the point law's std::pow and this agree to rounding. False (the caller runs
 /// the point law) if a lane's exponent leaves exp_in_range's range.
 bool through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at,
-                             const Kinematics& k, const double* state_old, double* state_new,
+                             const LaneKinematics& k, const double* state_old, double* state_new,
                              std::array<Lanes, 6>& s, Lanes& stiffness) {
   const double mu = term.parameters().mu_MPa;
   const double half_alpha = 0.5 * term.parameters().alpha;
@@ -374,12 +360,11 @@ bool through_thickness_lanes(const ThroughThickness& term, std::size_t normal_at
 /// QlvOgdenDamage::update: Ogden-Hill (plus the through-thickness term), Prony on the elastic
 /// stress, (1 - D(lambda_max)).
 bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors,
-                const LaneMatrix& F, const double* state_old, double* state_new,
+                const LaneKinematics& k, const double* state_old, double* state_new,
                 LaneResponse& out) {
-  Kinematics k;
   std::array<Lanes, 3> tau;
   Lanes modulus;
-  if (!kinematics(F, k) || !hill_principal(law.core().elastic(), k, tau, modulus)) {
+  if (!hill_principal(law.core().elastic(), k, tau, modulus)) {
     return false;
   }
   const std::array<Lanes, 3> principal = cauchy_principal(tau, k.J);
@@ -418,12 +403,8 @@ bool skin_lanes(const QlvOgdenDamage& law, std::span<const PronyFactors> factors
 /// OgdenProny::update: Ogden-Hill with Prony on the whole stress, or the decoupled form with
 /// Prony on the deviator and the volumetric pressure added; no damage.
 bool ogden_prony_lanes(const OgdenProny& law, std::span<const PronyFactors> factors,
-                       const LaneMatrix& F, const double* state_old, double* state_new,
+                       const LaneKinematics& k, const double* state_old, double* state_new,
                        LaneResponse& out) {
-  Kinematics k;
-  if (!kinematics(F, k)) {
-    return false;
-  }
   const OgdenPronyParameters& p = law.parameters();
   const double density = p.density_g_per_mm3;
   const bool decoupled = p.volumetric == Volumetric::decoupled;
@@ -463,15 +444,49 @@ bool has_lanes(const Material& m) {
   return std::holds_alternative<QlvOgdenDamage>(m) || std::holds_alternative<OgdenProny>(m);
 }
 
-bool update_lanes(const Material& m, std::span<const PronyFactors> factors, const LaneMatrix& F,
+void lane_kinematics(std::span<const LaneMatrix> F, std::span<LaneKinematics> k,
+                     std::span<bool> valid) {
+  std::array<tensor::LaneSymmetric, tensor::kLaneGroups> C;
+  std::array<bool, tensor::kLaneGroups> finite{};
+  std::array<bool, tensor::kLaneGroups> converged{};
+  for (std::size_t first = 0; first < F.size(); first += tensor::kLaneGroups) {
+    const std::size_t n = std::min(tensor::kLaneGroups, F.size() - first);
+    std::array<std::array<Lanes, 3>, tensor::kLaneGroups> values;
+    std::array<LaneMatrix, tensor::kLaneGroups> vectors;
+    for (std::size_t b = 0; b < n; ++b) {
+      finite[b] = stretch_tensor(F[first + b], k[first + b].J, C[b]);
+    }
+    tensor::eigen_symmetric_groups(std::span(C.data(), n), std::span(values.data(), n),
+                                   std::span(vectors.data(), n), std::span(converged.data(), n));
+    for (std::size_t b = 0; b < n; ++b) {
+      LaneKinematics& kb = k[first + b];
+      kb.c = values[b];
+      kb.N = vectors[b];
+      valid[first + b] = finite[b] && converged[b] && finish_kinematics(F[first + b], kb);
+    }
+  }
+}
+
+bool update_lanes(const Material& m, std::span<const PronyFactors> factors, const LaneKinematics& k,
                   const double* state_old, double* state_new, LaneResponse& out) {
   if (const auto* skin = std::get_if<QlvOgdenDamage>(&m)) {
-    return skin_lanes(*skin, factors, F, state_old, state_new, out);
+    return skin_lanes(*skin, factors, k, state_old, state_new, out);
   }
   if (const auto* tissue = std::get_if<OgdenProny>(&m)) {
-    return ogden_prony_lanes(*tissue, factors, F, state_old, state_new, out);
+    return ogden_prony_lanes(*tissue, factors, k, state_old, state_new, out);
   }
   return false;
+}
+
+bool update_lanes(const Material& m, std::span<const PronyFactors> factors, const LaneMatrix& F,
+                  const double* state_old, double* state_new, LaneResponse& out) {
+  if (!has_lanes(m)) {
+    return false;
+  }
+  LaneKinematics k;
+  std::array<bool, 1> valid{};
+  lane_kinematics(std::span(&F, 1), std::span(&k, 1), valid);
+  return valid[0] && update_lanes(m, factors, k, state_old, state_new, out);
 }
 
 void lane_state_get(const double* group, std::size_t lane, std::span<double> state) {

@@ -29,6 +29,24 @@ struct LaneResponse {
   std::array<bool, tensor::kLanes> failed;
 };
 
+/// What the laws take from F at each lane (principal_kinematics): J = det F, ln J, the squared
+/// principal stretches c_k and directions N_k of C = F^T F, ln lambda_k and R = F U^-1.
+struct LaneKinematics {
+  tensor::Lanes J;
+  tensor::Lanes log_J;
+  std::array<tensor::Lanes, 3> c;
+  std::array<tensor::Lanes, 3> log_stretch;
+  tensor::LaneMatrix N; ///< N[3 i + k]: component i of principal direction k
+  tensor::LaneMatrix R;
+};
+
+/// The kinematics of F.size() batches (k and valid of the same size), their
+/// eigen-decompositions interleaved (tensor::eigen_symmetric_groups): batch b's are the same
+/// bits as alone. valid[b] is false where a lane of batch b is inverted or non-finite, or its
+/// eigen-decomposition did not converge; k[b] is then unspecified.
+void lane_kinematics(std::span<const tensor::LaneMatrix> F, std::span<LaneKinematics> k,
+                     std::span<bool> valid);
+
 /// Whether update_lanes covers this law.
 [[nodiscard]] bool has_lanes(const Material& m);
 
@@ -53,5 +71,10 @@ void lane_state_set(double* group, std::size_t lane, std::span<const double> sta
 [[nodiscard]] bool update_lanes(const Material& m, std::span<const PronyFactors> factors,
                                 const tensor::LaneMatrix& F, const double* state_old,
                                 double* state_new, LaneResponse& out);
+/// update_lanes from F's kinematics, computed by lane_kinematics (and valid there): the same
+/// bits as from F.
+[[nodiscard]] bool update_lanes(const Material& m, std::span<const PronyFactors> factors,
+                                const LaneKinematics& k, const double* state_old, double* state_new,
+                                LaneResponse& out);
 
 } // namespace dermadyn::material

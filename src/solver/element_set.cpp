@@ -244,34 +244,35 @@ double ElementSet::element_forces(double material_dt_ms) {
   long packed = 0;
 #pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
   {
-    std::array<Hex8Gradient, tensor::kLanes> gradients; // of elements gradients_first...
-    std::size_t gradients_first = 0;
-    std::size_t gradients_count = 0;
+    SelectiveLanes run;  // the selective elements' run being worked through
+    PackedLanes batches; // the packed batches' run being worked through
     for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
                      end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
          i < end; ++i) {
       const ElementStates::WorkItem& item = states_.work()[i];
       double item_stable = kInf;
-      if (item.packed && packed_forces(item.first, material_dt_ms, item_stable)) {
+      if (item.packed && !batches.holds(i)) {
+        prepare_packed(i, packed_run(i, end), batches);
+      }
+      if (item.packed &&
+          packed_forces(item.first, batches, i - batches.first_item, material_dt_ms, item_stable)) {
         stable = std::min(stable, item_stable);
         packed += static_cast<long>(tensor::kLanes);
         continue;
       }
-      // A run of selective elements takes its mean gradients in lanes, eight at a time.
-      const Hex8Gradient* gradient = nullptr;
+      // A run of selective elements is prepared in lanes (SelectiveLanes).
+      const SelectiveLanes* prepared = nullptr;
       if (!item.packed && elements_[item.first].quadrature >= 0) {
-        if (item.first < gradients_first || item.first >= gradients_first + gradients_count) {
-          gradients_first = item.first;
-          gradients_count = selective_run(i, end);
-          gradients_in_lanes(gradients_first, gradients_count, gradients);
+        if (!run.holds(item.first)) {
+          prepare_selective(item.first, selective_run(i, end), run);
         }
-        gradient = &gradients[item.first - gradients_first];
+        prepared = &run;
       }
       const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
       for (std::size_t e = item.first; e < last; ++e) {
         double element_stable = kInf;
         std::optional<std::string> error =
-            element_force(e, material_dt_ms, element_stable, packed, gradient);
+            element_force(e, material_dt_ms, element_stable, packed, prepared);
         if (error) {
 #pragma omp critical(dermadyn_element_error)
           if (static_cast<std::ptrdiff_t>(e) < first_bad) {
@@ -366,9 +367,16 @@ std::optional<std::string> ElementSet::one_point_stress(std::size_t e, const Nod
 }
 
 std::optional<std::string> ElementSet::selective_stress(std::size_t e, const Nodes8& x,
-                                                        const Hex8Gradient& g, StressForces& out) {
-  if (states_.storage(e) == ElementStates::Storage::point_lanes && packed_selective(e, x, g, out)) {
-    return std::nullopt;
+                                                        const Hex8Gradient& g,
+                                                        const SelectiveLanes* run,
+                                                        StressForces& out) {
+  if (states_.storage(e) == ElementStates::Storage::point_lanes) {
+    if (run == nullptr || !run->holds(e)) {
+      return selective_alone(e, x, g, out);
+    }
+    if (packed_selective(e, g, *run, out)) {
+      return std::nullopt;
+    }
   }
   const ElementRef& ref = elements_[e];
   const Hex8Quadrature& quadrature = quadrature_[static_cast<std::size_t>(ref.quadrature)];
@@ -416,7 +424,7 @@ std::optional<std::string> ElementSet::selective_stress(std::size_t e, const Nod
 
 std::optional<std::string> ElementSet::element_force(std::size_t e, double material_dt_ms,
                                                      double& stable, long& packed,
-                                                     const Hex8Gradient* gradient) {
+                                                     const SelectiveLanes* run) {
   const Controls& c = controls_;
   element_hourglass_power_[e] = 0.0;
   element_bulk_power_[e] = 0.0;
@@ -430,7 +438,7 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
     x[a] = x_->data()[ref.nodes[a]];
     v[a] = v_->data()[ref.nodes[a]];
   }
-  const Hex8Gradient g = gradient != nullptr ? *gradient : hex8_gradient(x);
+  const Hex8Gradient g = SelectiveLanes::gradient(run, e, x);
   if (!(g.volume_mm3 > 0.0)) {
     return fmt::format("element {} (block {}) inverted (volume {:.3g} mm^3) at t = {:.6g} ms; "
                        "hint: refine the mesh, raise the hourglass coefficient or lower the "
@@ -439,7 +447,7 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
   }
   StressForces r;
   if (std::optional<std::string> error =
-          ref.quadrature >= 0 ? selective_stress(e, x, g, r) : one_point_stress(e, x, g, r)) {
+          ref.quadrature >= 0 ? selective_stress(e, x, g, run, r) : one_point_stress(e, x, g, r)) {
     return error;
   }
   packed += r.packed ? 1 : 0;
@@ -513,6 +521,21 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
   }
   stable = stable_step(g.volume_mm3, bb, bulk.speed, wave); // element_physics.hpp
   return std::nullopt;
+}
+
+std::optional<std::string> ElementSet::selective_alone(std::size_t e, const Nodes8& x,
+                                                       const Hex8Gradient& g, StressForces& out) {
+  SelectiveLanes own;
+  prepare_selective(e, 1, own);
+  return selective_stress(e, x, g, &own, out);
+}
+
+std::size_t ElementSet::packed_run(std::size_t i, std::size_t end) const {
+  std::size_t n = 0;
+  while (n < tensor::kLaneGroups && i + n < end && states_.work()[i + n].packed) {
+    ++n;
+  }
+  return n;
 }
 
 std::size_t ElementSet::selective_run(std::size_t i, std::size_t end) const {

@@ -103,6 +103,45 @@ private:
     double hourglass_wave_speed_mm_per_ms;
     bool packed = false; ///< the law ran packed (the selective element's eight points)
   };
+  /// A run of up to tensor::kLanes selective elements (selective_run) prepared in lanes
+  /// ahead of their element_force: the mean gradients, eight elements at a time, and for each
+  /// element whose states are Storage::point_lanes its points' F-bar, F^-T and the law's
+  /// kinematics of F-bar, tensor::kLaneGroups elements' eigen-decompositions at a time (the
+  /// same bits as one element at a time).
+  struct SelectiveLanes {
+    std::size_t first = 0;
+    std::size_t count = 0;
+    std::array<Hex8Gradient, tensor::kLanes> gradients;
+    /// Element first + i's entry in inverse_transpose and kinematics; -1: none, the element
+    /// needs the point law (an inverted point or a kinematics the packed law does not cover)
+    /// or its states are not point_lanes.
+    std::array<int, tensor::kLanes> slot;
+    std::array<tensor::LaneMatrix, tensor::kLanes> inverse_transpose;
+    std::array<material::LaneKinematics, tensor::kLanes> kinematics;
+    [[nodiscard]] bool holds(std::size_t e) const { return e >= first && e < first + count; }
+    /// Element e's mean gradient at nodes x: the run's if it holds e, else hex8_gradient(x).
+    [[nodiscard]] static Hex8Gradient gradient(const SelectiveLanes* run, std::size_t e,
+                                               const Nodes8& x) {
+      return run != nullptr && run->holds(e) ? run->gradients[e - run->first] : hex8_gradient(x);
+    }
+  };
+  /// A run of up to tensor::kLaneGroups packed batches (consecutive packed work items,
+  /// packed_run) gathered ahead of their forces: each batch's nodes, gradients and F, and the
+  /// law's kinematics of the batches' F, their eigen-decompositions interleaved (the same bits
+  /// as one batch at a time).
+  struct PackedLanes {
+    std::size_t first_item = 0;
+    std::size_t count = 0;
+    std::array<BatchNodes, tensor::kLaneGroups> nodes;
+    std::array<BatchKinematics, tensor::kLaneGroups> gradients;
+    std::array<material::LaneKinematics, tensor::kLaneGroups> kinematics;
+    /// false: a lane of the batch is eroded or inverted, or its kinematics are out of the
+    /// packed law's range; its elements go to element_force.
+    std::array<bool, tensor::kLaneGroups> ready;
+    [[nodiscard]] bool holds(std::size_t item) const {
+      return item >= first_item && item < first_item + count;
+    }
+  };
   /// The loop over the work items (forces()).
   double element_forces(double material_dt_ms);
   /// The law of element e at F, with the state of `point` (-1: the one-point element's single
@@ -114,39 +153,51 @@ private:
                                               StressForces& out);
   /// Selectively reduced: the law at F-bar in each of the eight points; forces from each
   /// point's deviatoric stress and the mean pressure.
+  /// `run`: the prepared run holding e (nullptr or another: selective_alone).
   std::optional<std::string> selective_stress(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
-                                              StressForces& out);
+                                              const SelectiveLanes* run, StressForces& out);
   /// One element's forces; sets `stable` to its stable step and adds 1 to `packed` if its law
   /// ran packed; returns an error message for an inverted element, a failed material update or
-  /// a non-finite stress.
+  /// a non-finite stress. `run`: the prepared run that holds a selective element (nullptr for
+  /// a one-point one).
   std::optional<std::string> element_force(std::size_t e, double material_dt_ms, double& stable,
-                                           long& packed, const Hex8Gradient* gradient = nullptr);
+                                           long& packed, const SelectiveLanes* run = nullptr);
   /// hex8_gradient of the `count` (1 to tensor::kLanes) elements from `first` at the current
   /// nodes, lane by lane (hex8_gradient_lanes: the same bits), into out[0, count).
   void gradients_in_lanes(std::size_t first, std::size_t count,
                           std::array<Hex8Gradient, tensor::kLanes>& out) const;
+  /// selective_stress of an element outside a prepared run: a run of its own.
+  std::optional<std::string> selective_alone(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+                                             StressForces& out);
+  /// The run of `count` selective elements from `first`, prepared (SelectiveLanes).
+  void prepare_selective(std::size_t first, std::size_t count, SelectiveLanes& run) const;
   /// How many work items from `i` (below `end`) are single selective elements numbered on from
   /// item i's, up to tensor::kLanes: those whose gradients run as one lane group.
   [[nodiscard]] std::size_t selective_run(std::size_t i, std::size_t end) const;
-  /// selective_stress with the eight points as lanes (F, F-bar, the packed law, the forces),
-  /// for an element whose states are Storage::point_lanes; false, having changed nothing but
+  /// selective_stress with the eight points as lanes (F, F-bar and the kinematics from the
+  /// prepared run, the packed law, the forces), for an element whose states are
+  /// Storage::point_lanes; false, having changed nothing but
   /// the element's new states, where a point needs the point law (an inverted point, a law out
   /// of the packed kernel's range, a non-finite stress): selective_stress then runs point by
   /// point and reports the error.
-  bool packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g, StressForces& out);
+  bool packed_selective(std::size_t e, const Hex8Gradient& g, const SelectiveLanes& run,
+                        StressForces& out);
   /// element_force of the tensor::kLanes elements from `first` (a packed batch: one-point
-  /// skin elements of one block, states adjacent), packed; lowers `stable` to their steps.
+  /// skin elements of one block, states adjacent), packed, from its entry `slot` of the
+  /// prepared run; lowers `stable` to their steps.
   /// Returns false, having changed nothing but the batch's new states, when a lane needs
   /// element_force (an inverted element, a law out of the packed kernel's range, a non-finite
   /// stress): the caller then runs element_force on each element of the batch.
-  bool packed_forces(std::size_t first, double material_dt_ms, double& stable);
+  bool packed_forces(std::size_t first, const PackedLanes& run, std::size_t slot,
+                     double material_dt_ms, double& stable);
+  /// How many work items from `i` (below `end`) are packed batches, up to tensor::kLaneGroups.
+  [[nodiscard]] std::size_t packed_run(std::size_t i, std::size_t end) const;
+  /// The run of `count` packed work items from item `i`, gathered (PackedLanes).
+  void prepare_packed(std::size_t i, std::size_t count, PackedLanes& run) const;
   /// packed_forces' stages that read the arrays: the cache lines of the batch at `next`
   /// asked for, and the batch's nodes gathered into lanes.
   void prefetch_batch(std::size_t next, std::size_t material) const;
   void gather_batch(std::size_t first, BatchNodes& n) const;
-  /// The packed law (material::update_lanes) of element e's material on lanes whose states
-  /// follow one another from states_.offset(e); false: a lane needs the point law.
-  bool packed_lanes(std::size_t e, const tensor::LaneMatrix& F, material::LaneResponse& r);
 
   std::vector<material::Material> materials_;
   Controls controls_;

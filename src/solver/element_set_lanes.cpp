@@ -398,35 +398,57 @@ summarise_points(const material::LaneResponse& r, const Lanes& volume0, double v
 
 } // namespace
 
-bool ElementSet::packed_lanes(std::size_t e, const tensor::LaneMatrix& F,
-                              material::LaneResponse& r) {
-  // One interleaved group at state_offset_[e]: a batch's elements, or an element's points.
-  const auto material = static_cast<std::size_t>(elements_[e].material);
-  return material::update_lanes(materials_[material], step_factors_[material].prony, F,
-                                states_.old_states().data() + states_.offset(e),
-                                states_.new_states().data() + states_.offset(e), r);
-}
-
-bool ElementSet::packed_forces(std::size_t first, double material_dt_ms, double& stable) {
-  const Controls& c = controls_;
-  const auto material = static_cast<std::size_t>(elements_[first].material);
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    if (eroded_[first + l] != 0) {
-      return false;
+void ElementSet::prepare_packed(std::size_t i, std::size_t count, PackedLanes& run) const {
+  run.first_item = i;
+  run.count = count;
+  std::array<tensor::LaneMatrix, tensor::kLaneGroups> F; // the identity for a batch not ready
+  for (std::size_t slot = 0; slot < count; ++slot) {
+    const std::size_t first = states_.work()[i + slot].first;
+    bool eroded = false;
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      eroded = eroded || eroded_[first + l] != 0;
+    }
+    // 1. The nodes' current and reference coordinates and velocities, lane by lane.
+    // 2. Gradients, volumes and F; a lane eroded or inverted goes to element_force.
+    run.ready[slot] = !eroded;
+    if (!eroded) {
+      gather_batch(first, run.nodes[slot]);
+      run.ready[slot] = batch_kinematics(run.nodes[slot], run.gradients[slot]);
+    }
+    for (std::size_t k = 0; k < 9; ++k) {
+      F[slot][k] = run.ready[slot] ? run.gradients[slot].F[k] : Lanes{};
+    }
+    if (!run.ready[slot]) {
+      F[slot][0].fill(1.0);
+      F[slot][4].fill(1.0);
+      F[slot][8].fill(1.0);
     }
   }
-  prefetch_batch(first + kLanes, material);
-  // 1. The nodes' current and reference coordinates and velocities, lane by lane.
-  BatchNodes n;
-  gather_batch(first, n);
-  // 2. Gradients, volumes and F; a lane inverted goes to element_force.
-  BatchKinematics k;
-  if (!batch_kinematics(n, k)) {
+  // 3a. The law's kinematics of the batches' F, their eigen-decompositions interleaved.
+  std::array<bool, tensor::kLaneGroups> valid{};
+  material::lane_kinematics(std::span(F.data(), count), std::span(run.kinematics.data(), count),
+                            std::span(valid.data(), count));
+  for (std::size_t slot = 0; slot < count; ++slot) {
+    run.ready[slot] = run.ready[slot] && valid[slot];
+  }
+}
+
+bool ElementSet::packed_forces(std::size_t first, const PackedLanes& run, std::size_t slot,
+                               double material_dt_ms, double& stable) {
+  if (!run.ready[slot]) {
     return false;
   }
+  const Controls& c = controls_;
+  const auto material = static_cast<std::size_t>(elements_[first].material);
+  prefetch_batch(first + kLanes, material);
+  const BatchNodes& n = run.nodes[slot];
+  const BatchKinematics& k = run.gradients[slot];
   // 3. The packed law.
   material::LaneResponse r;
-  if (!packed_lanes(first, k.F, r)) {
+  if (!material::update_lanes(materials_[material], step_factors_[material].prony,
+                              run.kinematics[slot],
+                              states_.old_states().data() + states_.offset(first),
+                              states_.new_states().data() + states_.offset(first), r)) {
     return false;
   }
   // 4. Stress forces, divergence and sum |b_a|^2; a non-finite stress goes to element_force.
@@ -514,29 +536,80 @@ void ElementSet::gather_batch(std::size_t first, BatchNodes& n) const {
   }
 }
 
-bool ElementSet::packed_selective(std::size_t e, const Nodes8& x, const Hex8Gradient& g,
+void ElementSet::prepare_selective(std::size_t first, std::size_t count,
+                                   SelectiveLanes& run) const {
+  run.first = first;
+  run.count = count;
+  gradients_in_lanes(first, count, run.gradients);
+  // 1. F at each point; 2. F-bar and F^-T, element by element (an inverted point: no slot).
+  std::array<tensor::LaneMatrix, kLanes> F_bar;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t e = first + i;
+    run.slot[i] = -1;
+    if (eroded_[e] != 0 || states_.storage(e) != ElementStates::Storage::point_lanes ||
+        !(run.gradients[i].volume_mm3 > 0.0)) {
+      continue;
+    }
+    Nodes8 x;
+    for (std::size_t a = 0; a < 8; ++a) {
+      x[a] = x_->data()[elements_[e].nodes[a]];
+    }
+    const LaneNodes& dN =
+        quadrature_lanes_[static_cast<std::size_t>(elements_[e].quadrature)].dN_dX;
+    const double j_bar = run.gradients[i].volume_mm3 / reference_[e].volume_mm3;
+    if (f_bar(point_gradients(x, dN), j_bar, F_bar[n], run.inverse_transpose[n])) {
+      run.slot[i] = static_cast<int>(n++);
+    }
+  }
+  // 3a. The law's kinematics of every prepared element, their eigen-decompositions interleaved.
+  std::array<bool, kLanes> valid{};
+  material::lane_kinematics(std::span(F_bar.data(), n), std::span(run.kinematics.data(), n),
+                            std::span(valid.data(), n));
+  for (std::size_t i = 0; i < count; ++i) {
+    if (run.slot[i] >= 0 && !valid[static_cast<std::size_t>(run.slot[i])]) {
+      run.slot[i] = -1;
+    }
+  }
+}
+
+bool ElementSet::packed_selective(std::size_t e, const Hex8Gradient& g, const SelectiveLanes& run,
                                   StressForces& out) {
   static_assert(kLanes == 8, "a selective element's eight points fill one packed batch");
+  const int slot = run.slot[e - run.first];
+  if (slot < 0) {
+    return false; // an inverted point or a kinematics out of the packed law's range
+  }
   const auto q = static_cast<std::size_t>(elements_[e].quadrature);
   const LaneNodes& dN = quadrature_lanes_[q].dN_dX; // dN[a][j][p]
   const Lanes& volume0 = quadrature_lanes_[q].volume_mm3;
-  // The next selective element's quadrature and states (the loop's next work item), streams
-  // the hardware prefetcher loses among those the element loop walks.
-  if (q + 1 < quadrature_lanes_.size() && e + 1 < elements_.size()) {
-    prefetch_lines(&quadrature_lanes_[q + 1], sizeof(LaneQuadrature), false);
-    prefetch_lines(&reference_[e + 1], sizeof(Hex8Gradient), false);
+  // Streams the hardware prefetcher loses among those the element loop walks: the quadrature
+  // and reference gradient (1.7 kB) of the element a run ahead, which prepare_selective reads
+  // then, and the next element's states.
+  if (const std::size_t ahead = e + kLanes;
+      ahead < elements_.size() && elements_[ahead].quadrature >= 0) {
+    prefetch_lines(&quadrature_lanes_[static_cast<std::size_t>(elements_[ahead].quadrature)],
+                   sizeof(LaneQuadrature), false);
+    prefetch_lines(&reference_[ahead], sizeof(Hex8Gradient), false);
   }
-  // 1. F at each point; 2. F-bar and F^-T (an inverted point goes to selective_stress).
-  const tensor::LaneMatrix F = point_gradients(x, dN);
+  if (e + 1 < elements_.size()) {
+    if (states_.storage(e + 1) == ElementStates::Storage::point_lanes) {
+      const std::size_t size =
+          kLanes * material::state_layout(materials_[elements_[e + 1].material]).size();
+      prefetch_lines(states_.old_states().data() + states_.offset(e + 1), size * sizeof(double),
+                     false);
+      prefetch_lines(states_.new_states().data() + states_.offset(e + 1), size * sizeof(double),
+                     true);
+    }
+  }
   const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
-  tensor::LaneMatrix F_bar;
-  tensor::LaneMatrix inverse_transpose;
-  if (!f_bar(F, j_bar, F_bar, inverse_transpose)) {
-    return false;
-  }
   // 3. The packed law at the eight points (a non-finite stress goes to law_update).
+  const auto material = static_cast<std::size_t>(elements_[e].material);
   material::LaneResponse r;
-  if (!packed_lanes(e, F_bar, r)) {
+  if (!material::update_lanes(materials_[material], step_factors_[material].prony,
+                              run.kinematics[static_cast<std::size_t>(slot)],
+                              states_.old_states().data() + states_.offset(e),
+                              states_.new_states().data() + states_.offset(e), r)) {
     return false;
   }
   for (std::size_t k = 0; k < 6; ++k) {
@@ -547,7 +620,8 @@ bool ElementSet::packed_selective(std::size_t e, const Nodes8& x, const Hex8Grad
     }
   }
   // 4. The nodal forces; 5. the element's stress, damage, stretch and wave speed.
-  selective_forces_lanes(r, inverse_transpose, j_bar, volume0, dN, g, out.force);
+  selective_forces_lanes(r, run.inverse_transpose[static_cast<std::size_t>(slot)], j_bar, volume0,
+                         dN, g, out.force);
   const PointSummary s = summarise_points(r, volume0, reference_[e].volume_mm3);
   out.cauchy_MPa = s.cauchy_MPa;
   out.damage = s.damage;

@@ -114,7 +114,8 @@ CaseResult run_task(const std::filesystem::path& out, const Task& task) {
   return r;
 }
 
-Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress)
+Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress,
+                         std::vector<double> seconds_per_ms)
     : study_(study), store_(store), progress_(progress), started_s_(now_s()) {
   std::map<std::string, CaseResult> known;
   for (auto& [id, c] : store.cases()) {
@@ -122,7 +123,7 @@ Coordinator::Coordinator(const StudyDefinition& study, ResultsStore& store, std:
       known.emplace(id, c.result);
     }
   }
-  scheduler_.emplace(study, std::move(known));
+  scheduler_.emplace(study, std::move(known), std::move(seconds_per_ms));
   const std::vector<CaseRow> stored = study_rows(study, scheduler_->results());
   from_store_ = int(stored.size());
   failures_ = int(std::count_if(stored.begin(), stored.end(), [](const CaseRow& row) {
@@ -148,6 +149,7 @@ void Coordinator::complete(const Task& task, const CaseResult& r, const std::str
   failures_ += r.ok && r.failed;
   errors_ += !r.ok;
   const double elapsed = now_s() - started_s_;
+  last_end_s_[worker] = elapsed;
   const int remaining = std::max(0, scheduler_->planned() - from_store_ - run_);
   const std::string outcome =
       !r.ok ? fmt::format("ERROR: {}", r.message)
@@ -159,6 +161,20 @@ void Coordinator::complete(const Task& task, const CaseResult& r, const std::str
                            study_.mode == Mode::threshold ? "at most " : "",
                            duration_text(elapsed / run_ * remaining), task.id, outcome, r.wall_s);
   progress_.flush();
+}
+
+double Coordinator::idle_tail_s() {
+  const std::lock_guard lock(mutex_);
+  const double now = now_s() - started_s_;
+  double longest = 0.0;
+  for (const auto& [worker, end] : last_end_s_) {
+    longest = std::max(longest, now - end);
+  }
+  return longest;
+}
+
+double Coordinator::elapsed_s() const {
+  return now_s() - started_s_;
 }
 
 bool Coordinator::finished() {

@@ -43,7 +43,10 @@ struct Task {
 /// thread, or rank 0 on behalf of a remote rank) goes through.
 class Coordinator {
 public:
-  Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress);
+  /// `seconds_per_ms`: the configurations' wall time per simulated ms, by which a matrix is
+  /// handed out longest expected case first (Scheduler); empty: in the study's order.
+  Coordinator(const StudyDefinition& study, ResultsStore& store, std::ostream& progress,
+              std::vector<double> seconds_per_ms = {});
   /// The next case, or nullopt when none can start now.
   [[nodiscard]] std::optional<Task> take();
   /// Stores the result (at once) and tells the scheduler.
@@ -58,6 +61,11 @@ public:
   [[nodiscard]] int cases_from_store() const { return from_store_; }
   [[nodiscard]] int skin_failures() const { return failures_; }
   [[nodiscard]] int errors() const { return errors_; }
+  /// The longest a worker that has run a case waited at the end of the study: from its last
+  /// case's end to now, s (0 before any case ended).
+  [[nodiscard]] double idle_tail_s();
+  /// Seconds since the coordinator started.
+  [[nodiscard]] double elapsed_s() const;
 
 private:
   const StudyDefinition& study_; // not owned
@@ -71,6 +79,7 @@ private:
   int errors_ = 0;
   bool aborted_ = false;
   double started_s_;
+  std::map<std::string, double> last_end_s_; ///< per worker, since the start
 };
 
 /// A configuration's model, from its first case (lightest mass, lowest velocity).

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <fmt/format.h>
 #include <functional>
+#include <stdexcept>
 
 namespace dermadyn::study {
 namespace {
@@ -75,8 +77,18 @@ ThresholdSearch bisect(const StudyDefinition& study, int configuration, double m
   return b;
 }
 
-Scheduler::Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known)
-    : study_(study), results_(std::move(known)) {}
+double expected_case_cost(double seconds_per_ms, double mass_g, double velocity_m_s) {
+  return seconds_per_ms * std::pow(mass_g, 0.4) * std::pow(velocity_m_s, -0.2);
+}
+
+Scheduler::Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known,
+                     std::vector<double> seconds_per_ms)
+    : study_(study), results_(std::move(known)), seconds_per_ms_(std::move(seconds_per_ms)) {
+  if (!seconds_per_ms_.empty() && seconds_per_ms_.size() != study_.configurations.size()) {
+    throw std::logic_error(fmt::format("scheduler: {} costs for {} configurations",
+                                       seconds_per_ms_.size(), study_.configurations.size()));
+  }
+}
 
 const CaseResult* Scheduler::find(const CaseSpec& c) const {
   const auto it = results_.find(case_id(study_, c));
@@ -114,6 +126,16 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
         }
       }
     }
+  }
+  if (study_.mode == Mode::matrix) {
+    // Longest expected first across every configuration (ties: the order above).
+    const auto cost = [this](const CaseSpec& c) {
+      const double per_ms =
+          seconds_per_ms_.empty() ? 1.0 : seconds_per_ms_[std::size_t(c.configuration)];
+      return expected_case_cost(per_ms, c.mass_g, c.velocity_m_s);
+    };
+    std::stable_sort(out.begin(), out.end(),
+                     [&cost](const CaseSpec& a, const CaseSpec& b) { return cost(a) > cost(b); });
   }
   needed_ = out.size();
   // The searches' speculative cases in turn, nearest first.

@@ -59,10 +59,22 @@ inline constexpr std::size_t kSpeculativeCases = 6;
 [[nodiscard]] double secant_step(const StudyDefinition& study, double lo, double hi,
                                  double estimate, const std::vector<double>& widths);
 
+/// A matrix case's expected run time, up to a factor common to the study, for the order in
+/// which the cases are handed out: the configuration's wall time per simulated ms
+/// (`seconds_per_ms`, ConfigurationCost) times the impact's duration, which for a Hertzian
+/// contact of mass m at velocity v scales as m^(2/5) v^(-1/5) (Johnson 1985, eq. 11.24). A case
+/// that fails ends sooner; the order only needs the long ones first.
+[[nodiscard]] double expected_case_cost(double seconds_per_ms, double mass_g, double velocity_m_s);
+
 class Scheduler {
 public:
   /// `known`: results already in the store, by case id (they are never handed out again).
-  Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known);
+  /// `seconds_per_ms`: each configuration's wall time per simulated ms (ConfigurationCost), by
+  /// which matrix mode hands out the longest expected cases of all configurations first
+  /// (longest processing time first: the last cases are short, so no worker waits long at the
+  /// end); empty: every configuration the same.
+  Scheduler(const StudyDefinition& study, std::map<std::string, CaseResult> known,
+            std::vector<double> seconds_per_ms = {});
 
   /// The next case to start, or nullopt when none can start now (every open search waits on
   /// a case in flight) or the study is finished.
@@ -84,6 +96,7 @@ private:
 
   const StudyDefinition& study_; // not owned; outlives the scheduler
   std::map<std::string, CaseResult> results_;
+  std::vector<double> seconds_per_ms_; ///< per configuration (empty: all the same)
   std::set<std::string> in_flight_;
   mutable std::optional<std::vector<CaseSpec>> wanted_; ///< cache of wanted()
 };

@@ -1,5 +1,6 @@
 #include "tensor/lanes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dermadyn::tensor {
@@ -41,54 +42,109 @@ void rotate(std::array<Lanes, 3>& diagonal, std::array<Lanes, 3>& off, LaneMatri
   }
 }
 
-} // namespace
-
-bool eigen_symmetric_lanes(const LaneSymmetric& a, std::array<Lanes, 3>& values,
-                           LaneMatrix& vectors, int max_sweeps) {
-  // Diagonal of the shifted tensor and off-diagonal entries: off[k] couples the two axes
-  // other than k (a12, a02, a01), which is the Voigt order.
+/// One batch's Jacobi iteration: the shifted diagonal, the off-diagonal entries (off[k]
+/// couples the two axes other than k: a12, a02, a01, the Voigt order), the shift and the
+/// convergence bound.
+struct JacobiBatch {
   std::array<Lanes, 3> diagonal;
   std::array<Lanes, 3> off;
   Lanes shift;
   Lanes tolerance;
+};
+
+void start_jacobi(const LaneSymmetric& a, JacobiBatch& j, LaneMatrix& vectors) {
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-    shift[l] = (a[0][l] + a[1][l] + a[2][l]) / 3.0;
+    j.shift[l] = (a[0][l] + a[1][l] + a[2][l]) / 3.0;
     double norm = 0.0;
 #pragma GCC unroll 24
     for (std::size_t k = 0; k < 3; ++k) {
-      diagonal[k][l] = a[k][l] - shift[l];
-      off[k][l] = a[3 + k][l];
-      norm += diagonal[k][l] * diagonal[k][l] + 2.0 * off[k][l] * off[k][l];
+      j.diagonal[k][l] = a[k][l] - j.shift[l];
+      j.off[k][l] = a[3 + k][l];
+      norm += j.diagonal[k][l] * j.diagonal[k][l] + 2.0 * j.off[k][l] * j.off[k][l];
     }
     // 1e-15 of the deviatoric norm, and never below rounding of the tensor itself.
-    tolerance[l] = 1.0e-30 * norm + 1.0e-34 * shift[l] * shift[l];
+    j.tolerance[l] = 1.0e-30 * norm + 1.0e-34 * j.shift[l] * j.shift[l];
 #pragma GCC unroll 24
     for (std::size_t k = 0; k < 9; ++k) {
       vectors[k][l] = k % 4 == 0 ? 1.0 : 0.0;
     }
   }
-  bool converged = false;
-  for (int sweep = 0; sweep < max_sweeps && !converged; ++sweep) {
-    rotate<0, 1>(diagonal, off, vectors);
-    rotate<0, 2>(diagonal, off, vectors);
-    rotate<1, 2>(diagonal, off, vectors);
-    int unconverged = 0;
-#pragma GCC ivdep
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const double rest = off[0][l] * off[0][l] + off[1][l] * off[1][l] + off[2][l] * off[2][l];
-      unconverged += rest <= tolerance[l] ? 0 : 1;
-    }
-    converged = unconverged == 0;
-  }
+}
+
+bool jacobi_converged(const JacobiBatch& j) {
+  int unconverged = 0;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
-#pragma GCC unroll 24
-    for (std::size_t k = 0; k < 3; ++k) {
-      values[k][l] = diagonal[k][l] + shift[l];
+    const double rest =
+        j.off[0][l] * j.off[0][l] + j.off[1][l] * j.off[1][l] + j.off[2][l] * j.off[2][l];
+    unconverged += rest <= j.tolerance[l] ? 0 : 1;
+  }
+  return unconverged == 0;
+}
+
+} // namespace
+
+bool eigen_symmetric_lanes(const LaneSymmetric& a, std::array<Lanes, 3>& values,
+                           LaneMatrix& vectors, int max_sweeps) {
+  std::array<bool, 1> converged{};
+  eigen_symmetric_groups(std::span(&a, 1), std::span(&values, 1), std::span(&vectors, 1), converged,
+                         max_sweeps);
+  return converged[0];
+}
+
+void eigen_symmetric_groups(std::span<const LaneSymmetric> a,
+                            std::span<std::array<Lanes, 3>> values, std::span<LaneMatrix> vectors,
+                            std::span<bool> converged, int max_sweeps) {
+  if (a.size() > kLaneGroups) { // more than the registers hide: in groups of kLaneGroups
+    for (std::size_t first = 0; first < a.size(); first += kLaneGroups) {
+      const std::size_t n = std::min(kLaneGroups, a.size() - first);
+      eigen_symmetric_groups(a.subspan(first, n), values.subspan(first, n),
+                             vectors.subspan(first, n), converged.subspan(first, n), max_sweeps);
+    }
+    return;
+  }
+  const std::size_t n = a.size();
+  std::array<JacobiBatch, kLaneGroups> j;
+  for (std::size_t b = 0; b < n; ++b) {
+    start_jacobi(a[b], j[b], vectors[b]);
+    converged[b] = false;
+  }
+  // Each rotation of every open batch in turn: the batches' chains are independent, so the
+  // core overlaps them; a batch that converged sweeps no more, as it would alone.
+  std::size_t open = n;
+  for (int sweep = 0; sweep < max_sweeps && open > 0; ++sweep) {
+    for (std::size_t b = 0; b < n; ++b) {
+      if (!converged[b]) {
+        rotate<0, 1>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+      if (!converged[b]) {
+        rotate<0, 2>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+      if (!converged[b]) {
+        rotate<1, 2>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+      if (!converged[b] && jacobi_converged(j[b])) {
+        converged[b] = true;
+        --open;
+      }
     }
   }
-  return converged;
+  for (std::size_t b = 0; b < n; ++b) {
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+#pragma GCC unroll 24
+      for (std::size_t k = 0; k < 3; ++k) {
+        values[b][k][l] = j[b].diagonal[k][l] + j[b].shift[l];
+      }
+    }
+  }
 }
 
 } // namespace dermadyn::tensor

@@ -15,6 +15,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace dermadyn::tensor {
 
@@ -82,5 +83,18 @@ using LaneMatrix = std::array<Lanes, 9>;
 /// eigen_symmetric).
 bool eigen_symmetric_lanes(const LaneSymmetric& a, std::array<Lanes, 3>& values,
                            LaneMatrix& vectors, int max_sweeps = 8);
+
+/// The most batches eigen_symmetric_groups takes at once: four chains of rotations hide the
+/// latency of each one's square roots and divisions (2.1 times the points per second of one
+/// batch at a time, bench `BM_JacobiLaneGroups`).
+inline constexpr std::size_t kLaneGroups = 4;
+
+/// eigen_symmetric_lanes of a.size() batches, kLaneGroups at a time with their rotations
+/// interleaved (values, vectors and converged of the same size as a): batch b's values, vectors and
+/// converged[b] are the same bits as a call of eigen_symmetric_lanes on it alone (each batch stops
+/// sweeping when its own lanes converge).
+void eigen_symmetric_groups(std::span<const LaneSymmetric> a,
+                            std::span<std::array<Lanes, 3>> values, std::span<LaneMatrix> vectors,
+                            std::span<bool> converged, int max_sweeps = 8);
 
 } // namespace dermadyn::tensor
