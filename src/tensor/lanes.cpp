@@ -11,7 +11,8 @@ namespace {
 /// pi/4), written as 2 a_pq sgn(d) / (|d| + sqrt(d^2 + 4 a_pq^2)) so that a_pq = 0 gives t = 0
 /// without a branch on it.
 template <int P, int Q>
-void rotate(std::array<Lanes, 3>& diagonal, std::array<Lanes, 3>& off, LaneMatrix& v) {
+[[gnu::always_inline]] inline void rotate(std::array<Lanes, 3>& diagonal, std::array<Lanes, 3>& off,
+                                          LaneMatrix& v) {
   constexpr int R = 3 - P - Q;
   // off[k] is the entry between the two axes other than k.
   Lanes& pq = off[R];
@@ -52,7 +53,8 @@ struct JacobiBatch {
   Lanes tolerance;
 };
 
-void start_jacobi(const LaneSymmetric& a, JacobiBatch& j, LaneMatrix& vectors) {
+[[gnu::always_inline]] inline void start_jacobi(const LaneSymmetric& a, JacobiBatch& j,
+                                                LaneMatrix& vectors) {
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
     j.shift[l] = (a[0][l] + a[1][l] + a[2][l]) / 3.0;
@@ -72,7 +74,7 @@ void start_jacobi(const LaneSymmetric& a, JacobiBatch& j, LaneMatrix& vectors) {
   }
 }
 
-bool jacobi_converged(const JacobiBatch& j) {
+[[gnu::always_inline]] inline bool jacobi_converged(const JacobiBatch& j) {
   int unconverged = 0;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < kLanes; ++l) {
@@ -81,6 +83,59 @@ bool jacobi_converged(const JacobiBatch& j) {
     unconverged += rest <= j.tolerance[l] ? 0 : 1;
   }
   return unconverged == 0;
+}
+
+/// eigen_symmetric_groups of N <= kLaneGroups batches.
+template <std::size_t N>
+void jacobi_group(std::span<const LaneSymmetric> a, std::span<std::array<Lanes, 3>> values,
+                  std::span<LaneMatrix> vectors, std::span<bool> converged, int max_sweeps) {
+  std::array<JacobiBatch, N> j;
+  std::array<bool, N> done{};
+#pragma GCC unroll 4
+  for (std::size_t b = 0; b < N; ++b) {
+    start_jacobi(a[b], j[b], vectors[b]);
+  }
+  // Each rotation of every open batch in turn: the batches' chains are independent, so the
+  // core overlaps them; a batch that converged sweeps no more, as it would alone.
+  std::size_t open = N;
+  for (int sweep = 0; sweep < max_sweeps && open > 0; ++sweep) {
+#pragma GCC unroll 4
+    for (std::size_t b = 0; b < N; ++b) {
+      if (!done[b]) {
+        rotate<0, 1>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+#pragma GCC unroll 4
+    for (std::size_t b = 0; b < N; ++b) {
+      if (!done[b]) {
+        rotate<0, 2>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+#pragma GCC unroll 4
+    for (std::size_t b = 0; b < N; ++b) {
+      if (!done[b]) {
+        rotate<1, 2>(j[b].diagonal, j[b].off, vectors[b]);
+      }
+    }
+#pragma GCC unroll 4
+    for (std::size_t b = 0; b < N; ++b) {
+      if (!done[b] && jacobi_converged(j[b])) {
+        done[b] = true;
+        --open;
+      }
+    }
+  }
+#pragma GCC unroll 4
+  for (std::size_t b = 0; b < N; ++b) {
+    converged[b] = done[b];
+#pragma GCC ivdep
+    for (std::size_t l = 0; l < kLanes; ++l) {
+#pragma GCC unroll 24
+      for (std::size_t k = 0; k < 3; ++k) {
+        values[b][k][l] = j[b].diagonal[k][l] + j[b].shift[l];
+      }
+    }
+  }
 }
 
 } // namespace
@@ -104,46 +159,21 @@ void eigen_symmetric_groups(std::span<const LaneSymmetric> a,
     }
     return;
   }
-  const std::size_t n = a.size();
-  std::array<JacobiBatch, kLaneGroups> j;
-  for (std::size_t b = 0; b < n; ++b) {
-    start_jacobi(a[b], j[b], vectors[b]);
-    converged[b] = false;
-  }
-  // Each rotation of every open batch in turn: the batches' chains are independent, so the
-  // core overlaps them; a batch that converged sweeps no more, as it would alone.
-  std::size_t open = n;
-  for (int sweep = 0; sweep < max_sweeps && open > 0; ++sweep) {
-    for (std::size_t b = 0; b < n; ++b) {
-      if (!converged[b]) {
-        rotate<0, 1>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
-    for (std::size_t b = 0; b < n; ++b) {
-      if (!converged[b]) {
-        rotate<0, 2>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
-    for (std::size_t b = 0; b < n; ++b) {
-      if (!converged[b]) {
-        rotate<1, 2>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
-    for (std::size_t b = 0; b < n; ++b) {
-      if (!converged[b] && jacobi_converged(j[b])) {
-        converged[b] = true;
-        --open;
-      }
-    }
-  }
-  for (std::size_t b = 0; b < n; ++b) {
-#pragma GCC ivdep
-    for (std::size_t l = 0; l < kLanes; ++l) {
-#pragma GCC unroll 24
-      for (std::size_t k = 0; k < 3; ++k) {
-        values[b][k][l] = j[b].diagonal[k][l] + j[b].shift[l];
-      }
-    }
+  switch (a.size()) { // the group's size known to the compiler: its loops unrolled
+  case 1:
+    jacobi_group<1>(a, values, vectors, converged, max_sweeps);
+    break;
+  case 2:
+    jacobi_group<2>(a, values, vectors, converged, max_sweeps);
+    break;
+  case 3:
+    jacobi_group<3>(a, values, vectors, converged, max_sweeps);
+    break;
+  case 4:
+    jacobi_group<4>(a, values, vectors, converged, max_sweeps);
+    break;
+  default:
+    break;
   }
 }
 

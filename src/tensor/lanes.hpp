@@ -85,7 +85,7 @@ bool eigen_symmetric_lanes(const LaneSymmetric& a, std::array<Lanes, 3>& values,
                            LaneMatrix& vectors, int max_sweeps = 8);
 
 /// The most batches eigen_symmetric_groups takes at once: four chains of rotations hide the
-/// latency of each one's square roots and divisions (2.1 times the points per second of one
+/// latency of each one's square roots and divisions (about twice the points per second of one
 /// batch at a time, bench `BM_JacobiLaneGroups`).
 inline constexpr std::size_t kLaneGroups = 4;
 
