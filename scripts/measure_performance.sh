@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
-# measure_performance.sh [--quick] [OUT_DIR] — re-measures docs/performance.md's headline table
+# measure_performance.sh [--quick | --study] [OUT_DIR] — re-measures docs/performance.md's headline table
 # on this machine, so it cannot go stale: issue 25's figures, each with its target, in one run,
 # printed as a markdown table headed by the date, commit and machine (and written to
 # OUT_DIR/performance.md). --quick takes the benchmarks only (about 2 min); the full run adds
 # the main job (the baseline threshold search, as scripts/quickstart.sh runs it), the tube
-# test at its defaults and the pectoral 40 g cylinder impact at 1 mm (about 20 min on 2 cores).
+# test at its defaults and the pectoral 40 g cylinder impact at 1 mm (about 20 min on 2 cores);
+# --study adds the six configurations' matrices, 1,080 cases, as one `dermadyn study`, with the
+# longest a worker waited at its end (about 1.5 h on 2 cores).
 # Run it on an otherwise idle machine: shared cores move these figures by 15-25 %.
 #
 #   bash scripts/measure_performance.sh --quick      (after cmake --build --preset release)
 #   bash scripts/measure_performance.sh              (the full table; docs/performance.md)
+#   bash scripts/measure_performance.sh --study      (the full table and the six matrices)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=false
+six=false
 if [ "${1:-}" = --quick ]; then quick=true; shift; fi
+if [ "${1:-}" = --study ]; then six=true; shift; fi
 out=${1:-out/performance}
 bin=build/release/apps/dermadyn
 bench=build/release/bench
@@ -63,6 +68,14 @@ if ! $quick; then
     field_interval_ms=0 > "$out/cylinder.yaml"
   row "pectoral 40 g cylinder validation impact at 1 mm" \
     "$(wall cylinder "$bin" run "$out/cylinder.yaml" --out "$out/cylinder") s" "<= 20 s"
+fi
+if $six; then
+  "$bin" new study configurations=all mode=matrix > "$out/six.yaml"
+  six_s=$(wall six "$bin" study "$out/six.yaml" --out "$out/six")
+  row "six configurations x 180 cases as one study" "$(fmt "$six_s / 60" .1f) min" "<= 45 min"
+  row "the longest a worker waited at the study's end" \
+    "$(grep -o 'the end: .* of running cases' "$out/six.log" | sed 's/the end: //; s/ of running cases//')" \
+    "<= 5 % of the run"
 fi
 
 {
