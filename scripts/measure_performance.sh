@@ -74,7 +74,7 @@ if $six; then
   six_s=$(wall six "$bin" study "$out/six.yaml" --out "$out/six")
   row "six configurations x 180 cases as one study" "$(fmt "$six_s / 60" .1f) min" "<= 45 min"
   row "the longest a worker waited at the study's end" \
-    "$(grep -o 'the end: .* of running cases' "$out/six.log" | sed 's/the end: //; s/ of running cases//')" \
+    "$(grep -o 'the end: .*' "$out/six.log" | sed 's/the end: //')" \
     "<= 5 % of the run"
 fi
 

@@ -331,16 +331,20 @@ TEST(Lanes, PackedSubTissueLawFollowsThePointLaw) {
   compare_with_point_law(Material(OgdenProny(hill)), 25);
 }
 
+/// An interleaved group of kLanes initial states of the skin law `law`.
+std::vector<double> initial_lanes(const QlvOgdenDamage& law) {
+  std::vector<double> lanes(tensor::kLanes * law.state_layout().size());
+  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
+    lane_state_set(lanes.data(), l, law.state_layout().initial_state());
+  }
+  return lanes;
+}
+
 TEST(Lanes, GroupedKinematicsGiveTheSameLawBitForBit) {
   // The skin law from lane_kinematics of five batches at once against update_lanes from F, one
   // batch at a time; one batch inverted is refused without touching the others.
   const Material skin = builtin("skin-average");
-  const auto& law = std::get<QlvOgdenDamage>(skin);
-  const std::size_t size = law.state_layout().size();
-  std::vector<double> old_lanes(tensor::kLanes * size);
-  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
-    lane_state_set(old_lanes.data(), l, law.state_layout().initial_state());
-  }
+  const std::vector<double> old_lanes = initial_lanes(std::get<QlvOgdenDamage>(skin));
   std::mt19937 rng(26);
   std::uniform_real_distribution<double> u(-0.15, 0.15);
   std::vector<tensor::LaneMatrix> F(5);
@@ -383,12 +387,7 @@ TEST(Lanes, GroupedKinematicsGiveTheSameLawBitForBit) {
 
 TEST(Lanes, PackedSkinLawHandsAnInvertedPointBack) {
   const Material skin = builtin("skin-average");
-  const auto& law = std::get<QlvOgdenDamage>(skin);
-  const std::size_t size = law.state_layout().size();
-  std::vector<double> old_lanes(tensor::kLanes * size);
-  for (std::size_t l = 0; l < tensor::kLanes; ++l) {
-    lane_state_set(old_lanes.data(), l, law.state_layout().initial_state());
-  }
+  const std::vector<double> old_lanes = initial_lanes(std::get<QlvOgdenDamage>(skin));
   std::vector<double> new_lanes(old_lanes.size());
   tensor::LaneMatrix F{};
   for (std::size_t l = 0; l < tensor::kLanes; ++l) {

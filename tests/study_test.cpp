@@ -113,14 +113,20 @@ TEST(StudyScheduler, MatrixHandsOutTheLongestExpectedCasesOfAllConfigurationsFir
   d.configurations.push_back(builtin_configuration("ra-sphere"));
   const std::vector<double> per_ms{1.0, 3.0};
   Scheduler s(d, {}, per_ms);
+  const double total = s.expected_cost_left();
   std::vector<CaseSpec> order;
+  double run = 0.0;
   while (!s.finished()) {
     const std::optional<CaseSpec> c = s.next();
     ASSERT_TRUE(c.has_value());
     order.push_back(*c);
     s.record(*c, synthetic(*c));
+    run += s.expected_cost(*c);
+    EXPECT_NEAR(s.expected_cost_left(), total - run, 1e-9 * total); // what the ETA scales
   }
   ASSERT_EQ(order.size(), 120u);
+  EXPECT_NEAR(s.expected_cost_left(), 0.0, 1e-9 * total);
+  EXPECT_TRUE(std::isnan(Scheduler(small_study(Mode::threshold), {}).expected_cost_left()));
   EXPECT_EQ(order.front().configuration, 1);
   EXPECT_EQ(order.front().mass_g, 40);
   EXPECT_EQ(order.front().velocity_m_s, 5);

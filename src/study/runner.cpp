@@ -151,6 +151,12 @@ void Coordinator::complete(const Task& task, const CaseResult& r, const std::str
   const double elapsed = now_s() - started_s_;
   last_end_s_[worker] = elapsed;
   const int remaining = std::max(0, scheduler_->planned() - from_store_ - run_);
+  // A matrix's ETA by expected cost (its longest cases run first, so a count would overstate
+  // it): the wall time per unit of expected cost so far, times the expected cost left.
+  expected_done_ += scheduler_->expected_cost(task.spec);
+  const double eta = study_.mode == Mode::matrix
+                         ? elapsed / expected_done_ * scheduler_->expected_cost_left()
+                         : elapsed / run_ * remaining;
   const std::string outcome =
       !r.ok ? fmt::format("ERROR: {}", r.message)
             : (r.failed ? fmt::format("skin failed at {:.3g} ms", r.failure_time_ms)
@@ -159,7 +165,7 @@ void Coordinator::complete(const Task& task, const CaseResult& r, const std::str
                            "{} ({:.1f} s)\n",
                            run_, from_store_, failures_, errors_,
                            study_.mode == Mode::threshold ? "at most " : "",
-                           duration_text(elapsed / run_ * remaining), task.id, outcome, r.wall_s);
+                           duration_text(eta), task.id, outcome, r.wall_s);
   progress_.flush();
 }
 

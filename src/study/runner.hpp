@@ -80,6 +80,7 @@ private:
   bool aborted_ = false;
   double started_s_;
   std::map<std::string, double> last_end_s_; ///< per worker, since the start
+  double expected_done_ = 0.0;               ///< Scheduler::expected_cost of the cases run
 };
 
 /// A configuration's model, from its first case (lightest mass, lowest velocity).

@@ -129,13 +129,9 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
   }
   if (study_.mode == Mode::matrix) {
     // Longest expected first across every configuration (ties: the order above).
-    const auto cost = [this](const CaseSpec& c) {
-      const double per_ms =
-          seconds_per_ms_.empty() ? 1.0 : seconds_per_ms_[std::size_t(c.configuration)];
-      return expected_case_cost(per_ms, c.mass_g, c.velocity_m_s);
-    };
-    std::stable_sort(out.begin(), out.end(),
-                     [&cost](const CaseSpec& a, const CaseSpec& b) { return cost(a) > cost(b); });
+    std::stable_sort(out.begin(), out.end(), [this](const CaseSpec& a, const CaseSpec& b) {
+      return expected_cost(a) > expected_cost(b);
+    });
   }
   needed_ = out.size();
   // The searches' speculative cases in turn, nearest first.
@@ -169,6 +165,23 @@ void Scheduler::record(const CaseSpec& c, const CaseResult& r) {
 bool Scheduler::finished() const {
   (void)wanted(); // sets needed_
   return in_flight_.empty() && needed_ == 0;
+}
+
+double Scheduler::expected_cost(const CaseSpec& c) const {
+  const double per_ms =
+      seconds_per_ms_.empty() ? 1.0 : seconds_per_ms_[std::size_t(c.configuration)];
+  return expected_case_cost(per_ms, c.mass_g, c.velocity_m_s);
+}
+
+double Scheduler::expected_cost_left() const {
+  if (study_.mode != Mode::matrix) {
+    return NAN;
+  }
+  double left = 0.0;
+  for (const CaseSpec& c : wanted()) { // not recorded yet: to run or in flight
+    left += expected_cost(c);
+  }
+  return left;
 }
 
 int Scheduler::planned() const {

@@ -85,6 +85,11 @@ public:
   /// Cases this study will run in all: exact for a matrix, the most a search can need in
   /// threshold mode (for progress and ETA).
   [[nodiscard]] int planned() const;
+  /// expected_case_cost of case c with its configuration's cost.
+  [[nodiscard]] double expected_cost(const CaseSpec& c) const;
+  /// The expected cost of the cases still to run or in flight (a matrix; threshold mode: NaN,
+  /// its cases not known ahead).
+  [[nodiscard]] double expected_cost_left() const;
 
 private:
   [[nodiscard]] const CaseResult* find(const CaseSpec& c) const;

@@ -85,6 +85,19 @@ struct JacobiBatch {
   return unconverged == 0;
 }
 
+/// The (P, Q) rotation of each of N batches not yet converged, one after the other.
+template <int P, int Q, std::size_t N>
+[[gnu::always_inline]] inline void rotate_open(std::array<JacobiBatch, N>& j,
+                                               std::span<LaneMatrix> vectors,
+                                               const std::array<bool, N>& done) {
+#pragma GCC unroll 4
+  for (std::size_t b = 0; b < N; ++b) {
+    if (!done[b]) {
+      rotate<P, Q>(j[b].diagonal, j[b].off, vectors[b]);
+    }
+  }
+}
+
 /// eigen_symmetric_groups of N <= kLaneGroups batches.
 template <std::size_t N>
 void jacobi_group(std::span<const LaneSymmetric> a, std::span<std::array<Lanes, 3>> values,
@@ -99,24 +112,9 @@ void jacobi_group(std::span<const LaneSymmetric> a, std::span<std::array<Lanes, 
   // core overlaps them; a batch that converged sweeps no more, as it would alone.
   std::size_t open = N;
   for (int sweep = 0; sweep < max_sweeps && open > 0; ++sweep) {
-#pragma GCC unroll 4
-    for (std::size_t b = 0; b < N; ++b) {
-      if (!done[b]) {
-        rotate<0, 1>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
-#pragma GCC unroll 4
-    for (std::size_t b = 0; b < N; ++b) {
-      if (!done[b]) {
-        rotate<0, 2>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
-#pragma GCC unroll 4
-    for (std::size_t b = 0; b < N; ++b) {
-      if (!done[b]) {
-        rotate<1, 2>(j[b].diagonal, j[b].off, vectors[b]);
-      }
-    }
+    rotate_open<0, 1, N>(j, vectors, done);
+    rotate_open<0, 2, N>(j, vectors, done);
+    rotate_open<1, 2, N>(j, vectors, done);
 #pragma GCC unroll 4
     for (std::size_t b = 0; b < N; ++b) {
       if (!done[b] && jacobi_converged(j[b])) {
