@@ -164,8 +164,8 @@ void Coordinator::complete(const Task& task, const CaseResult& r, const std::str
   progress_ << fmt::format("[{} run, {} from store, {} skin failures, {} errors; ETA {}{}] {}: "
                            "{} ({:.1f} s)\n",
                            run_, from_store_, failures_, errors_,
-                           study_.mode == Mode::threshold ? "at most " : "",
-                           duration_text(eta), task.id, outcome, r.wall_s);
+                           study_.mode == Mode::threshold ? "at most " : "", duration_text(eta),
+                           task.id, outcome, r.wall_s);
   progress_.flush();
 }
 
