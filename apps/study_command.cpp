@@ -49,7 +49,7 @@ int coordinate(const study::StudyDefinition& s, const StudyArgs& a, int workers,
   store.save_study(s);
   std::vector<double> seconds_per_ms;
   for (const study::ConfigurationCost& c : costs) {
-    seconds_per_ms.push_back(c.case_to_end_s() / c.end_time_ms);
+    seconds_per_ms.push_back(c.seconds_per_ms());
   }
   study::Coordinator coordinator(s, store, std::cerr, seconds_per_ms);
   const int ranks = mpi ? mpi->size() : 1;

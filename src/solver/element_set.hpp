@@ -198,6 +198,10 @@ private:
   /// asked for, and the batch's nodes gathered into lanes.
   void prefetch_batch(std::size_t next, std::size_t material) const;
   void gather_batch(std::size_t first, BatchNodes& n) const;
+  /// The packed law (material::update_lanes) of element e's material from the kinematics k, on
+  /// lanes whose states follow one another from states_.offset(e); false: a lane needs the
+  /// point law.
+  bool packed_lanes(std::size_t e, const material::LaneKinematics& k, material::LaneResponse& r);
 
   std::vector<material::Material> materials_;
   Controls controls_;

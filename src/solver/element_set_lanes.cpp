@@ -37,6 +37,15 @@ namespace {
   return n0 * n0 + n1 * n1 + n2 * n2;
 }
 
+/// The identity in every lane: the F of a batch prepare_packed does not run.
+constexpr tensor::LaneMatrix kIdentityLanes = [] {
+  tensor::LaneMatrix m{};
+  for (const std::size_t k : {0, 4, 8}) {
+    m[k].fill(1.0);
+  }
+  return m;
+}();
+
 /// Asks for the cache lines of [begin, begin + bytes), to read or to write.
 void prefetch_lines(const void* begin, std::size_t bytes, bool write) {
   const auto* p = static_cast<const char*>(begin);
@@ -398,6 +407,15 @@ summarise_points(const material::LaneResponse& r, const Lanes& volume0, double v
 
 } // namespace
 
+bool ElementSet::packed_lanes(std::size_t e, const material::LaneKinematics& k,
+                              material::LaneResponse& r) {
+  // One interleaved group at states_.offset(e): a batch's elements, or an element's points.
+  const auto material = static_cast<std::size_t>(elements_[e].material);
+  return material::update_lanes(materials_[material], step_factors_[material].prony, k,
+                                states_.old_states().data() + states_.offset(e),
+                                states_.new_states().data() + states_.offset(e), r);
+}
+
 void ElementSet::prepare_packed(std::size_t i, std::size_t count, PackedLanes& run) const {
   run.first_item = i;
   run.count = count;
@@ -415,14 +433,7 @@ void ElementSet::prepare_packed(std::size_t i, std::size_t count, PackedLanes& r
       gather_batch(first, run.nodes[slot]);
       run.ready[slot] = batch_kinematics(run.nodes[slot], run.gradients[slot]);
     }
-    for (std::size_t k = 0; k < 9; ++k) {
-      F[slot][k] = run.ready[slot] ? run.gradients[slot].F[k] : Lanes{};
-    }
-    if (!run.ready[slot]) {
-      F[slot][0].fill(1.0);
-      F[slot][4].fill(1.0);
-      F[slot][8].fill(1.0);
-    }
+    F[slot] = run.ready[slot] ? run.gradients[slot].F : kIdentityLanes;
   }
   // 3a. The law's kinematics of the batches' F, their eigen-decompositions interleaved.
   std::array<bool, tensor::kLaneGroups> valid{};
@@ -445,10 +456,7 @@ bool ElementSet::packed_forces(std::size_t first, const PackedLanes& run, std::s
   const BatchKinematics& k = run.gradients[slot];
   // 3. The packed law.
   material::LaneResponse r;
-  if (!material::update_lanes(materials_[material], step_factors_[material].prony,
-                              run.kinematics[slot],
-                              states_.old_states().data() + states_.offset(first),
-                              states_.new_states().data() + states_.offset(first), r)) {
+  if (!packed_lanes(first, run.kinematics[slot], r)) {
     return false;
   }
   // 4. Stress forces, divergence and sum |b_a|^2; a non-finite stress goes to element_force.
@@ -604,12 +612,8 @@ bool ElementSet::packed_selective(std::size_t e, const Hex8Gradient& g, const Se
   }
   const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;
   // 3. The packed law at the eight points (a non-finite stress goes to law_update).
-  const auto material = static_cast<std::size_t>(elements_[e].material);
   material::LaneResponse r;
-  if (!material::update_lanes(materials_[material], step_factors_[material].prony,
-                              run.kinematics[static_cast<std::size_t>(slot)],
-                              states_.old_states().data() + states_.offset(e),
-                              states_.new_states().data() + states_.offset(e), r)) {
+  if (!packed_lanes(e, run.kinematics[static_cast<std::size_t>(slot)], r)) {
     return false;
   }
   for (std::size_t k = 0; k < 6; ++k) {

@@ -266,7 +266,7 @@ std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases, i
                         "thread, {} for a case that runs to t = {:g} ms\n",
                         c.name, c.estimate.elements, c.estimate.selective_elements,
                         c.estimate.memory_bytes / mesh::kGiB, c.first_step_ms,
-                        solver::readable_duration(c.case_to_end_s() / c.end_time_ms),
+                        solver::readable_duration(c.seconds_per_ms()),
                         solver::readable_duration(c.case_to_end_s()), c.end_time_ms);
     slowest = std::max(slowest, c.case_to_end_s());
   }

@@ -91,6 +91,8 @@ struct ConfigurationCost {
   double end_time_ms;   ///< the latest end of a case
   /// Wall time of a case that runs to the end time at the first step, on one thread, s.
   [[nodiscard]] double case_to_end_s() const;
+  /// Wall time per simulated ms on one thread at the first step, s.
+  [[nodiscard]] double seconds_per_ms() const { return case_to_end_s() / end_time_ms; }
 };
 
 /// Builds each configuration's first case and runs its first cycle: a refusal by the set-up

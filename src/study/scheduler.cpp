@@ -128,10 +128,17 @@ const std::vector<CaseSpec>& Scheduler::wanted() const {
     }
   }
   if (study_.mode == Mode::matrix) {
-    // Longest expected first across every configuration (ties: the order above).
-    std::stable_sort(out.begin(), out.end(), [this](const CaseSpec& a, const CaseSpec& b) {
-      return expected_cost(a) > expected_cost(b);
-    });
+    // Longest expected first across every configuration (ties: the order above), each
+    // case's cost computed once.
+    std::vector<std::pair<double, CaseSpec>> by_cost;
+    for (const CaseSpec& c : out) {
+      by_cost.emplace_back(expected_cost(c), c);
+    }
+    std::stable_sort(by_cost.begin(), by_cost.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = by_cost[i].second;
+    }
   }
   needed_ = out.size();
   // The searches' speculative cases in turn, nearest first.
