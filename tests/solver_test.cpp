@@ -185,6 +185,52 @@ TEST(ExplicitSolver, DilatationalWaveArrivesAtTheMaterialWaveSpeed) {
   EXPECT_NEAR(measured, c, 0.02 * c);
 }
 
+TEST(ExplicitSolver, EachBlockReportsTheStepItsElementsAllow) {
+  // Two unconnected blocks of one linear elastic cube each, edges 1 and 2 mm, at rest: each
+  // allows safety h / (sqrt(3) c) (the step length V / sqrt(2 sum |b_a|^2) of a cube is
+  // h / sqrt(3); no bulk viscosity at rest), c = sqrt((K + 4/3 G) / rho); the run takes the
+  // smaller.
+  const double K = 20.0;
+  const double G = 1.0;
+  const double rho = 1.0e-3;
+  Model m;
+  m.mesh = mesh::block_mesh({Vec3::Zero(), Vec3(1, 1, 1), {1, 1, 1}, 0, "small"});
+  const mesh::Mesh large = mesh::block_mesh({Vec3(5, 0, 0), Vec3(2, 2, 2), {1, 1, 1}, 1, "large"});
+  mesh::ElementBlock block = large.blocks.front();
+  for (mesh::Hex8& e : block.elements) {
+    for (int& n : e) {
+      n += m.mesh.node_count();
+    }
+  }
+  m.mesh.coordinates_mm.insert(m.mesh.coordinates_mm.end(), large.coordinates_mm.begin(),
+                               large.coordinates_mm.end());
+  m.mesh.blocks.push_back(block);
+  m.materials.push_back(material::LinearViscoelastic({"elastic", "test", rho, K, G, G, 1.0e-3}));
+  m.materials.push_back(m.materials.front());
+  m.controls.end_time_ms = 0.01;
+  ExplicitSolver solver(m);
+  double first_step = 0.0;
+  const RunEnd end = solver.run([&](const HistoryRow& r) {
+    if (r.cycle == 0) {
+      first_step = r.time_step_ms;
+    }
+  });
+  ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
+  const double c = std::sqrt((K + 4.0 / 3.0 * G) / rho);
+  const double safety = m.controls.time_step_safety;
+  const std::vector<BlockStep>& first = solver.first_block_steps();
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(first[0].block, "small");
+  EXPECT_EQ(first[1].block, "large");
+  EXPECT_NEAR(first[0].stable_ms, safety * 1.0 / (std::sqrt(3.0) * c), 1e-12 * first[0].stable_ms);
+  EXPECT_NEAR(first[1].stable_ms, safety * 2.0 / (std::sqrt(3.0) * c), 1e-12 * first[1].stable_ms);
+  EXPECT_EQ(first_step, first[0].stable_ms);
+  // At rest to the end: the last cycle's steps are the first's.
+  const std::vector<BlockStep> last = solver.block_steps();
+  ASSERT_EQ(last.size(), 2u);
+  EXPECT_NEAR(last[1].stable_ms, first[1].stable_ms, 1e-12 * first[1].stable_ms);
+}
+
 TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {
   // A 2 x 2 x 2 block of skin, pulled at 180 /s to about 1.3: kinetic + internal + hourglass +
   // bulk-viscous energy equals the work of the boundary forces.

@@ -65,6 +65,25 @@ double finite_or_nan(double v) {
   return std::isfinite(v) ? v : NAN;
 }
 
+/// Which block sets the first step and how far each of the others could step, smallest
+/// first: what decides whether subcycling a block would pay. Empty for a single block.
+std::string block_step_line(std::string_view setup, std::vector<solver::BlockStep> steps) {
+  if (steps.size() < 2) {
+    return {};
+  }
+  std::stable_sort(steps.begin(), steps.end(),
+                   [](const auto& a, const auto& b) { return a.stable_ms < b.stable_ms; });
+  std::string line = fmt::format("{}: the step each block allows in the first cycle:", setup);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const solver::BlockStep& b = steps[i];
+    line += fmt::format("{} {} {:.3g} ms", i == 0 ? "" : ",", b.block, b.stable_ms);
+    if (i > 0 && std::isfinite(b.stable_ms)) {
+      line += fmt::format(" ({:.3g}x)", b.stable_ms / steps.front().stable_ms);
+    }
+  }
+  return line + "\n";
+}
+
 /// What the run's history rows leave for the summary and the set-up's tables.
 struct RunRecord {
   std::vector<double> times;
@@ -193,6 +212,14 @@ void add_energy_figures(nlohmann::json& summary, const solver::ExplicitSolver& s
     summary["energy_by_block_mJ"][b.block] = {{"stress_work", b.stress_work_mJ},
                                               {"hourglass", b.hourglass_mJ}};
   }
+  const std::vector<solver::BlockStep> last_steps = solver.block_steps();
+  for (std::size_t k = 0; k < last_steps.size(); ++k) {
+    const std::vector<solver::BlockStep>& first = solver.first_block_steps();
+    const double first_ms = k < first.size() ? first[k].stable_ms : NAN; // none: no cycle ran
+    summary["step_by_block_ms"][last_steps[k].block] = {
+        {"first_cycle", finite_or_nan(first_ms)},
+        {"last_cycle", finite_or_nan(last_steps[k].stable_ms)}};
+  }
 }
 
 /// The set-up's figures. A run stopped on a numerical failure has none that are valid (a peak
@@ -298,7 +325,7 @@ CaseOutcome run_case(LoadedCase& loaded, const std::filesystem::path& out_dir, i
           r.estimated_wall = r.estimated_cycles * estimate.seconds_per_cycle(omp_get_max_threads());
           progress << cost_line(loaded.setup->name, end_ms, row.time_step_ms, r.estimated_cycles,
                                 r.estimated_wall, omp_get_max_threads())
-                   << std::flush;
+                   << block_step_line(loaded.setup->name, solver.first_block_steps()) << std::flush;
         }
         const solver::Energy& e = row.energy;
         r.balance.emplace_back(e.balance_error(), e.scale());

@@ -109,6 +109,7 @@ void ElementSet::start_elements() {
   element_hourglass_energy_.assign(ne, 0.0);
   element_bulk_power_.assign(ne, 0.0);
   element_energy_.assign(ne, 0.0);
+  element_step_.assign(ne, kInf);
   hourglass_stress_.assign(ne, {});
   stress_.assign(ne, Mat3::Zero());
   damage_.assign(ne, 0.0);
@@ -280,6 +281,7 @@ double ElementSet::element_forces(double material_dt_ms) {
             message = std::move(*error);
           }
         }
+        element_step_[e] = element_stable; // infinity: eroded, now or before
         stable = std::min(stable, element_stable);
       }
     }
@@ -598,6 +600,18 @@ std::vector<BlockEnergy> ElementSet::block_energies() const {
     BlockEnergy& b = out[static_cast<std::size_t>(elements_[e].block)];
     b.stress_work_mJ += element_energy_[e];
     b.hourglass_mJ += element_hourglass_energy_[e];
+  }
+  return out;
+}
+
+std::vector<BlockStep> ElementSet::block_steps() const {
+  std::vector<BlockStep> out;
+  for (const std::string& name : block_names_) {
+    out.push_back({name, kInf});
+  }
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    double& smallest = out[static_cast<std::size_t>(elements_[e].block)].stable_ms;
+    smallest = std::min(smallest, element_step_[e]);
   }
   return out;
 }

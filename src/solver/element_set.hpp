@@ -28,6 +28,15 @@ struct BlockEnergy {
   double hourglass_mJ;
 };
 
+/// Per element block: the smallest stable step of its elements in the last cycle, ms
+/// (infinity where every element has eroded): which block sets the step, and how much further
+/// the others could step (LS-DYNA's d3hsp lists the smallest steps). ElementSet's are before
+/// the time-step safety factor, ExplicitSolver's after it.
+struct BlockStep {
+  std::string block;
+  double stable_ms;
+};
+
 class ElementSet {
 public:
   ElementSet() = default;
@@ -55,6 +64,7 @@ public:
 
   [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
   [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
+  [[nodiscard]] std::vector<BlockStep> block_steps() const;
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const std::vector<double>& max_stretch() const { return max_stretch_; }
   [[nodiscard]] const std::vector<tensor::Vec3>& material_normals() const { return normals_; }
@@ -224,6 +234,7 @@ private:
   std::vector<double> element_hourglass_energy_;
   std::vector<double> element_bulk_power_;
   std::vector<double> element_energy_;
+  std::vector<double> element_step_; ///< each element's stable step in the last cycle, ms
   std::vector<std::array<double, 12>> hourglass_stress_;
   std::vector<int> incidence_start_;
   std::vector<std::pair<int, int>> incidence_; ///< (element, local node), by node

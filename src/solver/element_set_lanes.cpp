@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dermadyn::solver {
 
@@ -503,8 +504,10 @@ bool ElementSet::packed_forces(std::size_t first, const PackedLanes& run, std::s
     if (r.max_stretch[l] >= erosion_stretch_[e]) { // the law's failure test at the size
       eroded_[e] = 2;
       element_force_[e].fill(Vec3::Zero());
+      element_step_[e] = std::numeric_limits<double>::infinity();
       continue;
     }
+    element_step_[e] = f.step[l];
     stable = std::min(stable, f.step[l]);
   }
   return true;

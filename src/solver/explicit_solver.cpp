@@ -129,6 +129,14 @@ double ExplicitSolver::element_forces(double material_dt_ms) {
   return stable;
 }
 
+std::vector<BlockStep> ExplicitSolver::block_steps() const {
+  std::vector<BlockStep> steps = elements_.block_steps();
+  for (BlockStep& b : steps) {
+    b.stable_ms *= model_.controls.time_step_safety;
+  }
+  return steps;
+}
+
 bool ExplicitSolver::start_run(Stepping& s) {
   const Controls& c = model_.controls;
   const double stable = element_forces(0.0);
@@ -137,6 +145,7 @@ bool ExplicitSolver::start_run(Stepping& s) {
   }
   s.dt_half = c.time_step_safety * stable;
   dt_ = s.dt_half;
+  first_block_steps_ = block_steps();
   s.step_cap = bodies_.set_stiffness(mass_, s.dt_half, c.time_step_safety);
   bodies_.contact_forces(x_, v_, 0.0);
   energy_.contact += bodies_.spring_energy_mJ();

@@ -104,6 +104,13 @@ public:
   [[nodiscard]] std::vector<BlockEnergy> block_energies() const {
     return elements_.block_energies();
   }
+  /// Per element block, in block order: the step its elements allow, time_step_safety times
+  /// their smallest stable step (BlockStep), in the first cycle and in the last one so far.
+  /// The run's step is the smallest of them, or the contact springs' limit where lower.
+  [[nodiscard]] const std::vector<BlockStep>& first_block_steps() const {
+    return first_block_steps_;
+  }
+  [[nodiscard]] std::vector<BlockStep> block_steps() const;
   [[nodiscard]] const std::vector<double>& damage() const { return elements_.damage(); }
   [[nodiscard]] const std::vector<double>& max_stretch() const { return elements_.max_stretch(); }
   /// The material normal N of each element (reference frame) for the laws that have one;
@@ -193,6 +200,7 @@ private:
   long cycle_ = 0;
   double dt_ = 0.0;
   std::optional<std::string> failure_;
+  std::vector<BlockStep> first_block_steps_;
 };
 
 } // namespace dermadyn::solver
