@@ -4,7 +4,8 @@
 # printed as a markdown table headed by the date, commit and machine (and written to
 # OUT_DIR/performance.md). --quick takes the benchmarks only (about 2 min); the full run adds
 # the main job (the baseline threshold search, as scripts/quickstart.sh runs it), the tube
-# test at its defaults and the pectoral 40 g cylinder impact at 1 mm (about 20 min on 2 cores);
+# test at its defaults, 180 two-cycle cases as one study (what setting a case up costs) and the
+# pectoral 40 g cylinder impact at 1 mm (about 20 min on 2 cores);
 # --study adds the six configurations' matrices, 1,080 cases, as one `dermadyn study`, with the
 # longest a worker waited at its end (about 1.5 h on 2 cores).
 # Run it on an otherwise idle machine: shared cores move these figures by 15-25 %.
@@ -64,6 +65,12 @@ if ! $quick; then
   "$bin" new sam-relaxation field_interval_ms=0 > "$out/tube.yaml"
   row "tube test at the default (0.66 travel)" \
     "$(wall tube "$bin" run "$out/tube.yaml" --out "$out/tube") s" "<= 60 s"
+  # The cost of a case outside its cycles: 180 cases of two cycles each (end_time_ms 0.001).
+  "$bin" new study mode=matrix | sed 's/^  field_interval_ms: 0 .*/&\n  end_time_ms: 0.001/' \
+    > "$out/setup.yaml"
+  setup_s=$(wall setup "$bin" study "$out/setup.yaml" --out "$out/setup")
+  row "setting up cases: 180 two-cycle baseline cases as one study" \
+    "$setup_s s ($(fmt "1000 * $setup_s / 180" .0f) ms a case, wall)" "-"
   "$bin" new sam-impact impactor_mass_g=40 velocity_m_s=11 mesh_size_mm=1 \
     field_interval_ms=0 > "$out/cylinder.yaml"
   row "pectoral 40 g cylinder validation impact at 1 mm" \

@@ -6,6 +6,20 @@
 #include "solver/run_estimate.hpp"
 
 #include <gtest/gtest.h>
+#include <memory>
+#include <vector>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+// The sanitizers bring their own allocator, which has no mallopt settings to keep.
+#if defined(__SANITIZE_ADDRESS__)
+#define DERMADYN_OWN_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DERMADYN_OWN_ALLOCATOR 1
+#endif
+#endif
 
 namespace dermadyn {
 namespace {
@@ -52,6 +66,24 @@ TEST_F(MemoryLimit, PlanformAndExtrusionAreCountedFirst) {
   ASSERT_LT(p.quads.size() * 10, 40000U);
   EXPECT_THROW((void)mesh::extrude(p, {{"skin", 0, 5000, 0.0, 5.0}}), mesh::TooLarge);
   EXPECT_NO_THROW((void)mesh::extrude(p, {{"skin", 0, 10, 0.0, 5.0}}));
+}
+
+TEST(ProcessMemory, FreedModelArraysStayWithTheProcess) {
+#if defined(DERMADYN_OWN_ALLOCATOR) || !defined(__GLIBC__)
+  GTEST_SKIP() << "not glibc's allocator";
+#else
+  ASSERT_TRUE(mesh::keep_freed_memory());
+  // Three 24 MiB arrays, touched and freed: glibc's defaults would map each on its own and
+  // unmap it on free, or trim 72 MiB of free heap top (its trim threshold is at most 64 MiB).
+  constexpr std::size_t kBytes = 24u << 20;
+  {
+    std::vector<std::unique_ptr<std::vector<char>>> arrays;
+    for (int i = 0; i < 3; ++i) {
+      arrays.push_back(std::make_unique<std::vector<char>>(kBytes, char(1)));
+    }
+  }
+  EXPECT_GE(mallinfo2().fordblks, 3 * kBytes);
+#endif
 }
 
 TEST(RunEstimate, CountsSelectiveElementsMemoryAndTime) {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace dermadyn::mesh {
 namespace {
@@ -33,6 +36,17 @@ double memory_limit_bytes() {
 
 void set_memory_limit_bytes(double bytes) {
   limit_bytes.store(std::max(0.0, bytes), std::memory_order_relaxed);
+}
+
+bool keep_freed_memory() {
+#if defined(__GLIBC__)
+  constexpr int kLargestMmapThreshold = 32 * 1024 * 1024; // glibc's DEFAULT_MMAP_THRESHOLD_MAX
+  constexpr int kTrimThreshold = 1024 * 1024 * 1024;
+  return mallopt(M_MMAP_THRESHOLD, kLargestMmapThreshold) == 1 &&
+         mallopt(M_TRIM_THRESHOLD, kTrimThreshold) == 1;
+#else
+  return false;
+#endif
 }
 
 TooLarge::TooLarge(const std::string& what, double elements, double bytes, bool at_least)
