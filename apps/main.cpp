@@ -35,7 +35,7 @@ void wait_passively(char** argv) {
 int main(int argc, char** argv) {
   wait_passively(argv);
   // A study, a validation or a fit builds model after model: their arrays are reused, not
-  // faulted in again from the kernel (0.17 s a case of page faults, 0.035 s without).
+  // faulted in again from the kernel (0.17 s a two-cycle case in page faults, 0.035 s without).
   static_cast<void>(dermadyn::mesh::keep_freed_memory()); // false: only slower
   CLI::App app{"dermadyn: QLV-Ogden skin damage and blunt-impact laceration prediction"};
   app.set_version_flag("--version", "dermadyn 0.1.0");

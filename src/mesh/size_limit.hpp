@@ -33,9 +33,10 @@ void set_memory_limit_bytes(double bytes);
 
 /// Keeps the memory a model frees with the process, for the next model of a study, a
 /// validation or a fit to reuse. By default glibc hands large blocks back to the kernel, and
-/// the next case's first touch of its arrays faults every page in again. That cost 0.17 s a
-/// case on the development machine's VM, five times the 0.035 s of the rest of a two-cycle
-/// case (docs/performance.md). Blocks under 32 MiB (glibc's largest mmap threshold) come from
+/// the next case's first touch of its arrays faults every page in again. In a study of
+/// two-cycle cases on the development machine's VM that cost 0.17 s a case, five times the
+/// rest of the case; full cases paid less, as glibc raises its threshold after a large free
+/// (docs/performance.md). Blocks under 32 MiB (glibc's largest mmap threshold) come from
 /// the heap, and free memory at its top is not trimmed below 1 GiB. A block of 32 MiB or more
 /// still gets its own mapping, so this holds at most the largest case's smaller arrays past
 /// its end. Returns false where the C library is not glibc or refused a setting.
