@@ -3,6 +3,7 @@
 #include "mesh/block_generator.hpp"
 #include "point/driver.hpp"
 #include "solver/explicit_solver.hpp"
+#include "solver/run_estimate.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -209,10 +210,10 @@ TEST(ExplicitSolver, EachBlockReportsTheStepItsElementsAllow) {
   m.materials.push_back(m.materials.front());
   m.controls.end_time_ms = 0.01;
   ExplicitSolver solver(m);
-  double first_step = 0.0;
+  double run_step = 0.0;
   const RunEnd end = solver.run([&](const HistoryRow& r) {
     if (r.cycle == 0) {
-      first_step = r.time_step_ms;
+      run_step = r.time_step_ms;
     }
   });
   ASSERT_EQ(end.reason, RunEnd::Reason::end_time) << end.message;
@@ -224,11 +225,15 @@ TEST(ExplicitSolver, EachBlockReportsTheStepItsElementsAllow) {
   EXPECT_EQ(first[1].block, "large");
   EXPECT_NEAR(first[0].stable_ms, safety * 1.0 / (std::sqrt(3.0) * c), 1e-12 * first[0].stable_ms);
   EXPECT_NEAR(first[1].stable_ms, safety * 2.0 / (std::sqrt(3.0) * c), 1e-12 * first[1].stable_ms);
-  EXPECT_EQ(first_step, first[0].stable_ms);
+  EXPECT_EQ(run_step, first[0].stable_ms);
   // At rest to the end: the last cycle's steps are the first's.
   const std::vector<BlockStep> last = solver.block_steps();
   ASSERT_EQ(last.size(), 2u);
   EXPECT_NEAR(last[1].stable_ms, first[1].stable_ms, 1e-12 * first[1].stable_ms);
+  // The estimate's one cycle on a copy (the study's configuration lines) says the same.
+  const FirstStep estimate = first_step(m);
+  EXPECT_EQ(estimate.step_ms, run_step);
+  EXPECT_EQ(estimate.setter(), "small");
 }
 
 TEST(ExplicitSolver, EnergyBalancesInAStretchedSkinBlock) {

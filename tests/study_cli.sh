@@ -37,7 +37,7 @@ workers)
   grep -Eq "^study: the longest a worker waited at the end: [0-9.]+ s \([0-9.]+ % of the [0-9.]+ s of running cases\)$" w2.out
   test "$(rows w1)" -eq 6
   # The size and cost before the first case; two workers' models over the limit are refused.
-  grep -Eq "^  baseline: [0-9]+ elements \(0 selectively reduced\), about [0-9.]+ GiB; first step [0-9.e-]+ ms: about [0-9.]+ s of wall time per simulated ms" w2.log
+  grep -Eq "^  baseline: [0-9]+ elements \(0 selectively reduced\), about [0-9.]+ GiB; first step [0-9.e-]+ ms \(set by the [a-z-]+\): about [0-9.]+ s of wall time per simulated ms" w2.log
   grep -Eq "^  6 case\(s\) on 2 worker\(s\): at most about" w2.log
   if "$dermadyn" study matrix.yaml --out w3 --workers 2 --memory-limit-gib 0.021 2> w3.log; then exit 1; fi
   grep -q "2 worker(s), each with the largest configuration's model (--workers): expected a model of at most 0.021 GiB" w3.log

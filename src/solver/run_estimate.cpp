@@ -45,16 +45,28 @@ RunEstimate estimate_run(const Model& model) {
 }
 
 double first_step_ms(const Model& model) {
+  return first_step(model).step_ms;
+}
+
+FirstStep first_step(const Model& model) {
   Model one = model;
   one.controls.end_cycle = 1;
   ExplicitSolver solver(std::move(one));
-  double step = NAN;
+  FirstStep out;
   (void)solver.run([&](const HistoryRow& row) {
     if (row.cycle == 0) {
-      step = row.time_step_ms;
+      out.step_ms = row.time_step_ms;
     }
   });
-  return step;
+  out.blocks = solver.first_block_steps();
+  return out;
+}
+
+std::string FirstStep::setter() const {
+  const auto smallest =
+      std::min_element(blocks.begin(), blocks.end(),
+                       [](const auto& a, const auto& b) { return a.stable_ms < b.stable_ms; });
+  return smallest == blocks.end() ? std::string() : smallest->block;
 }
 
 void check_memory(const RunEstimate& estimate, std::string_view what) {

@@ -5,6 +5,7 @@
 /// throughputs of docs/performance.md. Estimates to tell a user what is coming (issue 29), not
 /// figures to report.
 
+#include "solver/element_set.hpp"
 #include "solver/model.hpp"
 
 #include <cmath>
@@ -39,6 +40,15 @@ struct RunEstimate {
 /// The stable step of the model's first cycle, ms: the solver's own, from one cycle run on a
 /// copy of the model (after check_memory: it allocates the solver's state).
 [[nodiscard]] double first_step_ms(const Model& model);
+
+/// The same cycle's step and the step each block allows (ExplicitSolver::first_block_steps),
+/// and the block whose elements set it (empty without elements).
+struct FirstStep {
+  double step_ms = NAN;
+  std::vector<BlockStep> blocks;
+  [[nodiscard]] std::string setter() const;
+};
+[[nodiscard]] FirstStep first_step(const Model& model);
 
 /// Throws mesh::TooLarge when the model's solver state needs more than the memory limit
 /// (mesh::memory_limit_bytes); `what` names the model in the message.

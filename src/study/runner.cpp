@@ -228,8 +228,9 @@ std::vector<ConfigurationCost> check_configurations(const StudyDefinition& study
     try {
       const cases::LoadedCase loaded = cases::load_case(file.string());
       const solver::Model& model = loaded.run.model;
+      const solver::FirstStep step = solver::first_step(model);
       costs.push_back({study.configurations[std::size_t(k)].name, solver::estimate_run(model),
-                       solver::first_step_ms(model), model.controls.end_time_ms});
+                       step.step_ms, step.setter(), model.controls.end_time_ms});
     } catch (const io::InputError& e) {
       std::filesystem::remove_all(probe);
       // The case file's error at the study's line for the configuration.
@@ -262,10 +263,11 @@ std::string cost_lines(const std::vector<ConfigurationCost>& costs, int cases, i
   double slowest = 0.0;
   for (const ConfigurationCost& c : costs) {
     text += fmt::format("  {}: {:.0f} elements ({:.0f} selectively reduced), about {:.2g} GiB; "
-                        "first step {:.3g} ms: about {} of wall time per simulated ms on one "
+                        "first step {:.3g} ms{}: about {} of wall time per simulated ms on one "
                         "thread, {} for a case that runs to t = {:g} ms\n",
                         c.name, c.estimate.elements, c.estimate.selective_elements,
                         c.estimate.memory_bytes / mesh::kGiB, c.first_step_ms,
+                        c.step_setter.empty() ? "" : fmt::format(" (set by the {})", c.step_setter),
                         solver::readable_duration(c.seconds_per_ms()),
                         solver::readable_duration(c.case_to_end_s()), c.end_time_ms);
     slowest = std::max(slowest, c.case_to_end_s());

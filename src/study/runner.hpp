@@ -87,8 +87,9 @@ private:
 struct ConfigurationCost {
   std::string name;
   solver::RunEstimate estimate;
-  double first_step_ms; ///< the stable step of the first cycle
-  double end_time_ms;   ///< the latest end of a case
+  double first_step_ms;    ///< the stable step of the first cycle
+  std::string step_setter; ///< the block whose elements set it (solver::FirstStep::setter)
+  double end_time_ms;      ///< the latest end of a case
   /// Wall time of a case that runs to the end time at the first step, on one thread, s.
   [[nodiscard]] double case_to_end_s() const;
   /// Wall time per simulated ms on one thread at the first step, s.
