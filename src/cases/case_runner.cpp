@@ -67,12 +67,11 @@ double finite_or_nan(double v) {
 
 /// Which block sets the first step and how far each of the others could step, smallest
 /// first: what decides whether subcycling a block would pay. Empty for a single block.
-std::string block_step_line(std::string_view setup, std::vector<solver::BlockStep> steps) {
-  if (steps.size() < 2) {
+std::string block_step_line(std::string_view setup, const std::vector<solver::BlockStep>& blocks) {
+  if (blocks.size() < 2) {
     return {};
   }
-  std::stable_sort(steps.begin(), steps.end(),
-                   [](const auto& a, const auto& b) { return a.stable_ms < b.stable_ms; });
+  const std::vector<solver::BlockStep> steps = solver::smallest_step_first(blocks);
   std::string line = fmt::format("{}: the step each block allows in the first cycle:", setup);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const solver::BlockStep& b = steps[i];
@@ -213,8 +212,8 @@ void add_energy_figures(nlohmann::json& summary, const solver::ExplicitSolver& s
                                               {"hourglass", b.hourglass_mJ}};
   }
   const std::vector<solver::BlockStep> last_steps = solver.block_steps();
+  const std::vector<solver::BlockStep>& first = solver.first_block_steps();
   for (std::size_t k = 0; k < last_steps.size(); ++k) {
-    const std::vector<solver::BlockStep>& first = solver.first_block_steps();
     const double first_ms = k < first.size() ? first[k].stable_ms : NAN; // none: no cycle ran
     summary["step_by_block_ms"][last_steps[k].block] = {
         {"first_cycle", finite_or_nan(first_ms)},

@@ -604,6 +604,13 @@ std::vector<BlockEnergy> ElementSet::block_energies() const {
   return out;
 }
 
+std::vector<BlockStep> smallest_step_first(std::vector<BlockStep> steps) {
+  std::stable_sort(steps.begin(), steps.end(), [](const BlockStep& a, const BlockStep& b) {
+    return a.stable_ms < b.stable_ms;
+  });
+  return steps;
+}
+
 std::vector<BlockStep> ElementSet::block_steps() const {
   std::vector<BlockStep> out;
   for (const std::string& name : block_names_) {

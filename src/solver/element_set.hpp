@@ -36,6 +36,8 @@ struct BlockStep {
   std::string block;
   double stable_ms;
 };
+/// The blocks, the one that sets the step first (ties: in block order).
+[[nodiscard]] std::vector<BlockStep> smallest_step_first(std::vector<BlockStep> steps);
 
 class ElementSet {
 public:

@@ -63,10 +63,7 @@ FirstStep first_step(const Model& model) {
 }
 
 std::string FirstStep::setter() const {
-  const auto smallest =
-      std::min_element(blocks.begin(), blocks.end(),
-                       [](const auto& a, const auto& b) { return a.stable_ms < b.stable_ms; });
-  return smallest == blocks.end() ? std::string() : smallest->block;
+  return blocks.empty() ? std::string() : smallest_step_first(blocks).front().block;
 }
 
 void check_memory(const RunEstimate& estimate, std::string_view what) {
