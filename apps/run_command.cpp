@@ -76,8 +76,15 @@ int run_run(const RunArgs& a) {
   std::replace(how.begin(), how.end(), '_', ' '); // "first erosion", "impactor stopped"
 
   const int frames = o.summary.value("field_frames", 0);
-  fmt::print("{}: {} after {} cycles in {:.2f} s; wrote {}/history.csv, summary.json{}\n",
-             loaded.setup->name, how, o.cycles, o.wall_s, out,
+  const double updates = o.summary.value("element_updates", 0.0);
+  const double every = o.summary.value("element_updates_every_cycle", 0.0);
+  const std::string subcycled =
+      every > 0.0 && updates < every
+          ? fmt::format(" (subcycled: {:.0f} % of the elements updated a cycle)",
+                        100.0 * updates / every)
+          : std::string();
+  fmt::print("{}: {} after {} cycles{} in {:.2f} s; wrote {}/history.csv, summary.json{}\n",
+             loaded.setup->name, how, o.cycles, subcycled, o.wall_s, out,
              frames > 0 ? fmt::format(", fields.pvd ({} frames)", frames) : std::string());
   if (o.end.reason == solver::RunEnd::Reason::failed) {
     fmt::print(stderr, "dermadyn: error: {} (outputs so far kept in {})\n", o.end.message, out);

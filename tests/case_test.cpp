@@ -172,8 +172,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"case_bad_material.yaml", 6, "material", "'skin-medium'"},
                       BadCase{"case_bad_order.yaml", 11, "unload_to_stretch", "< end_stretch"},
                       BadCase{"case_bad_material_file.yaml", 6, "poisson_ratio", "(0, 0.5)"},
-                      BadCase{"case_duplicate_key.yaml", 23, "path", "first at line 7"},
-                      BadCase{"case_two_documents.yaml", 23, "", "one YAML document"},
+                      BadCase{"case_duplicate_key.yaml", 24, "path", "first at line 7"},
+                      BadCase{"case_two_documents.yaml", 24, "", "one YAML document"},
                       BadCase{"case_empty_value.yaml", 6, "material", "found nothing"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       const std::string file = info.param.file;

@@ -18,4 +18,5 @@ bulk_viscosity_linear: 0.06  # linear bulk viscosity coefficient; a number in [0
 bulk_viscosity_quadratic: 1.5  # quadratic bulk viscosity coefficient; a number in [0, 10]
 end_at_first_erosion: true  # end the run when the first element erodes; true or false
 history_interval_ms: 0.01  # time between history rows [ms]; a number in [1e-06, 1e+06] ms
+subcycle_max: 1  # time-step subcycling (LS-DYNA *CONTROL_SUBCYCLE): the largest multiple of the run's step an element group may take, 1 (off), 2 or 4; an integer in [1, 4]
 field_interval_ms: 0.2  # time between VTU field frames (0: none) [ms]; a number in [0, 1e+06] ms

@@ -207,6 +207,12 @@ void add_energy_figures(nlohmann::json& summary, const solver::ExplicitSolver& s
   }
   summary["max_damage"] = last.max_damage;
   summary["field_frames"] = field_frames;
+  // Subcycling: the element updates done, against every element in every cycle, and the
+  // subcycled updates whose interval outgrew the element's stable step (0 expected).
+  summary["element_updates"] = solver.element_updates();
+  summary["element_updates_every_cycle"] =
+      static_cast<long>(solver.model().mesh.element_count()) * (solver.cycles() + 1);
+  summary["subcycling_oversteps"] = solver.subcycling_oversteps();
   for (const solver::ExplicitSolver::BlockEnergy& b : solver.block_energies()) {
     summary["energy_by_block_mJ"][b.block] = {{"stress_work", b.stress_work_mJ},
                                               {"hourglass", b.hourglass_mJ}};

@@ -118,6 +118,11 @@ const KeyTable<CommonKeys>& common_table() {
       {{"history_interval_ms", KeyKind::number, d.history_interval_ms, "ms",
         "time between history rows", 1e-6, 1e6},
        &K::history_interval_ms},
+      {{"subcycle_max", KeyKind::integer, "1", "-",
+        "time-step subcycling (LS-DYNA *CONTROL_SUBCYCLE): the largest multiple of the run's "
+        "step an element group may take, 1 (off), 2 or 4",
+        1, 4},
+       &K::subcycle_max},
       {{"field_interval_ms", KeyKind::number, "0.2", "ms",
         "time between VTU field frames (0: none)", 0.0, 1e6},
        &K::field_interval_ms},
@@ -217,6 +222,10 @@ solver::Controls controls_from(const CommonKeys& k) {
   c.bulk_viscosity_quadratic = k.bulk_viscosity_quadratic;
   c.end_at_first_erosion = k.end_at_first_erosion;
   c.history_interval_ms = k.history_interval_ms;
+  if (k.subcycle_max == 3) {
+    throw material::InvalidParameter("subcycle_max", "1 (off), 2 or 4", "3");
+  }
+  c.subcycle_max = static_cast<int>(k.subcycle_max);
   return c;
 }
 

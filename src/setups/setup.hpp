@@ -77,6 +77,7 @@ struct CommonKeys {
   double bulk_viscosity_quadratic = 0.0;
   bool end_at_first_erosion = false;
   double history_interval_ms = 0.0;
+  long subcycle_max = 1;          ///< 1 (off), 2 or 4
   double field_interval_ms = 0.0; ///< 0: no VTU frames
   std::string material_normal;    ///< layer, or x,y,z
 };

@@ -62,6 +62,22 @@ double ContactPair::friction_power(const std::vector<Vec3>& v_before,
   return power;
 }
 
+double ContactPair::mark_near(const std::vector<Vec3>& x_mm, const std::vector<Vec3>& v_mm_per_ms,
+                              const Vec3& body_offset_mm, const Vec3& body_velocity_mm_per_ms,
+                              double horizon_ms, std::vector<std::uint8_t>& near) const {
+  const double body_speed = body_velocity_mm_per_ms.norm();
+  double closing = 0.0;
+  for (const int node : nodes_) {
+    const auto n = static_cast<std::size_t>(node);
+    const double reach = horizon_ms * (body_speed + v_mm_per_ms[n].norm());
+    if (distance(shape_, x_mm[n], body_offset_mm).distance_mm <= reach) {
+      near[n] = 1;
+      closing = std::max(closing, (v_mm_per_ms[n] - body_velocity_mm_per_ms).norm());
+    }
+  }
+  return closing;
+}
+
 PairResult ContactPair::add_forces(const std::vector<Vec3>& x_mm,
                                    const std::vector<Vec3>& v_mm_per_ms, double dt_ms,
                                    const Vec3& body_offset_mm, const Vec3& body_velocity_mm_per_ms,

@@ -10,6 +10,7 @@
 #include "mesh/mesh.hpp"
 #include "solver/model.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace dermadyn::solver {
@@ -46,6 +47,15 @@ public:
   [[nodiscard]] double friction_power(const std::vector<tensor::Vec3>& v_before,
                                       const std::vector<tensor::Vec3>& v_after,
                                       const tensor::Vec3& body_velocity_mm_per_ms) const;
+
+  /// Sets near[n] to 1 for each node of the set that may touch the body within horizon_ms:
+  /// its distance from the surface at most horizon_ms times its speed plus the body's (the
+  /// nodes that must keep the run's step under subcycling, subcycling.hpp). Returns the
+  /// largest speed of such a node relative to the body, mm/ms (0: none).
+  double mark_near(const std::vector<tensor::Vec3>& x_mm,
+                   const std::vector<tensor::Vec3>& v_mm_per_ms, const tensor::Vec3& body_offset_mm,
+                   const tensor::Vec3& body_velocity_mm_per_ms, double horizon_ms,
+                   std::vector<std::uint8_t>& near) const;
 
   [[nodiscard]] const std::vector<int>& nodes() const { return nodes_; }
   [[nodiscard]] int body() const { return spec_.body; }

@@ -6,6 +6,7 @@
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
@@ -63,14 +64,14 @@ ElementSet::ElementSet(const Model& model, std::vector<double>& nodal_mass_g)
 }
 
 double ElementSet::forces(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                          const std::vector<Vec3>& x0, double t_ms, double material_dt_ms,
-                          double& eroded_mJ) {
+                          const std::vector<Vec3>& x0, double t_ms, double step_ms, double slot_ms,
+                          int phase, double& eroded_mJ) {
   x_ = &x;
   x0_ = &x0;
   v_ = &v;
   t_ = t_ms;
   eroded_mJ_ = &eroded_mJ;
-  return element_forces(material_dt_ms);
+  return element_forces(step_ms, slot_ms, phase);
 }
 
 std::array<double, 2> ElementSet::step_powers(double dt_n) {
@@ -80,6 +81,124 @@ std::array<double, 2> ElementSet::step_powers(double dt_n) {
                           sum[1] += element_bulk_power_[e];
                           element_hourglass_energy_[e] += dt_n * element_hourglass_power_[e];
                         });
+}
+
+std::array<double, 2> ElementSet::subcycled_step_energies(double step_ms, double slot_ms) {
+  return chunked_sum<2>(static_cast<std::ptrdiff_t>(elements_.size()),
+                        [&](std::size_t e, std::array<double, 2>& sum) {
+                          if (element_elapsed_[e] < 0.0) { // not updated in the last forces()
+                            return;
+                          }
+                          const double next =
+                              element_level_[e] == 0
+                                  ? step_ms
+                                  : static_cast<double>(1 << element_level_[e]) * slot_ms;
+                          const double dt = 0.5 * (element_elapsed_[e] + next);
+                          element_elapsed_[e] = -1.0;
+                          sum[0] += dt * element_hourglass_power_[e];
+                          sum[1] += dt * element_bulk_power_[e];
+                          element_hourglass_energy_[e] += dt * element_hourglass_power_[e];
+                        });
+}
+
+void ElementSet::node_multiples(double h_ms, double limit, int max_multiple, double strike_speed,
+                                std::vector<std::uint8_t>& out) const {
+  // Each element's largest multiple, then each node's: the smallest of its elements'.
+  std::vector<std::uint8_t> allowed(elements_.size());
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    double step = element_step_[e];
+    if (strike_speed > 0.0 && std::isfinite(step)) {
+      const Hex8Gradient& g = reference_[e];
+      double bb = 0.0;
+      for (const Vec3& b : g.b) {
+        bb += b.squaredNorm();
+      }
+      const double wave = g.volume_mm3 / std::sqrt(2.0 * bb) / step;
+      const double q = controls_.bulk_viscosity_linear +
+                       controls_.bulk_viscosity_quadratic * strike_speed / wave;
+      step /= q + std::sqrt(q * q + 1.0);
+    }
+    int m = max_multiple;
+    while (m > 1 && !(static_cast<double>(m) * h_ms <= limit * step)) {
+      m /= 2;
+    }
+    allowed[e] = static_cast<std::uint8_t>(m);
+  }
+  const std::size_t nodes = incidence_start_.size() - 1;
+  out.assign(nodes, static_cast<std::uint8_t>(max_multiple));
+  for (std::size_t n = 0; n < nodes; ++n) {
+    for (int k = incidence_start_[n]; k < incidence_start_[n + 1]; ++k) {
+      const auto e = static_cast<std::size_t>(incidence_[static_cast<std::size_t>(k)].first);
+      out[n] = std::min(out[n], allowed[e]);
+    }
+  }
+}
+
+void ElementSet::spread_to_elements(std::vector<std::uint8_t>& marked) const {
+  const std::vector<std::uint8_t> seeds = marked;
+  for (const ElementRef& e : elements_) {
+    if (std::any_of(e.nodes.begin(), e.nodes.end(),
+                    [&](int n) { return seeds[static_cast<std::size_t>(n)] != 0; })) {
+      for (const int n : e.nodes) {
+        marked[static_cast<std::size_t>(n)] = 1;
+      }
+    }
+  }
+}
+
+void ElementSet::set_multiples(const std::vector<std::uint8_t>& node_multiple) {
+  const std::vector<ElementStates::WorkItem>& work = states_.work();
+  max_level_ = 0;
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    int m = 255;
+    const std::size_t last = work[i].first + (work[i].packed ? tensor::kLanes : 1);
+    for (std::size_t e = work[i].first; e < last; ++e) {
+      for (const int n : elements_[e].nodes) {
+        m = std::min(m, static_cast<int>(node_multiple[static_cast<std::size_t>(n)]));
+      }
+    }
+    int level = 0;
+    while ((2 << level) <= m) {
+      ++level;
+    }
+    item_level_[i] = static_cast<std::uint8_t>(level);
+    int span = 1;
+    for (std::size_t e = work[i].first; e < last; ++e) {
+      for (const int n : elements_[e].nodes) {
+        span = std::max(span, static_cast<int>(node_multiple[static_cast<std::size_t>(n)]));
+      }
+    }
+    item_span_[i] = static_cast<std::uint8_t>(span);
+    std::fill(element_level_.begin() + static_cast<std::ptrdiff_t>(work[i].first),
+              element_level_.begin() + static_cast<std::ptrdiff_t>(last),
+              static_cast<std::uint8_t>(level));
+    max_level_ = std::max(max_level_, level);
+  }
+  due_cost_start_.assign(static_cast<std::size_t>(max_level_ > 0 ? max_level_ + 1 : 0), {0});
+  for (std::size_t level = 0; level < due_cost_start_.size(); ++level) {
+    std::vector<long>& start = due_cost_start_[level];
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      start.push_back(start.back() +
+                      (item_due(i, static_cast<int>(level)) ? states_.work_cost(i) : 0));
+    }
+  }
+}
+
+int ElementSet::level_due(int phase) const {
+  if (phase == 0) {
+    return max_level_;
+  }
+  return std::min(std::countr_zero(static_cast<unsigned>(phase)), max_level_);
+}
+
+std::size_t ElementSet::work_begin(int thread, int threads, int level) const {
+  if (due_cost_start_.empty()) {
+    return states_.work_begin(thread, threads);
+  }
+  const std::vector<long>& start = due_cost_start_[static_cast<std::size_t>(level)];
+  const long target = start.back() * thread / threads;
+  return static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) -
+                                  start.begin());
 }
 
 void ElementSet::list_elements(const Model& model) {
@@ -110,6 +229,8 @@ void ElementSet::start_elements() {
   element_bulk_power_.assign(ne, 0.0);
   element_energy_.assign(ne, 0.0);
   element_step_.assign(ne, kInf);
+  element_level_.assign(ne, 0);
+  element_elapsed_.assign(ne, -1.0);
   hourglass_stress_.assign(ne, {});
   stress_.assign(ne, Mat3::Zero());
   damage_.assign(ne, 0.0);
@@ -203,6 +324,8 @@ void ElementSet::start_states(const Model& model) {
     }
   }
   states_.start();
+  item_level_.assign(states_.work().size(), 0);
+  item_span_.assign(states_.work().size(), 1);
 }
 
 void ElementSet::build_incidence(const Model& model) {
@@ -228,14 +351,21 @@ void ElementSet::build_incidence(const Model& model) {
   }
 }
 
-double ElementSet::element_forces(double material_dt_ms) {
+double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
   const auto count = static_cast<std::ptrdiff_t>(elements_.size());
   double stable = kInf;
   std::ptrdiff_t first_bad = count;
   std::string message;
+  // The items of level 0 step step_ms, those of level L 2^L times slot_ms.
+  const int due = level_due(phase);
+  std::array<double, 8> level_dt{};
   step_factors_.clear();
-  for (const material::Material& m : materials_) {
-    step_factors_.push_back(material::step_factors(m, material_dt_ms));
+  for (int level = 0; level <= max_level_; ++level) {
+    level_dt[static_cast<std::size_t>(level)] =
+        level == 0 ? step_ms : static_cast<double>(1 << level) * slot_ms;
+    for (const material::Material& m : materials_) {
+      step_factors_.push_back(material::step_factors(m, level_dt[static_cast<std::size_t>(level)]));
+    }
   }
   // Every element writes only its own entries; the lowest failing element is reported. The
   // work items are fixed at construction, so each element's arithmetic is the same on any
@@ -243,37 +373,48 @@ double ElementSet::element_forces(double material_dt_ms) {
   // nodes of its elements are then mostly those the static node loops give it, so positions,
   // velocities and element forces stay in its own cache.
   long packed = 0;
-#pragma omp parallel reduction(min : stable) reduction(+ : packed) if (count >= kParallelMinimum)
+  long updates = 0;
+  long oversteps = 0;
+#pragma omp parallel reduction(min : stable) reduction(+ : packed, updates, oversteps) if (count >= kParallelMinimum)
   {
     SelectiveLanes run;  // the selective elements' run being worked through
     PackedLanes batches; // the packed batches' run being worked through
-    for (std::size_t i = states_.work_begin(omp_get_thread_num(), omp_get_num_threads()),
-                     end = states_.work_begin(omp_get_thread_num() + 1, omp_get_num_threads());
+    for (std::size_t i = work_begin(omp_get_thread_num(), omp_get_num_threads(), due),
+                     end = work_begin(omp_get_thread_num() + 1, omp_get_num_threads(), due);
          i < end; ++i) {
       const ElementStates::WorkItem& item = states_.work()[i];
+      if (!item_due(i, due)) { // a subcycled item between its updates
+        states_.keep(i);
+        continue;
+      }
+      const double item_dt = level_dt[item_level_[i]];
+      const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
+      updates += static_cast<long>(last - item.first);
+      std::fill(element_elapsed_.begin() + static_cast<std::ptrdiff_t>(item.first),
+                element_elapsed_.begin() + static_cast<std::ptrdiff_t>(last), item_dt);
       double item_stable = kInf;
       if (item.packed && !batches.holds(i)) {
-        prepare_packed(i, packed_run(i, end), batches);
+        prepare_packed(i, packed_run(i, end, due), batches);
       }
       if (item.packed &&
-          packed_forces(item.first, batches, i - batches.first_item, material_dt_ms, item_stable)) {
+          packed_forces(item.first, batches, i - batches.first_item, item_dt, item_stable)) {
         stable = std::min(stable, item_stable);
         packed += static_cast<long>(tensor::kLanes);
+        oversteps += overstepped(i, slot_ms, item_stable) ? 1 : 0;
         continue;
       }
       // A run of selective elements is prepared in lanes (SelectiveLanes).
       const SelectiveLanes* prepared = nullptr;
       if (!item.packed && elements_[item.first].quadrature >= 0) {
         if (!run.holds(item.first)) {
-          prepare_selective(item.first, selective_run(i, end), run);
+          prepare_selective(item.first, selective_run(i, end, due), run);
         }
         prepared = &run;
       }
-      const std::size_t last = item.first + (item.packed ? tensor::kLanes : 1);
       for (std::size_t e = item.first; e < last; ++e) {
         double element_stable = kInf;
         std::optional<std::string> error =
-            element_force(e, material_dt_ms, element_stable, packed, prepared);
+            element_force(e, item_dt, element_stable, packed, prepared);
         if (error) {
 #pragma omp critical(dermadyn_element_error)
           if (static_cast<std::ptrdiff_t>(e) < first_bad) {
@@ -282,11 +423,14 @@ double ElementSet::element_forces(double material_dt_ms) {
           }
         }
         element_step_[e] = element_stable; // infinity: eroded, now or before
+        oversteps += overstepped(i, slot_ms, element_stable) ? 1 : 0;
         stable = std::min(stable, element_stable);
       }
     }
   }
   packed_element_cycles_ += packed;
+  element_updates_ += updates;
+  oversteps_ += oversteps;
   if (first_bad < count) {
     failure_ = message;
     return 0.0;
@@ -322,7 +466,8 @@ std::optional<std::string> ElementSet::law_update(std::size_t e, int point, cons
     return point < 0 ? fmt::format("element {}", e) : fmt::format("element {} point {}", e, point);
   };
   try {
-    const material::StepFactors& factors = step_factors_[static_cast<std::size_t>(ref.material)];
+    const material::StepFactors& factors = step_factors_[element_level_[e] * materials_.size() +
+                                                         static_cast<std::size_t>(ref.material)];
     if (states_.storage(e) == ElementStates::Storage::own) {
       const std::size_t offset = states_.own_offset(e, point, size);
       r = material::update(mat, F, factors,
@@ -532,20 +677,22 @@ std::optional<std::string> ElementSet::selective_alone(std::size_t e, const Node
   return selective_stress(e, x, g, &own, out);
 }
 
-std::size_t ElementSet::packed_run(std::size_t i, std::size_t end) const {
+std::size_t ElementSet::packed_run(std::size_t i, std::size_t end, int level) const {
   std::size_t n = 0;
-  while (n < tensor::kLaneGroups && i + n < end && states_.work()[i + n].packed) {
+  while (n < tensor::kLaneGroups && i + n < end && states_.work()[i + n].packed &&
+         item_due(i + n, level)) {
     ++n;
   }
   return n;
 }
 
-std::size_t ElementSet::selective_run(std::size_t i, std::size_t end) const {
+std::size_t ElementSet::selective_run(std::size_t i, std::size_t end, int level) const {
   const std::size_t first = states_.work()[i].first;
   std::size_t n = 0;
   while (n < tensor::kLanes && i + n < end) {
     const ElementStates::WorkItem& item = states_.work()[i + n];
-    if (item.packed || item.first != first + n || elements_[item.first].quadrature < 0) {
+    if (item.packed || item.first != first + n || elements_[item.first].quadrature < 0 ||
+        !item_due(i + n, level)) {
       break;
     }
     ++n;

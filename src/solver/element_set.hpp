@@ -49,12 +49,18 @@ public:
 
   [[nodiscard]] std::size_t size() const { return elements_.size(); }
   /// The element forces at positions x and half-step velocities v (x0: the reference
-  /// positions) at t_ms, after a step of material_dt_ms (0 at the start); the energy of the
-  /// elements that erode is added to `eroded_mJ` in element order. Returns the stable step,
-  /// or 0 with failure() set (the lowest failing element, with a hint).
+  /// positions) at t_ms, after a step of step_ms (0 at the start); the energy of the
+  /// elements that erode is added to `eroded_mJ` in element order. Returns the smallest
+  /// stable step of the elements updated, or 0 with failure() set (the lowest failing
+  /// element, with a hint).
+  /// Subcycling: `phase` is the slot of the interval that the cycle ends, 1 to its length (0:
+  /// every element; 1 also for a cycle that ends within a slot). A work item updates when its
+  /// multiple (set_multiples) divides the phase: after step_ms at multiple 1, else after its
+  /// multiple of the slot's step slot_ms. The others keep their forces and states. Without
+  /// subcycling every multiple is 1 and every element updates every cycle.
   double forces(const std::vector<tensor::Vec3>& x, const std::vector<tensor::Vec3>& v,
-                const std::vector<tensor::Vec3>& x0, double t_ms, double material_dt_ms,
-                double& eroded_mJ);
+                const std::vector<tensor::Vec3>& x0, double t_ms, double step_ms, double slot_ms,
+                int phase, double& eroded_mJ);
   [[nodiscard]] const std::optional<std::string>& failure() const { return failure_; }
   /// The step's material states become the next step's start.
   void swap_states() { states_.swap(); }
@@ -63,6 +69,30 @@ public:
   /// The step's hourglass and bulk viscosity powers (W), summed in element order; books each
   /// element's hourglass energy over dt_n.
   [[nodiscard]] std::array<double, 2> step_powers(double dt_n);
+  /// step_powers with subcycling: the hourglass and bulk viscosity energies (mJ) of the
+  /// elements updated in the last forces(), each over its own central step, half its last
+  /// interval plus half its next one (step_ms at multiple 1, else its multiple of the slot's
+  /// slot_ms), summed in element order.
+  [[nodiscard]] std::array<double, 2> subcycled_step_energies(double step_ms, double slot_ms);
+  /// Updates of items with a subcycled node (multiple 2 or more) whose stable step fell below
+  /// that node's interval, so far: 0 when the multiples' margin held (a run's diagnosis).
+  [[nodiscard]] long oversteps() const { return oversteps_; }
+
+  // Time-step subcycling (ExplicitSolver; Smolinski, Belytschko & Neal 1988's nodal
+  // partition).
+  /// Each node's multiple of the step h: the largest power of two up to max_multiple that
+  /// every element of the node allows, m h <= limit times the element's stable step in its
+  /// last update (max_multiple for a node of no live element). With strike_speed > 0 (an
+  /// impactor closing in at that speed, mm/ms), the step it would have if struck: its bulk
+  /// viscosity at L |div v| = strike_speed, s / (q + sqrt(q^2 + 1)) with q = linear +
+  /// quadratic strike_speed / c and c its reference step length over s.
+  void node_multiples(double h_ms, double limit, int max_multiple, double strike_speed,
+                      std::vector<std::uint8_t>& out) const;
+  /// Each work item then steps at the smallest multiple of its elements' nodes, so that every
+  /// element of a node is updated whenever the node is. All 1: no subcycling.
+  void set_multiples(const std::vector<std::uint8_t>& node_multiple);
+  /// Marks every node of each element that has a marked node (one element ring more).
+  void spread_to_elements(std::vector<std::uint8_t>& marked) const;
 
   [[nodiscard]] const std::vector<tensor::Mat3>& cauchy_MPa() const { return stress_; }
   [[nodiscard]] std::vector<BlockEnergy> block_energies() const;
@@ -79,6 +109,8 @@ public:
   [[nodiscard]] const std::vector<std::uint8_t>& eroded() const { return eroded_; }
   [[nodiscard]] long eroded_count() const;
   [[nodiscard]] long packed_element_cycles() const { return packed_element_cycles_; }
+  /// Element updates (each element's forces computed, eroded ones counted) so far.
+  [[nodiscard]] long element_updates() const { return element_updates_; }
   /// The material state of element e's point `point` now (ExplicitSolver::point_state).
   [[nodiscard]] std::vector<double> point_state(std::size_t e, int point) const;
 
@@ -155,7 +187,15 @@ private:
     }
   };
   /// The loop over the work items (forces()).
-  double element_forces(double material_dt_ms);
+  double element_forces(double step_ms, double slot_ms, int phase);
+  /// The subcycling level of the items a phase updates: those of multiple up to 2^level.
+  [[nodiscard]] int level_due(int phase) const;
+  /// The first work item of `thread` of `threads` among the items a level updates: contiguous
+  /// runs of about equal cost of those items (ElementStates::work_begin without subcycling).
+  [[nodiscard]] std::size_t work_begin(int thread, int threads, int level) const;
+  [[nodiscard]] bool item_due(std::size_t item, int level) const {
+    return item_level_[item] <= level;
+  }
   /// The law of element e at F, with the state of `point` (-1: the one-point element's single
   /// state); an error message for a failed update or a non-finite stress.
   std::optional<std::string> law_update(std::size_t e, int point, const tensor::Mat3& F,
@@ -184,8 +224,9 @@ private:
   /// The run of `count` selective elements from `first`, prepared (SelectiveLanes).
   void prepare_selective(std::size_t first, std::size_t count, SelectiveLanes& run) const;
   /// How many work items from `i` (below `end`) are single selective elements numbered on from
-  /// item i's, up to tensor::kLanes: those whose gradients run as one lane group.
-  [[nodiscard]] std::size_t selective_run(std::size_t i, std::size_t end) const;
+  /// item i's that the level updates, up to tensor::kLanes: those whose gradients run as one
+  /// lane group.
+  [[nodiscard]] std::size_t selective_run(std::size_t i, std::size_t end, int level) const;
   /// selective_stress with the eight points as lanes (F, F-bar and the kinematics from the
   /// prepared run, the packed law, the forces), for an element whose states are
   /// Storage::point_lanes; false, having changed nothing but
@@ -202,8 +243,9 @@ private:
   /// stress): the caller then runs element_force on each element of the batch.
   bool packed_forces(std::size_t first, const PackedLanes& run, std::size_t slot,
                      double material_dt_ms, double& stable);
-  /// How many work items from `i` (below `end`) are packed batches, up to tensor::kLaneGroups.
-  [[nodiscard]] std::size_t packed_run(std::size_t i, std::size_t end) const;
+  /// How many work items from `i` (below `end`) are packed batches that the level updates, up
+  /// to tensor::kLaneGroups.
+  [[nodiscard]] std::size_t packed_run(std::size_t i, std::size_t end, int level) const;
   /// The run of `count` packed work items from item `i`, gathered (PackedLanes).
   void prepare_packed(std::size_t i, std::size_t count, PackedLanes& run) const;
   /// packed_forces' stages that read the arrays: the cache lines of the batch at `next`
@@ -230,7 +272,24 @@ private:
   };
   std::vector<LaneQuadrature> quadrature_lanes_;
   std::vector<double> density_;
-  std::vector<material::StepFactors> step_factors_; ///< per material, this cycle
+  /// Per subcycling level and material (level * materials + material), this cycle.
+  std::vector<material::StepFactors> step_factors_;
+  /// The subcycling: each work item's level (log2 of its multiple of the step), each
+  /// element's, the largest, and per level the cumulative cost of the items it updates (one
+  /// more entry than the items; empty without subcycling).
+  std::vector<std::uint8_t> item_level_;
+  /// The largest multiple of an item's nodes: an update of an item of span 2 or more whose
+  /// stable step is below span x the slot's step is an overstep (oversteps()).
+  std::vector<std::uint8_t> item_span_;
+  [[nodiscard]] bool overstepped(std::size_t item, double slot_ms, double stable) const {
+    return item_span_[item] > 1 && static_cast<double>(item_span_[item]) * slot_ms > stable;
+  }
+  std::vector<std::uint8_t> element_level_;
+  int max_level_ = 0;
+  std::vector<std::vector<long>> due_cost_start_;
+  /// The step since each element's update before its last one, ms (-1 once its energies of
+  /// that update are booked: subcycled_step_energies).
+  std::vector<double> element_elapsed_;
   std::vector<std::array<tensor::Vec3, 8>> element_force_;
   std::vector<double> element_hourglass_power_;
   std::vector<double> element_hourglass_energy_;
@@ -248,6 +307,8 @@ private:
   std::vector<double> erosion_stretch_;
   long first_eroded_ = -1;
   long packed_element_cycles_ = 0;
+  long element_updates_ = 0;
+  long oversteps_ = 0;
   std::optional<std::string> failure_;
   /// What forces() was given, for the loop's functions.
   const std::vector<tensor::Vec3>* x_ = nullptr;

@@ -412,7 +412,8 @@ bool ElementSet::packed_lanes(std::size_t e, const material::LaneKinematics& k,
                               material::LaneResponse& r) {
   // One interleaved group at states_.offset(e): a batch's elements, or an element's points.
   const auto material = static_cast<std::size_t>(elements_[e].material);
-  return material::update_lanes(materials_[material], step_factors_[material].prony, k,
+  const std::size_t factors = element_level_[e] * materials_.size() + material;
+  return material::update_lanes(materials_[material], step_factors_[factors].prony, k,
                                 states_.old_states().data() + states_.offset(e),
                                 states_.new_states().data() + states_.offset(e), r);
 }

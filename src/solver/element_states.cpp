@@ -30,11 +30,13 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
   }
   work_cost_start_.assign(1, 0);
   for (const WorkItem& item : work_) {
+    work_state_start_.push_back(offset_[item.first]);
     const long cost = item.packed                       ? static_cast<long>(tensor::kLanes)
                       : elements[item.first].points > 1 ? 8
                                                         : 2;
     work_cost_start_.push_back(work_cost_start_.back() + cost);
   }
+  work_state_start_.push_back(offset);
   // The states the packed law reads as one group are interleaved: a batch's elements, and the
   // points of a selective element whose law has a packed kernel.
   storage_.assign(ne, Storage::own);
@@ -51,6 +53,12 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
       storage_[e] = Storage::point_lanes;
     }
   }
+}
+
+void ElementStates::keep(std::size_t item) {
+  const auto begin = static_cast<std::ptrdiff_t>(work_state_start_[item]);
+  const auto end = static_cast<std::ptrdiff_t>(work_state_start_[item + 1]);
+  std::copy(old_.begin() + begin, old_.begin() + end, new_.begin() + begin);
 }
 
 std::size_t ElementStates::own_offset(std::size_t e, int point, std::size_t size) const {

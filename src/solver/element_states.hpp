@@ -61,12 +61,19 @@ public:
   void start() { new_ = old_; }
   /// The step's states become the next step's start.
   void swap() { old_.swap(new_); }
+  /// Work item i's states carried unchanged into the step's copy: an item the step does not
+  /// update (time-step subcycling), whose state the swap must still find.
+  void keep(std::size_t item);
 
   [[nodiscard]] const std::vector<WorkItem>& work() const { return work_; }
   /// The first work item of `thread` of `threads` (threads: work().size()): contiguous runs of
   /// about equal estimated cost (bench_solver: an element by itself costs about two packed
   /// element updates, a selective element about eight).
   [[nodiscard]] std::size_t work_begin(int thread, int threads) const;
+  /// Work item i's estimated cost (work_begin's units).
+  [[nodiscard]] long work_cost(std::size_t item) const {
+    return work_cost_start_[item + 1] - work_cost_start_[item];
+  }
 
 private:
   std::vector<std::size_t> offset_;
@@ -76,6 +83,9 @@ private:
   std::vector<double> new_;
   std::vector<WorkItem> work_;
   std::vector<long> work_cost_start_; ///< cumulative cost, one more entry than work_
+  /// Where each work item's states start in either copy, one more entry than work_ (an item's
+  /// states are one run: its elements' states follow one another).
+  std::vector<std::size_t> work_state_start_;
 };
 
 } // namespace dermadyn::solver

@@ -59,6 +59,7 @@ ExplicitSolver::ExplicitSolver(Model model) : model_(std::move(model)) {
   bodies_ = RigidBodies(model_);
   elements_ = ElementSet(model_, mass_);
   conditions_ = BoundaryConditions(model_);
+  subcycling_ = Subcycling(model_);
 }
 
 void ExplicitSolver::start_nodes() {
@@ -78,10 +79,12 @@ void ExplicitSolver::start_nodes() {
 }
 
 HistoryRow ExplicitSolver::history_row() const {
-  HistoryRow row{t_, dt_, cycle_, energy_, {}, 0, 0.0, {}, {}, {}};
+  const Booked booked = at_interval_start_.value_or(Booked{energy_, element_work_});
+  HistoryRow row{t_, dt_, cycle_, booked.energy, {}, 0, 0.0, {}, {}, {}};
   // Work of the element forces, less what hourglass control, bulk viscosity and eroded
   // elements took.
-  row.energy.internal = element_work_ - energy_.hourglass - energy_.bulk_viscous - energy_.eroded;
+  row.energy.internal = booked.element_work - booked.energy.hourglass - booked.energy.bulk_viscous -
+                        booked.energy.eroded;
   row.reaction_N = conditions_.reaction_sums(reaction_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     row.bodies.push_back(
@@ -117,9 +120,9 @@ std::optional<RunEnd::Reason> ExplicitSolver::body_end() const {
   return bodies_.touching(b) ? std::nullopt : std::optional(RunEnd::Reason::body_left);
 }
 
-double ExplicitSolver::element_forces(double material_dt_ms) {
-  const double stable =
-      elements_.forces(x_, v_, model_.mesh.coordinates_mm, t_, material_dt_ms, energy_.eroded);
+double ExplicitSolver::element_forces(double step_ms, double slot_ms, int phase) {
+  const double stable = elements_.forces(x_, v_, model_.mesh.coordinates_mm, t_, step_ms, slot_ms,
+                                         phase, energy_.eroded);
   if (elements_.failure()) {
     failure_ = elements_.failure();
     return 0.0;
@@ -139,7 +142,7 @@ std::vector<BlockStep> ExplicitSolver::block_steps() const {
 
 bool ExplicitSolver::start_run(Stepping& s) {
   const Controls& c = model_.controls;
-  const double stable = element_forces(0.0);
+  const double stable = element_forces(0.0, 0.0, 0);
   if (failure_) {
     return false;
   }
@@ -165,22 +168,76 @@ bool ExplicitSolver::start_run(Stepping& s) {
   energy_.external_work = energy_.kinetic; // the initial kinetic energy counts as work done
   s.next_history = c.history_interval_ms;
   s.v_before.resize(v_.size());
+  node_dt_.assign(subcycling_.enabled() ? v_.size() : 0, 0.0);
   return true;
 }
 
-void ExplicitSolver::advance_velocities(double dt_n, double dt_half, std::vector<Vec3>& v_before) {
+void ExplicitSolver::start_interval(Stepping& s) {
+  const Controls& c = model_.controls;
+  s.eroded_at_start = elements_.eroded_count();
+  if (!subcycling_.enabled()) {
+    return;
+  }
+  // The run's last steps (its end time or cycle within the largest interval) are plain
+  // cycles, so the last one can be shortened to land on the end time.
+  // So are the next kCooldown intervals after one in which an element's step fell below a
+  // subcycled node's interval (an overstep: a violent impact's crushing that the multiples'
+  // margin did not cover).
+  constexpr int kCooldown = 16;
+  const int most = c.subcycle_max;
+  if (elements_.oversteps() > s.oversteps) {
+    s.oversteps = elements_.oversteps();
+    s.plain_intervals = kCooldown;
+  }
+  const bool cooling = s.plain_intervals > 0;
+  s.plain_intervals -= cooling ? 1 : 0;
+  const bool plain = t_ + most * s.dt_half >= c.end_time_ms * (1.0 - 1.0e-12) ||
+                     (c.end_cycle != 0 && cycle_ + most > c.end_cycle) || cooling;
+  // An element may take m steps where m h stays below 0.9 of its own step, with its safety
+  // factor: room for its stiffening within the interval.
+  near_contact_.resize(v_.size(), 0);
+  // The contact nodes that may touch a body within twice the interval, and the nodes of the
+  // two rings of elements around them, step h; the others' elements allow the step they would
+  // have if struck at twice the closing speed (a penalty-contact node's rebound).
+  double closing = 0.0;
+  if (!plain) {
+    closing = bodies_.mark_near(x_, v_, 2.0 * most * s.dt_half, near_contact_);
+    elements_.spread_to_elements(near_contact_);
+    elements_.spread_to_elements(near_contact_);
+  }
+  s.interval =
+      subcycling_.start_interval(elements_, s.dt_half, 0.9 * c.time_step_safety, plain,
+                                 cycle_ == 0 ? 0.0 : s.dt_previous, near_contact_, 2.0 * closing);
+  s.slot_step = s.dt_half;
+  s.slot_left = s.dt_half;
+  if (subcycling_.uniform()) {
+    at_interval_start_.reset();
+  }
+}
+
+void ExplicitSolver::advance_velocities(double dt_n, Stepping& s) {
   const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
   const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
   const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
-  bodies_.advance(t_, dt_n, dt_half, gravity);
+  std::vector<Vec3>& v_before = s.v_before;
+  bodies_.advance(t_, dt_n, s.dt_half, gravity);
+  const bool own_steps = !subcycling_.uniform();
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
   for (std::ptrdiff_t i = 0; i < node_count; ++i) {
     const auto n = static_cast<std::size_t>(i);
+    double dt = dt_n;
+    if (own_steps) {
+      if (!subcycling_.due(n, s.slot, s.boundary)) {
+        continue; // moves on at its half-step velocity
+      }
+      dt = subcycling_.node_step(n, s.dt_half, s.slot_step);
+      node_dt_[n] = dt;
+    }
     v_before[n] = v_[n];
-    v_[n] += (dt_n / mass_[n]) * (contact_force[n] - force_[n]) + dt_n * gravity;
+    v_[n] += (dt / mass_[n]) * (contact_force[n] - force_[n]) + dt * gravity;
     conditions_.hold(n, v_[n]);
   }
-  conditions_.drive(t_, dt_half, u_, v_);
+  conditions_.drive(t_, s.dt_half, u_, v_);
 }
 
 void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_before) {
@@ -216,6 +273,47 @@ void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_befor
   energy_.bulk_viscous += dt_n * element_sums[1];
 }
 
+void ExplicitSolver::book_subcycled_energies(double dt_n, const Stepping& s) {
+  const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
+  const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
+  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
+  const std::vector<Vec3>& v_before = s.v_before;
+  // Each node updated now, over its own step (book_energies' terms).
+  const std::array<double, 3> node_sums =
+      chunked_sum<3>(node_count, [&](std::size_t n, std::array<double, 3>& sum) {
+        if (!subcycling_.due(n, s.slot, s.boundary)) {
+          return;
+        }
+        const double dt = node_dt_[n];
+        reaction_[n] = Vec3::Zero();
+        for (int d = 0; d < 3; ++d) {
+          if (conditions_.held(n, d)) {
+            reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt - gravity(d)) +
+                              force_[n](d) - contact_force[n](d);
+          }
+        }
+        const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
+        sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
+        sum[1] += dt * force_[n].dot(v_mean);
+        sum[2] += dt * (reaction_[n] + mass_[n] * gravity).dot(v_mean);
+      });
+  double kinetic = node_sums[0];
+  double body_power = 0.0;
+  bodies_.add_step_energy(gravity, kinetic, body_power);
+  const std::array<double, 2> element_energies =
+      elements_.subcycled_step_energies(s.dt_half, s.slot_step);
+  energy_.contact = bodies_.spring_energy_mJ();
+  energy_.friction -= dt_n * bodies_.friction_power_W(v_before, v_);
+  element_work_ += node_sums[1];
+  energy_.external_work += node_sums[2] + dt_n * body_power;
+  energy_.hourglass += element_energies[0];
+  energy_.bulk_viscous += element_energies[1];
+  if (s.interval_start()) { // every node has updated: the balance holds at one time
+    energy_.kinetic = kinetic;
+    at_interval_start_ = Booked{energy_, element_work_};
+  }
+}
+
 void ExplicitSolver::advance_positions(double dt_half) {
   const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
 #pragma omp parallel for schedule(static) if (node_count >= kParallelMinimum)
@@ -230,13 +328,26 @@ void ExplicitSolver::advance_positions(double dt_half) {
 }
 
 bool ExplicitSolver::next_forces(Stepping& s) {
-  const double stable = element_forces(s.dt_half);
+  s.slot_left -= s.dt_half; // 0 exactly at the slot's end: its last cycle takes what is left
+  const bool slot_end = !(s.slot_left > 0.0);
+  const double stable = element_forces(s.dt_half, s.slot_step, slot_end ? s.slot + 1 : 1);
   if (failure_) {
     return false;
   }
   bodies_.contact_forces(x_, v_, s.dt_half);
   s.dt_previous = s.dt_half;
-  s.dt_half = std::min(model_.controls.time_step_safety * stable, s.step_cap);
+  const double wanted = std::min(model_.controls.time_step_safety * stable, s.step_cap);
+  s.boundary = slot_end;
+  if (slot_end && ++s.slot == s.interval) { // every element updated: the next interval's step
+    s.slot = 0;
+    s.dt_half = wanted;
+  } else { // within the interval: the slot's step, or equal shorter cycles where it exceeds
+    // the stable step itself (not only its safety factor's share)
+    s.slot_left = slot_end ? s.slot_step : s.slot_left;
+    const double safety = model_.controls.time_step_safety;
+    s.dt_half = wanted >= safety * s.slot_left ? s.slot_left
+                                               : s.slot_left / std::ceil(s.slot_left / wanted);
+  }
   dt_ = s.dt_half;
   return true;
 }
@@ -287,25 +398,40 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
       on_history(history_row());
       return fail();
     }
-    s.dt_half = std::min(s.dt_half, c.end_time_ms - t_);
+    // 0a. A subcycling interval's multiples, at its start (every cycle without subcycling).
+    if (s.interval_start()) {
+      start_interval(s);
+    }
+    if (s.interval == 1) {
+      s.dt_half = std::min(s.dt_half, c.end_time_ms - t_);
+      s.slot_step = s.dt_half;
+      s.slot_left = s.dt_half;
+    }
     const double dt_n = cycle_ == 0 ? 0.5 * s.dt_half : 0.5 * (s.dt_previous + s.dt_half);
     // 1. v(n+1/2) = v(n-1/2) + dt(n) (f_contact - f_int + m g) / m, then the boundary
     //    conditions; the rigid bodies likewise.
-    advance_velocities(dt_n, s.dt_half, s.v_before);
+    advance_velocities(dt_n, s);
     // 2. Reactions R = m a + f_int on held dofs; energies at t(n) with v(n) the mean of the
     //    two half-step velocities (trapezoidal work, second order). Chunked sums: one order
     //    whatever the thread count.
-    book_energies(dt_n, s.v_before);
+    if (subcycling_.uniform()) {
+      book_energies(dt_n, s.v_before);
+    } else {
+      book_subcycled_energies(dt_n, s);
+    }
     // 3. x(n+1) = x(n) + dt(n+1/2) v(n+1/2); t(n+1).
     advance_positions(s.dt_half);
-    // 4. Forces at t(n+1) and the next stable step.
-    const long eroded_before = elements_.eroded_count();
+    // 4. Forces at t(n+1) and, at the interval's end, the next stable step.
     if (!next_forces(s)) {
       on_history(history_row());
       return fail();
     }
-    // 5. History rows, and the ends: first erosion, the body's end, a stop request.
-    if (std::optional<RunEnd> end = after_cycle(s, eroded_before, on_history, stop)) {
+    // 5. At the interval's end: history rows, and the ends: first erosion, the body's end, a
+    //    stop request.
+    if (!s.interval_start()) {
+      continue;
+    }
+    if (std::optional<RunEnd> end = after_cycle(s, s.eroded_at_start, on_history, stop)) {
       return *end;
     }
   }

@@ -12,6 +12,7 @@
 #include "solver/hex8.hpp"
 #include "solver/model.hpp"
 #include "solver/rigid_bodies.hpp"
+#include "solver/subcycling.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -142,6 +143,12 @@ public:
   /// Element updates (elements times force evaluations) done by a packed kernel so far: the
   /// batches of one-point skin elements and the selective skin elements' eight points.
   [[nodiscard]] long packed_element_cycles() const { return elements_.packed_element_cycles(); }
+  /// Element updates so far, the start's included: elements times cycles without subcycling,
+  /// fewer with it (Controls::subcycle_max).
+  [[nodiscard]] long element_updates() const { return elements_.element_updates(); }
+  /// Subcycled element updates whose interval outgrew the element's stable step
+  /// (ElementSet::oversteps): 0 when the multiples' margin held.
+  [[nodiscard]] long subcycling_oversteps() const { return elements_.oversteps(); }
   /// The material state of element e's point `point` (0-7 in a selective element, 0 in a
   /// one-point one) at the current time, in the law's layout (material::state_layout),
   /// wherever the solver keeps it.
@@ -152,9 +159,10 @@ public:
 private:
   /// Positions, zero displacements, the initial velocities, zeroed masses, forces, reactions.
   void start_nodes();
-  /// The elements' forces at the current positions and half-step velocities (their states
-  /// swapped, the nodal forces gathered): the stable step, or 0 with failure_ set.
-  double element_forces(double material_dt_ms);
+  /// The elements' forces at the current positions and half-step velocities after a step of
+  /// step_ms, those of the subcycling phase (ElementSet::forces; their states swapped, the
+  /// nodal forces gathered): the smallest stable step of those updated, or 0 with failure_ set.
+  double element_forces(double step_ms, double slot_ms, int phase);
 
   // run's steps (the central-difference box, Belytschko et al. 2014, box 6.1).
   /// What the steps carry from one cycle to the next.
@@ -165,16 +173,36 @@ private:
     double next_history = 0.0;
     bool emitted = true;                ///< a history row was written at the current time
     std::vector<tensor::Vec3> v_before; ///< v(n-1/2) during the step
+    /// Subcycling: the interval's length in slots of slot_step (1: none), the slot the cycle
+    /// is in, the time left in it, whether the cycle starts at the slot's start, and the
+    /// eroded elements at the interval's start.
+    int interval = 1;
+    int slot = 0;
+    double slot_step = 0.0;
+    double slot_left = 0.0;
+    bool boundary = true;
+    long eroded_at_start = 0;
+    long oversteps = 0;      ///< ElementSet::oversteps at the interval's start
+    int plain_intervals = 0; ///< intervals left without subcycling after an overstep
+    /// The cycle starts an interval: every node updates, and the energies balance.
+    [[nodiscard]] bool interval_start() const { return slot == 0 && boundary; }
   };
   /// 0: forces, contact, reactions and energies at t = 0, the first step; false on a failure.
   bool start_run(Stepping& s);
-  /// 1: the half-step velocities of the nodes and bodies, the boundary conditions.
-  void advance_velocities(double dt_n, double dt_half, std::vector<tensor::Vec3>& v_before);
+  /// 0a: a subcycling interval's multiples and length, at its start (subcycling.hpp).
+  void start_interval(Stepping& s);
+  /// 1: the half-step velocities of the nodes and bodies, the boundary conditions; with
+  /// subcycling, of the nodes the phase updates, each with its own step.
+  void advance_velocities(double dt_n, Stepping& s);
   /// 2: the reactions and the energies of the step.
   void book_energies(double dt_n, const std::vector<tensor::Vec3>& v_before);
+  /// 2, with subcycling: each node's and element's work over its own step, the kinetic energy
+  /// at the interval's start, where every node has updated (the rows' energies then).
+  void book_subcycled_energies(double dt_n, const Stepping& s);
   /// 3: positions at t(n+1).
   void advance_positions(double dt_half);
-  /// 4: element and contact forces at t(n+1), the next stable step; false on a failure.
+  /// 4: element and contact forces at t(n+1), the next stable step (within a subcycling
+  /// interval: the next cycle's, landing on its slot's end); false on a failure.
   bool next_forces(Stepping& s);
   /// 5: the history row when due, and the run's end when one is met (with a row).
   std::optional<RunEnd> after_cycle(Stepping& s, long eroded_before,
@@ -196,6 +224,16 @@ private:
   RigidBodies bodies_;        ///< the rigid bodies and their contact pairs
   Energy energy_;             ///< all but `internal`, which history_row() derives
   double element_work_ = 0.0; ///< work of all element forces (stress, hourglass, bulk)
+  Subcycling subcycling_;
+  std::vector<double> node_dt_;            ///< with subcycling: each node's step at its last update
+  std::vector<std::uint8_t> near_contact_; ///< with subcycling: RigidBodies::mark_near's
+  /// With subcycling: energy_ and element_work_ at the last interval's start, the history
+  /// rows' (every node's energy at one time).
+  struct Booked {
+    Energy energy;
+    double element_work;
+  };
+  std::optional<Booked> at_interval_start_;
   double t_ = 0.0;
   long cycle_ = 0;
   double dt_ = 0.0;

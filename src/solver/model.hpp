@@ -82,6 +82,9 @@ struct Controls {
   } end_at_body;
   /// Stop after this many cycles (0: no limit), as LS-DYNA's ENDCYC.
   long end_cycle = 0;
+  /// Time-step subcycling (solver/subcycling.hpp, LS-DYNA's *CONTROL_SUBCYCLE): the largest
+  /// multiple of the run's step that an element group and its nodes may take, 1 (off), 2 or 4.
+  int subcycle_max = 1;
   /// Acceleration of gravity on every node and free rigid body, mm/ms^2 (9.81e-3 = 1 g).
   tensor::Vec3 gravity_mm_per_ms2 = tensor::Vec3::Zero();
 };

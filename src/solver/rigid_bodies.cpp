@@ -117,6 +117,16 @@ void RigidBodies::contact_forces(const std::vector<Vec3>& x_mm, const std::vecto
   }
 }
 
+double RigidBodies::mark_near(const std::vector<Vec3>& x_mm, const std::vector<Vec3>& v_mm_per_ms,
+                              double horizon_ms, std::vector<std::uint8_t>& near) const {
+  double closing = 0.0;
+  for (const ContactPair& pair : pairs_) {
+    const auto b = static_cast<std::size_t>(pair.body());
+    closing = std::max(closing, pair.mark_near(x_mm, v_mm_per_ms, u_[b], v_[b], horizon_ms, near));
+  }
+  return closing;
+}
+
 void RigidBodies::advance(double t_ms, double dt_n, double dt_half, const Vec3& gravity) {
   v_before_ = v_; // keeps its capacity: no allocation per cycle
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

@@ -60,6 +60,11 @@ public:
   /// the drivers holding the other bodies against the nodes to `external_power`.
   void add_step_energy(const tensor::Vec3& gravity, double& kinetic_mJ,
                        double& external_power_W) const;
+  /// ContactPair::mark_near of every pair, at the bodies' current positions and velocities:
+  /// the largest relative speed of a marked node.
+  double mark_near(const std::vector<tensor::Vec3>& x_mm,
+                   const std::vector<tensor::Vec3>& v_mm_per_ms, double horizon_ms,
+                   std::vector<std::uint8_t>& near) const;
   /// Power of the pairs' friction forces over the last step, W.
   [[nodiscard]] double friction_power_W(const std::vector<tensor::Vec3>& v_before,
                                         const std::vector<tensor::Vec3>& v_after) const;

@@ -81,7 +81,9 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
   // most 2.3 m/s against the graded muscle. Outside the fine region the adipose and muscle are
   // one-point with the stiffness hourglass form (a fifth of the cost, the same brackets,
   // hourglass energy at most 1.6 % of internal); the skin, which carries the edge-stretch
-  // check, stays selective.
+  // check, stays selective. Subcycling up to 4 steps: the skin and adipose away from the
+  // impactor step two to four of the muscle's steps; the baseline search's thresholds stay
+  // within 0.4 m/s of the single step's, with 30 % less case time (docs/performance.md).
   return {{"mesh_size_mm", "1.5"},
           {"thickness_size_mm", "0.75"},
           {"muscle_element_thickness_mm", "3"},
@@ -89,7 +91,8 @@ std::vector<std::pair<std::string, std::string>> study_case_defaults() {
           {"hourglass_form", "stiffness"},
           {"field_interval_ms", "0"},
           {"element_formulation", "selective-reduced"},
-          {"formulation_blocks", "all"}};
+          {"formulation_blocks", "all"},
+          {"subcycle_max", "4"}};
 }
 
 } // namespace dermadyn::study
