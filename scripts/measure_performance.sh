@@ -75,6 +75,9 @@ if ! $quick; then
     field_interval_ms=0 > "$out/cylinder.yaml"
   row "pectoral 40 g cylinder validation impact at 1 mm" \
     "$(wall cylinder "$bin" run "$out/cylinder.yaml" --out "$out/cylinder") s" "<= 20 s"
+  sed 's/^subcycle_max: 1 /subcycle_max: 4 /' "$out/cylinder.yaml" > "$out/cylinder-subcycled.yaml"
+  row "the same with subcycle_max 4" "$(wall cylinder-subcycled "$bin" run \
+    "$out/cylinder-subcycled.yaml" --out "$out/cylinder-subcycled") s" "<= 20 s"
 fi
 if $six; then
   "$bin" new study configurations=all mode=matrix > "$out/six.yaml"

@@ -136,6 +136,35 @@ TEST(CaseFile, SelectiveSkinAndAdiposeCarryNoHourglassEnergyInAnImpact) {
   EXPECT_GT(s["peak_force_N"].get<double>(), 0.0);
 }
 
+TEST(CaseFile, SubcycledViolentImpactEndsAsTheSingleStepDoes) {
+  // 40 g at 110 m/s on a 3 mm one-point mesh crushes the skin within 40 cycles: without the
+  // subcycling's guards (the struck elements' step, the rings around the near contact nodes,
+  // the cooldown after an overstep) the step collapsed or an element inverted. With them the
+  // skin opens as in the single step's run, and the run says how often it overstepped.
+  std::vector<std::pair<std::string, std::string>> keys{{"impactor", "sphere"},
+                                                        {"impactor_radius_mm", "8.636"},
+                                                        {"impactor_mass_g", "40"},
+                                                        {"velocity_m_s", "110"},
+                                                        {"mesh_size_mm", "3"},
+                                                        {"thickness_size_mm", "0"},
+                                                        {"coarse_size_mm", "6"},
+                                                        {"field_interval_ms", "0"},
+                                                        {"element_formulation", "one-point"},
+                                                        {"subcycle_max", "1"}};
+  const nlohmann::json single =
+      run_and_summarise(case_yaml(setups::find_setup("sam-impact"), keys), "sam_single");
+  keys.back().second = "4";
+  const nlohmann::json sub =
+      run_and_summarise(case_yaml(setups::find_setup("sam-impact"), keys), "sam_subcycled");
+  ASSERT_EQ(single["end"], "first_erosion");
+  EXPECT_EQ(sub["end"], "first_erosion");
+  const double t = single["failure_time_ms"].get<double>();
+  EXPECT_NEAR(sub["failure_time_ms"].get<double>(), t, 0.1 * t);
+  EXPECT_EQ(single["element_updates"], single["element_updates_every_cycle"]);
+  EXPECT_LE(sub["element_updates"].get<long>(), sub["element_updates_every_cycle"].get<long>());
+  EXPECT_GT(sub["subcycling_oversteps"].get<long>(), 0); // the cooldown was taken
+}
+
 struct BadCase {
   const char* file;
   int line;

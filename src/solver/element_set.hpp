@@ -287,8 +287,8 @@ private:
   std::vector<std::uint8_t> element_level_;
   int max_level_ = 0;
   std::vector<std::vector<long>> due_cost_start_;
-  /// The step since each element's update before its last one, ms (-1 once its energies of
-  /// that update are booked: subcycled_step_energies).
+  /// Each element's interval up to its last update (its law's step then), ms; -1 once that
+  /// update's energies are booked (subcycled_step_energies).
   std::vector<double> element_elapsed_;
   std::vector<std::array<tensor::Vec3, 8>> element_force_;
   std::vector<double> element_hourglass_power_;

@@ -172,39 +172,44 @@ bool ExplicitSolver::start_run(Stepping& s) {
   return true;
 }
 
-void ExplicitSolver::start_interval(Stepping& s) {
-  const Controls& c = model_.controls;
-  s.eroded_at_start = elements_.eroded_count();
-  if (!subcycling_.enabled()) {
-    return;
-  }
+bool ExplicitSolver::plain_interval(Stepping& s) const {
   // The run's last steps (its end time or cycle within the largest interval) are plain
-  // cycles, so the last one can be shortened to land on the end time.
-  // So are the next kCooldown intervals after one in which an element's step fell below a
-  // subcycled node's interval (an overstep: a violent impact's crushing that the multiples'
-  // margin did not cover).
+  // cycles, so the last one can be shortened to land on the end time. So are the next
+  // kCooldown intervals after one in which an element's step fell below a subcycled node's
+  // interval (an overstep: a violent impact's crushing that the multiples' margin did not
+  // cover).
   constexpr int kCooldown = 16;
-  const int most = c.subcycle_max;
+  const Controls& c = model_.controls;
   if (elements_.oversteps() > s.oversteps) {
     s.oversteps = elements_.oversteps();
     s.plain_intervals = kCooldown;
   }
   const bool cooling = s.plain_intervals > 0;
   s.plain_intervals -= cooling ? 1 : 0;
-  const bool plain = t_ + most * s.dt_half >= c.end_time_ms * (1.0 - 1.0e-12) ||
-                     (c.end_cycle != 0 && cycle_ + most > c.end_cycle) || cooling;
-  // An element may take m steps where m h stays below 0.9 of its own step, with its safety
-  // factor: room for its stiffening within the interval.
-  near_contact_.resize(v_.size(), 0);
+  const int most = c.subcycle_max;
+  return cooling || t_ + most * s.dt_half >= c.end_time_ms * (1.0 - 1.0e-12) ||
+         (c.end_cycle != 0 && cycle_ + most > c.end_cycle);
+}
+
+void ExplicitSolver::start_interval(Stepping& s) {
+  const Controls& c = model_.controls;
+  s.eroded_at_start = elements_.eroded_count();
+  if (!subcycling_.enabled()) {
+    return;
+  }
+  const bool plain = plain_interval(s);
   // The contact nodes that may touch a body within twice the interval, and the nodes of the
   // two rings of elements around them, step h; the others' elements allow the step they would
   // have if struck at twice the closing speed (a penalty-contact node's rebound).
+  near_contact_.resize(v_.size(), 0);
   double closing = 0.0;
   if (!plain) {
-    closing = bodies_.mark_near(x_, v_, 2.0 * most * s.dt_half, near_contact_);
+    closing = bodies_.mark_near(x_, v_, 2.0 * c.subcycle_max * s.dt_half, near_contact_);
     elements_.spread_to_elements(near_contact_);
     elements_.spread_to_elements(near_contact_);
   }
+  // An element may take m steps where m h stays below 0.9 of its own step times the safety
+  // factor: room for its stiffening within the interval.
   s.interval =
       subcycling_.start_interval(elements_, s.dt_half, 0.9 * c.time_step_safety, plain,
                                  cycle_ == 0 ? 0.0 : s.dt_previous, near_contact_, 2.0 * closing);
@@ -240,19 +245,24 @@ void ExplicitSolver::advance_velocities(double dt_n, Stepping& s) {
   conditions_.drive(t_, s.dt_half, u_, v_);
 }
 
+void ExplicitSolver::book_reaction(std::size_t n, double dt_n, const Vec3& v_before) {
+  const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
+  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
+  reaction_[n] = Vec3::Zero();
+  for (int d = 0; d < 3; ++d) {
+    if (conditions_.held(n, d)) {
+      reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before(d)) / dt_n - gravity(d)) + force_[n](d) -
+                        contact_force[n](d);
+    }
+  }
+}
+
 void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_before) {
   const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
   const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
-  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
   const std::array<double, 3> node_sums =
       chunked_sum<3>(node_count, [&](std::size_t n, std::array<double, 3>& sum) {
-        reaction_[n] = Vec3::Zero();
-        for (int d = 0; d < 3; ++d) {
-          if (conditions_.held(n, d)) {
-            reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt_n - gravity(d)) +
-                              force_[n](d) - contact_force[n](d);
-          }
-        }
+        book_reaction(n, dt_n, v_before[n]);
         const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
         sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
         sum[1] += force_[n].dot(v_mean);
@@ -276,7 +286,6 @@ void ExplicitSolver::book_energies(double dt_n, const std::vector<Vec3>& v_befor
 void ExplicitSolver::book_subcycled_energies(double dt_n, const Stepping& s) {
   const auto node_count = static_cast<std::ptrdiff_t>(v_.size());
   const Vec3 gravity = model_.controls.gravity_mm_per_ms2;
-  const std::vector<Vec3>& contact_force = bodies_.contact_force_N();
   const std::vector<Vec3>& v_before = s.v_before;
   // Each node updated now, over its own step (book_energies' terms).
   const std::array<double, 3> node_sums =
@@ -285,13 +294,7 @@ void ExplicitSolver::book_subcycled_energies(double dt_n, const Stepping& s) {
           return;
         }
         const double dt = node_dt_[n];
-        reaction_[n] = Vec3::Zero();
-        for (int d = 0; d < 3; ++d) {
-          if (conditions_.held(n, d)) {
-            reaction_[n](d) = mass_[n] * ((v_[n](d) - v_before[n](d)) / dt - gravity(d)) +
-                              force_[n](d) - contact_force[n](d);
-          }
-        }
+        book_reaction(n, dt, v_before[n]);
         const Vec3 v_mean = 0.5 * (v_before[n] + v_[n]);
         sum[0] += 0.5 * mass_[n] * v_mean.squaredNorm();
         sum[1] += dt * force_[n].dot(v_mean);

@@ -191,11 +191,17 @@ private:
   bool start_run(Stepping& s);
   /// 0a: a subcycling interval's multiples and length, at its start (subcycling.hpp).
   void start_interval(Stepping& s);
+  /// Whether the interval starting now runs without subcycling: the run's last steps, and the
+  /// cooldown after an overstep (which it counts down).
+  bool plain_interval(Stepping& s) const;
   /// 1: the half-step velocities of the nodes and bodies, the boundary conditions; with
   /// subcycling, of the nodes the phase updates, each with its own step.
   void advance_velocities(double dt_n, Stepping& s);
   /// 2: the reactions and the energies of the step.
   void book_energies(double dt_n, const std::vector<tensor::Vec3>& v_before);
+  /// Node n's reaction R = m a + f_int - f_contact on its held dofs, a from its half-step
+  /// velocities around a step of dt_n.
+  void book_reaction(std::size_t n, double dt_n, const tensor::Vec3& v_before);
   /// 2, with subcycling: each node's and element's work over its own step, the kinetic energy
   /// at the interval's start, where every node has updated (the rows' energies then).
   void book_subcycled_energies(double dt_n, const Stepping& s);
