@@ -195,6 +195,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, BadCaseFile,
     ::testing::Values(BadCase{"case_bad_type.yaml", 8, "rate_per_s", "found 'fast'"},
                       BadCase{"case_bad_range.yaml", 12, "time_step_safety", "[0.01, 1]"},
+                      BadCase{"case_bad_subcycle.yaml", 21, "subcycle_max", "1 (off), 2 or 4"},
                       BadCase{"case_unknown_key.yaml", 10, "mesh_size", "unknown key"},
                       BadCase{"case_missing_key.yaml", 1, "hourglass_form", "found it missing"},
                       BadCase{"case_bad_setup.yaml", 5, "setup", "one of single-element"},
