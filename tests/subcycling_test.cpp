@@ -148,6 +148,35 @@ TEST(Subcycling, TwoMaterialBarKeepsItsWaveItsReflectionAndItsEnergy) {
   EXPECT_NEAR(b.kinetic, a.kinetic, 0.01 * a.kinetic);
 }
 
+TEST(Subcycling, KeepsTheStatesOfTheElementsBetweenTheirUpdates) {
+  // A viscoelastic soft part (short-time shear modulus twice the long-time one, decay 50 /ms),
+  // last in element order: its elements update every fourth slot and must find their own
+  // state at each update, the last ones of the element loop included. Their stresses at the
+  // end agree with the single step's.
+  const auto viscous = [](Model m) {
+    m.materials.back() =
+        material::LinearViscoelastic({"soft", "test", kRho, kSoftK, 2.0 * kSoftG, kSoftG, 50.0});
+    return m;
+  };
+  const Model single_model = viscous(two_material_bar(1, 10.0, 1));
+  const Model sub_model = viscous(two_material_bar(1, 10.0, 4));
+  ExplicitSolver single(single_model);
+  ExplicitSolver sub(sub_model);
+  ASSERT_EQ(single.run([](const HistoryRow&) {}).reason, RunEnd::Reason::end_time);
+  ASSERT_EQ(sub.run([](const HistoryRow&) {}).reason, RunEnd::Reason::end_time);
+  EXPECT_LT(sub.element_updates(), single.element_updates() / 2);
+  // Where the wave has passed (z 10-25 mm): the axial stress, element by element.
+  const double scale = std::abs(single.cauchy_MPa()[60](2, 2));
+  ASSERT_GT(scale, 0.0);
+  double worst = 0.0;
+  for (std::size_t e = 40; e < 100; ++e) {
+    worst = std::max(worst, std::abs(sub.cauchy_MPa()[e](2, 2) - single.cauchy_MPa()[e](2, 2)));
+  }
+  test::Worst stress("subcycled viscoelastic bar: axial stress vs the single step's");
+  stress.relative(worst + scale, scale);
+  EXPECT_LT(worst, 0.05 * scale);
+}
+
 TEST(Subcycling, ChangesNoBitWhereEveryElementAllowsTheSameStep) {
   // One material: every element allows the run's step and no more, so every node and element
   // steps h and the run is the plain central difference, bit for bit.

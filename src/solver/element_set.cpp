@@ -124,13 +124,18 @@ void ElementSet::node_multiples(double h_ms, double limit, int max_multiple, dou
     }
     allowed[e] = static_cast<std::uint8_t>(m);
   }
+  // A node of no live element takes 1: nothing to gain, and a run whose live elements all
+  // allow 1 stays the plain central difference.
   const std::size_t nodes = incidence_start_.size() - 1;
   out.assign(nodes, static_cast<std::uint8_t>(max_multiple));
   for (std::size_t n = 0; n < nodes; ++n) {
+    bool live = false;
     for (int k = incidence_start_[n]; k < incidence_start_[n + 1]; ++k) {
       const auto e = static_cast<std::size_t>(incidence_[static_cast<std::size_t>(k)].first);
       out[n] = std::min(out[n], allowed[e]);
+      live = live || std::isfinite(element_step_[e]);
     }
+    out[n] = live ? out[n] : std::uint8_t{1};
   }
 }
 
@@ -194,6 +199,9 @@ int ElementSet::level_due(int phase) const {
 std::size_t ElementSet::work_begin(int thread, int threads, int level) const {
   if (due_cost_start_.empty()) {
     return states_.work_begin(thread, threads);
+  }
+  if (thread == threads) { // the last thread's end: every item, the trailing ones not due too
+    return states_.work().size();
   }
   const std::vector<long>& start = due_cost_start_[static_cast<std::size_t>(level)];
   const long target = start.back() * thread / threads;

@@ -82,7 +82,7 @@ public:
   // partition).
   /// Each node's multiple of the step h: the largest power of two up to max_multiple that
   /// every element of the node allows, m h <= limit times the element's stable step in its
-  /// last update (max_multiple for a node of no live element). With strike_speed > 0 (an
+  /// last update (1 for a node of no live element). With strike_speed > 0 (an
   /// impactor closing in at that speed, mm/ms), the step it would have if struck: its bulk
   /// viscosity at L |div v| = strike_speed, s / (q + sqrt(q^2 + 1)) with q = linear +
   /// quadratic strike_speed / c and c its reference step length over s.

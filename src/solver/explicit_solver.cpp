@@ -393,7 +393,9 @@ RunEnd ExplicitSolver::run(const std::function<void(const HistoryRow&)>& on_hist
     return fail();
   }
   on_history(history_row());
-  while (t_ < c.end_time_ms * (1.0 - 1.0e-12) && (c.end_cycle == 0 || cycle_ < c.end_cycle)) {
+  // With subcycling, the end cycle is met at an interval's end (every node at one time).
+  while (t_ < c.end_time_ms * (1.0 - 1.0e-12) &&
+         (c.end_cycle == 0 || cycle_ < c.end_cycle || !s.interval_start())) {
     if (!(s.dt_half >= c.min_time_step_ms)) {
       failure_ = fmt::format("stable time step {:.3g} ms below the floor {:.3g} ms at t = {:.6g} "
                              "ms (cycle {}); hint: a badly distorted or nearly failed element",
