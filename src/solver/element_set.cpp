@@ -155,11 +155,15 @@ void ElementSet::set_multiples(const std::vector<std::uint8_t>& node_multiple) {
   const std::vector<ElementStates::WorkItem>& work = states_.work();
   max_level_ = 0;
   for (std::size_t i = 0; i < work.size(); ++i) {
+    // The smallest and the largest multiple of the item's nodes.
     int m = 255;
+    int span = 1;
     const std::size_t last = work[i].first + (work[i].packed ? tensor::kLanes : 1);
     for (std::size_t e = work[i].first; e < last; ++e) {
       for (const int n : elements_[e].nodes) {
-        m = std::min(m, static_cast<int>(node_multiple[static_cast<std::size_t>(n)]));
+        const int node = node_multiple[static_cast<std::size_t>(n)];
+        m = std::min(m, node);
+        span = std::max(span, node);
       }
     }
     int level = 0;
@@ -167,12 +171,6 @@ void ElementSet::set_multiples(const std::vector<std::uint8_t>& node_multiple) {
       ++level;
     }
     item_level_[i] = static_cast<std::uint8_t>(level);
-    int span = 1;
-    for (std::size_t e = work[i].first; e < last; ++e) {
-      for (const int n : elements_[e].nodes) {
-        span = std::max(span, static_cast<int>(node_multiple[static_cast<std::size_t>(n)]));
-      }
-    }
     item_span_[i] = static_cast<std::uint8_t>(span);
     std::fill(element_level_.begin() + static_cast<std::ptrdiff_t>(work[i].first),
               element_level_.begin() + static_cast<std::ptrdiff_t>(last),
