@@ -89,10 +89,7 @@ std::array<double, 2> ElementSet::subcycled_step_energies(double step_ms, double
                           if (element_elapsed_[e] < 0.0) { // not updated in the last forces()
                             return;
                           }
-                          const double next =
-                              element_level_[e] == 0
-                                  ? step_ms
-                                  : static_cast<double>(1 << element_level_[e]) * slot_ms;
+                          const double next = level_step(element_level_[e], step_ms, slot_ms);
                           const double dt = 0.5 * (element_elapsed_[e] + next);
                           element_elapsed_[e] = -1.0;
                           sum[0] += dt * element_hourglass_power_[e];
@@ -367,8 +364,7 @@ double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
   std::array<double, 8> level_dt{};
   step_factors_.clear();
   for (int level = 0; level <= max_level_; ++level) {
-    level_dt[static_cast<std::size_t>(level)] =
-        level == 0 ? step_ms : static_cast<double>(1 << level) * slot_ms;
+    level_dt[static_cast<std::size_t>(level)] = level_step(level, step_ms, slot_ms);
     for (const material::Material& m : materials_) {
       step_factors_.push_back(material::step_factors(m, level_dt[static_cast<std::size_t>(level)]));
     }

@@ -284,6 +284,11 @@ private:
   [[nodiscard]] bool overstepped(std::size_t item, double slot_ms, double stable) const {
     return item_span_[item] > 1 && static_cast<double>(item_span_[item]) * slot_ms > stable;
   }
+  /// The step of an update at `level`: the cycle's step_ms at level 0, else 2^level times the
+  /// slot's step slot_ms.
+  [[nodiscard]] static double level_step(int level, double step_ms, double slot_ms) {
+    return level == 0 ? step_ms : static_cast<double>(1 << level) * slot_ms;
+  }
   std::vector<std::uint8_t> element_level_;
   int max_level_ = 0;
   std::vector<std::vector<long>> due_cost_start_;

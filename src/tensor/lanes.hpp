@@ -21,7 +21,10 @@ namespace dermadyn::tensor {
 
 /// Points per packed batch: eight doubles fill one AVX-512 register or two AVX2 ones.
 inline constexpr std::size_t kLanes = 8;
-using Lanes = std::array<double, kLanes>;
+/// A batch's eight doubles on one 64-byte cache line: a packed load or store never splits
+/// across two lines, wherever the compiler puts the batch (a stack frame a few bytes over made
+/// hex8_gradient_lanes 60 % slower, its stores split).
+struct alignas(64) Lanes : std::array<double, kLanes> {};
 
 /// e^x for -700 < x < 700 (the caller checks the range), without a table so that a packed
 /// loop needs no gather: x = k ln2 + r with |r| <= ln2/2 (fdlibm's split of ln 2, k ln2_hi
