@@ -323,10 +323,9 @@ void ElementSet::start_states(const Model& model) {
       std::copy_n(normals_[e].data(), 3, initial.begin() + static_cast<std::ptrdiff_t>(at));
     }
     for (int p = 0; p < (elements_[e].quadrature >= 0 ? 8 : 1); ++p) {
-      states_.set(states_.old_states(), e, p, initial);
+      states_.initialise(e, p, initial);
     }
   }
-  states_.start();
   item_level_.assign(states_.work().size(), 0);
   item_span_.assign(states_.work().size(), 1);
 }
@@ -361,6 +360,7 @@ double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
   std::string message;
   // The items of level 0 step step_ms, those of level L 2^L times slot_ms.
   const int due = level_due(phase);
+  last_due_ = due;
   std::array<double, 8> level_dt{};
   step_factors_.clear();
   for (int level = 0; level <= max_level_; ++level) {
@@ -386,7 +386,6 @@ double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
          i < end; ++i) {
       const ElementStates::WorkItem& item = states_.work()[i];
       if (!item_due(i, due)) { // a subcycled item between its updates
-        states_.keep(i);
         continue;
       }
       const double item_dt = level_dt[item_level_[i]];
@@ -448,13 +447,21 @@ double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
   return stable;
 }
 
+void ElementSet::swap_states() {
+  for (std::size_t i = 0; i < item_level_.size(); ++i) {
+    if (item_due(i, last_due_)) {
+      states_.advance(i);
+    }
+  }
+}
+
 std::vector<double> ElementSet::point_state(std::size_t e, int point) const {
   const material::Material& mat = materials_[static_cast<std::size_t>(elements_.at(e).material)];
   if (point < 0 || point >= (elements_[e].quadrature >= 0 ? 8 : 1)) {
     throw std::out_of_range(fmt::format("element {} has no point {}", e, point));
   }
   std::vector<double> out(material::state_layout(mat).size());
-  states_.get(states_.old_states(), e, elements_[e].quadrature >= 0 ? point : -1, out);
+  states_.get(states_.start_of(e), e, elements_[e].quadrature >= 0 ? point : -1, out);
   return out;
 }
 
@@ -471,19 +478,18 @@ std::optional<std::string> ElementSet::law_update(std::size_t e, int point, cons
     const material::StepFactors& factors = step_factors_[element_level_[e] * materials_.size() +
                                                          static_cast<std::size_t>(ref.material)];
     if (states_.storage(e) == ElementStates::Storage::own) {
-      const std::size_t offset = states_.own_offset(e, point, size);
-      r = material::update(mat, F, factors,
-                           std::span<const double>(states_.old_states()).subspan(offset, size),
-                           std::span<double>(states_.new_states()).subspan(offset, size));
+      const std::size_t at = static_cast<std::size_t>(std::max(point, 0)) * size;
+      r = material::update(mat, F, factors, std::span<const double>(states_.start_of(e) + at, size),
+                           std::span<double>(states_.step_of(e) + at, size));
     } else { // a lane of an interleaved group: through copies (the packed law's fallback)
       thread_local std::vector<double> old_state;
       thread_local std::vector<double> new_state;
       old_state.resize(size);
       new_state.resize(size);
-      states_.get(states_.old_states(), e, point, old_state);
-      states_.get(states_.new_states(), e, point, new_state);
+      states_.get(states_.start_of(e), e, point, old_state);
+      states_.get(states_.step_of(e), e, point, new_state);
       r = material::update(mat, F, factors, old_state, new_state);
-      states_.set(states_.new_states(), e, point, new_state);
+      states_.set(states_.step_of(e), e, point, new_state);
     }
   } catch (const std::domain_error& err) {
     return fmt::format("{}: {} at t = {:.6g} ms", where(), err.what(), t_);

@@ -62,8 +62,9 @@ public:
                 const std::vector<tensor::Vec3>& x0, double t_ms, double step_ms, double slot_ms,
                 int phase, double& eroded_mJ);
   [[nodiscard]] const std::optional<std::string>& failure() const { return failure_; }
-  /// The step's material states become the next step's start.
-  void swap_states() { states_.swap(); }
+  /// The material states of the elements the last forces() updated become their next
+  /// step's start.
+  void swap_states();
   /// The nodal internal forces: each node's element forces summed in element order.
   void gather(std::vector<tensor::Vec3>& force) const;
   /// The step's hourglass and bulk viscosity powers (W), summed in element order; books each
@@ -291,6 +292,7 @@ private:
   }
   std::vector<std::uint8_t> element_level_;
   int max_level_ = 0;
+  int last_due_ = 0; ///< the level the last forces() updated (level_due)
   std::vector<std::vector<long>> due_cost_start_;
   /// Each element's interval up to its last update (its law's step then), ms; -1 once that
   /// update's energies are booked (subcycled_step_energies).

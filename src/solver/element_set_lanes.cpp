@@ -414,8 +414,7 @@ bool ElementSet::packed_lanes(std::size_t e, const material::LaneKinematics& k,
   const auto material = static_cast<std::size_t>(elements_[e].material);
   const std::size_t factors = element_level_[e] * materials_.size() + material;
   return material::update_lanes(materials_[material], step_factors_[factors].prony, k,
-                                states_.old_states().data() + states_.offset(e),
-                                states_.new_states().data() + states_.offset(e), r);
+                                states_.start_of(e), states_.step_of(e), r);
 }
 
 void ElementSet::prepare_packed(std::size_t i, std::size_t count, PackedLanes& run) const {
@@ -519,10 +518,8 @@ void ElementSet::prefetch_batch(std::size_t next, std::size_t material) const {
   // the dozen the element loop walks: asked for a batch ahead.
   if (next + kLanes <= elements_.size()) {
     const std::size_t size = material::state_layout(materials_[material]).size();
-    prefetch_lines(states_.old_states().data() + states_.offset(next),
-                   kLanes * size * sizeof(double), false);
-    prefetch_lines(states_.new_states().data() + states_.offset(next),
-                   kLanes * size * sizeof(double), true);
+    prefetch_lines(states_.start_of(next), kLanes * size * sizeof(double), false);
+    prefetch_lines(states_.step_of(next), kLanes * size * sizeof(double), true);
     prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
     prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
   }
@@ -608,10 +605,8 @@ bool ElementSet::packed_selective(std::size_t e, const Hex8Gradient& g, const Se
     if (states_.storage(e + 1) == ElementStates::Storage::point_lanes) {
       const std::size_t size =
           kLanes * material::state_layout(materials_[elements_[e + 1].material]).size();
-      prefetch_lines(states_.old_states().data() + states_.offset(e + 1), size * sizeof(double),
-                     false);
-      prefetch_lines(states_.new_states().data() + states_.offset(e + 1), size * sizeof(double),
-                     true);
+      prefetch_lines(states_.start_of(e + 1), size * sizeof(double), false);
+      prefetch_lines(states_.step_of(e + 1), size * sizeof(double), true);
     }
   }
   const double j_bar = g.volume_mm3 / reference_[e].volume_mm3;

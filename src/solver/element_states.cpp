@@ -14,7 +14,9 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
     offset_.push_back(offset);
     offset += e.state_size * static_cast<std::size_t>(e.points);
   }
-  old_.resize(offset);
+  copies_[0].resize(offset);
+  copies_[1].resize(offset);
+  current_.assign(ne, 0);
   // Packed batches: kLanes one-point elements of one block in a row whose law has a packed
   // kernel (their states then sit one after the other); the rest one by one.
   const auto packable = [&](std::size_t e) {
@@ -30,13 +32,11 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
   }
   work_cost_start_.assign(1, 0);
   for (const WorkItem& item : work_) {
-    work_state_start_.push_back(offset_[item.first]);
     const long cost = item.packed                       ? static_cast<long>(tensor::kLanes)
                       : elements[item.first].points > 1 ? 8
                                                         : 2;
     work_cost_start_.push_back(work_cost_start_.back() + cost);
   }
-  work_state_start_.push_back(offset);
   // The states the packed law reads as one group are interleaved: a batch's elements, and the
   // points of a selective element whose law has a packed kernel.
   storage_.assign(ne, Storage::own);
@@ -55,37 +55,40 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
   }
 }
 
-void ElementStates::keep(std::size_t item) {
-  const auto begin = static_cast<std::ptrdiff_t>(work_state_start_[item]);
-  const auto end = static_cast<std::ptrdiff_t>(work_state_start_[item + 1]);
-  std::copy(old_.begin() + begin, old_.begin() + end, new_.begin() + begin);
-}
-
-std::size_t ElementStates::own_offset(std::size_t e, int point, std::size_t size) const {
-  return offset_[e] + static_cast<std::size_t>(std::max(point, 0)) * size;
-}
-
-void ElementStates::get(const std::vector<double>& states, std::size_t e, int point,
-                        std::span<double> out) const {
-  if (storage_[e] == Storage::own) {
-    const auto at = static_cast<std::ptrdiff_t>(own_offset(e, point, out.size()));
-    std::copy_n(states.begin() + at, out.size(), out.begin());
-  } else {
-    material::lane_state_get(
-        states.data() + offset_[e],
-        storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e], out);
+void ElementStates::advance(std::size_t item) {
+  const WorkItem& w = work_[item];
+  const std::size_t end = w.first + (w.packed ? tensor::kLanes : 1);
+  for (std::size_t e = w.first; e < end; ++e) {
+    current_[e] ^= 1U;
   }
 }
 
-void ElementStates::set(std::vector<double>& states, std::size_t e, int point,
-                        std::span<const double> in) const {
+void ElementStates::get(const double* group, std::size_t e, int point,
+                        std::span<double> out) const {
   if (storage_[e] == Storage::own) {
-    const auto at = static_cast<std::ptrdiff_t>(own_offset(e, point, in.size()));
-    std::copy(in.begin(), in.end(), states.begin() + at);
+    std::copy_n(group + static_cast<std::size_t>(std::max(point, 0)) * out.size(), out.size(),
+                out.begin());
+  } else {
+    material::lane_state_get(
+        group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],
+        out);
+  }
+}
+
+void ElementStates::set(double* group, std::size_t e, int point, std::span<const double> in) const {
+  if (storage_[e] == Storage::own) {
+    std::copy(in.begin(), in.end(),
+              group + static_cast<std::size_t>(std::max(point, 0)) * in.size());
   } else {
     material::lane_state_set(
-        states.data() + offset_[e],
-        storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e], in);
+        group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],
+        in);
+  }
+}
+
+void ElementStates::initialise(std::size_t e, int point, std::span<const double> in) {
+  for (std::vector<double>& copy : copies_) {
+    set(copy.data() + offset_[e], e, point, in);
   }
 }
 

@@ -5,9 +5,12 @@
 /// tensor::kLanes of one block, their states interleaved as the packed law reads them
 /// (material::lane_state_index); a selectively reduced element whose law has one keeps its
 /// eight points interleaved; every other element keeps its own state (its points one after
-/// the other). Two copies, the states at the start of the step and the ones the step writes,
-/// swapped each cycle.
+/// the other). Two copies: each element's states at the start of its step are in one, the
+/// ones the step writes go to the other, and which is which flips with each update of the
+/// element's work item (advance), so an item that a cycle does not update (time-step
+/// subcycling) costs nothing.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -42,28 +45,26 @@ public:
   ElementStates(std::span<const Element> elements, bool packed);
 
   [[nodiscard]] Storage storage(std::size_t e) const { return storage_[e]; }
-  /// Where element e's state (or its group's) starts in either copy.
-  [[nodiscard]] std::size_t offset(std::size_t e) const { return offset_[e]; }
-  /// Where point `point` (-1: the one point) of an own-storage element's state of `size`
-  /// doubles per point starts.
-  [[nodiscard]] std::size_t own_offset(std::size_t e, int point, std::size_t size) const;
-  /// Point `point` (-1: the one point) of element e's state in `states` (a copy), out and in.
-  void get(const std::vector<double>& states, std::size_t e, int point,
-           std::span<double> out) const;
-  void set(std::vector<double>& states, std::size_t e, int point, std::span<const double> in) const;
-
-  /// The states at the start of the step, and those the step writes.
-  [[nodiscard]] std::vector<double>& old_states() { return old_; }
-  [[nodiscard]] const std::vector<double>& old_states() const { return old_; }
-  [[nodiscard]] std::vector<double>& new_states() { return new_; }
-  [[nodiscard]] const std::vector<double>& new_states() const { return new_; }
-  /// After the initial states are set in old_states(): the step's copy starts equal.
-  void start() { new_ = old_; }
-  /// The step's states become the next step's start.
-  void swap() { old_.swap(new_); }
-  /// Work item i's states carried unchanged into the step's copy: an item the step does not
-  /// update (time-step subcycling), whose state the swap must still find.
-  void keep(std::size_t item);
+  /// Element e's state group (its batch's, for a batch_lane element) at the start of its step,
+  /// and in the copy that step writes.
+  [[nodiscard]] const double* start_of(std::size_t e) const {
+    return copies_[current_[e]].data() + offset_[e];
+  }
+  [[nodiscard]] double* step_of(std::size_t e) {
+    return copies_[current_[e] ^ 1U].data() + offset_[e];
+  }
+  [[nodiscard]] const double* step_of(std::size_t e) const {
+    return copies_[current_[e] ^ 1U].data() + offset_[e];
+  }
+  /// Point `point` (-1: the one point) of element e's state in its group at `group` (start_of
+  /// or step_of), out and in.
+  void get(const double* group, std::size_t e, int point, std::span<double> out) const;
+  void set(double* group, std::size_t e, int point, std::span<const double> in) const;
+  /// Point `point`'s initial state, in both copies.
+  void initialise(std::size_t e, int point, std::span<const double> in);
+  /// Work item i's step states become the start of its next step (after its update; an item
+  /// not updated keeps its start).
+  void advance(std::size_t item);
 
   [[nodiscard]] const std::vector<WorkItem>& work() const { return work_; }
   /// The first work item of `thread` of `threads` (threads: work().size()): contiguous runs of
@@ -79,13 +80,10 @@ private:
   std::vector<std::size_t> offset_;
   std::vector<Storage> storage_;
   std::vector<std::uint8_t> lane_; ///< the batch lane of a batch_lane element
-  std::vector<double> old_;
-  std::vector<double> new_;
+  std::array<std::vector<double>, 2> copies_;
+  std::vector<std::uint8_t> current_; ///< each element's copy at the start of its step
   std::vector<WorkItem> work_;
   std::vector<long> work_cost_start_; ///< cumulative cost, one more entry than work_
-  /// Where each work item's states start in either copy, one more entry than work_ (an item's
-  /// states are one run: its elements' states follow one another).
-  std::vector<std::size_t> work_state_start_;
 };
 
 } // namespace dermadyn::solver
