@@ -18,6 +18,16 @@ namespace {
 using tensor::Mat3;
 using tensor::Vec3;
 
+/// V / sqrt(2 sum |b_a|^2): the length whose ratio to the stable step is the wave speed
+/// (stable_step's bound without bulk viscosity).
+double reference_step_length(const Hex8Gradient& g) {
+  double bb = 0.0;
+  for (const Vec3& b : g.b) {
+    bb += b.squaredNorm();
+  }
+  return g.volume_mm3 / std::sqrt(2.0 * bb);
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// True when a law of the model has a material normal (the transversely isotropic skin).
@@ -105,12 +115,7 @@ void ElementSet::node_multiples(double h_ms, double limit, int max_multiple, dou
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     double step = element_step_[e];
     if (strike_speed > 0.0 && std::isfinite(step)) {
-      const Hex8Gradient& g = reference_[e];
-      double bb = 0.0;
-      for (const Vec3& b : g.b) {
-        bb += b.squaredNorm();
-      }
-      const double wave = g.volume_mm3 / std::sqrt(2.0 * bb) / step;
+      const double wave = reference_length_[e] / step;
       const double q = controls_.bulk_viscosity_linear +
                        controls_.bulk_viscosity_quadratic * strike_speed / wave;
       step /= q + std::sqrt(q * q + 1.0);
@@ -261,6 +266,7 @@ void ElementSet::reference_geometry(const Model& model, std::vector<double>& mas
       x[a] = model.mesh.coordinates_mm[static_cast<std::size_t>(elements_[e].nodes[a])];
     }
     reference_.push_back(hex8_gradient(x));
+    reference_length_.push_back(reference_step_length(reference_.back()));
     if (layer_normals) {
       const Vec3 n = layer_normal(x);
       if (n == Vec3::Zero()) {

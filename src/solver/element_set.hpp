@@ -264,6 +264,8 @@ private:
   std::vector<ElementRef> elements_;
   ElementStates states_; ///< the material states and the element loop's work split
   std::vector<Hex8Gradient> reference_;
+  /// Each element's reference step length V0 / sqrt(2 sum |b0_a|^2) (node_multiples).
+  std::vector<double> reference_length_;
   std::vector<Hex8Quadrature> quadrature_;
   /// quadrature_ with the eight points as lanes: dN/dX as [node][direction][point] and the
   /// points' reference volumes, in one block for packed_selective.
