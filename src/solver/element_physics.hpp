@@ -49,15 +49,18 @@ struct BulkViscosity {
                  : coefficient * rho * c * c * bb / (8.0 * volume) * dt_ms;
 }
 
-/// The element's stable step from its own eigenvalue bound (FB 1981 eq. 55:
-/// omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2), i.e. the length V / sqrt(2 sum|b_a|^2), 1/sqrt(3)
-/// of a cube's edge, over the wave speed raised by the bulk viscosity. LS-DYNA's
-/// V / (largest face area) overestimates it by sqrt(3) and lets free corners of a mesh go
-/// unstable (tests/solver_test.cpp, colliding blocks).
+/// The element's step length from its own eigenvalue bound (FB 1981 eq. 55:
+/// omega_max^2 <= 8 c^2 sum|b_a|^2 / V^2): V / sqrt(2 sum|b_a|^2), 1/sqrt(3) of a cube's edge.
+/// LS-DYNA's V / (largest face area) overestimates it by sqrt(3) and lets free corners of a
+/// mesh go unstable (tests/solver_test.cpp, colliding blocks).
+[[gnu::always_inline]] inline double step_length(double volume, double bb) {
+  return volume / std::sqrt(2.0 * bb);
+}
+
+/// The stable step: the step length over the wave speed raised by the bulk viscosity.
 [[gnu::always_inline]] inline double stable_step(double volume, double bb, double bulk_speed,
                                                  double wave) {
-  const double step_length = volume / std::sqrt(2.0 * bb);
-  return step_length / (bulk_speed + std::sqrt(bulk_speed * bulk_speed + wave * wave));
+  return step_length(volume, bb) / (bulk_speed + std::sqrt(bulk_speed * bulk_speed + wave * wave));
 }
 
 } // namespace dermadyn::solver

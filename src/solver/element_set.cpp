@@ -18,14 +18,13 @@ namespace {
 using tensor::Mat3;
 using tensor::Vec3;
 
-/// V / sqrt(2 sum |b_a|^2): the length whose ratio to the stable step is the wave speed
-/// (stable_step's bound without bulk viscosity).
-double reference_step_length(const Hex8Gradient& g) {
+/// sum |b_a|^2 of a gradient, node by node.
+double gradient_squares(const Hex8Gradient& g) {
   double bb = 0.0;
   for (const Vec3& b : g.b) {
     bb += b.squaredNorm();
   }
-  return g.volume_mm3 / std::sqrt(2.0 * bb);
+  return bb;
 }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -266,7 +265,8 @@ void ElementSet::reference_geometry(const Model& model, std::vector<double>& mas
       x[a] = model.mesh.coordinates_mm[static_cast<std::size_t>(elements_[e].nodes[a])];
     }
     reference_.push_back(hex8_gradient(x));
-    reference_length_.push_back(reference_step_length(reference_.back()));
+    reference_length_.push_back(
+        step_length(reference_.back().volume_mm3, gradient_squares(reference_.back())));
     if (layer_normals) {
       const Vec3 n = layer_normal(x);
       if (n == Vec3::Zero()) {
@@ -453,7 +453,7 @@ double ElementSet::element_forces(double step_ms, double slot_ms, int phase) {
   return stable;
 }
 
-void ElementSet::swap_states() {
+void ElementSet::advance_states() {
   for (std::size_t i = 0; i < item_level_.size(); ++i) {
     if (item_due(i, last_due_)) {
       states_.advance(i);
@@ -484,7 +484,7 @@ std::optional<std::string> ElementSet::law_update(std::size_t e, int point, cons
     const material::StepFactors& factors = step_factors_[element_level_[e] * materials_.size() +
                                                          static_cast<std::size_t>(ref.material)];
     if (states_.storage(e) == ElementStates::Storage::own) {
-      const std::size_t at = static_cast<std::size_t>(std::max(point, 0)) * size;
+      const std::size_t at = ElementStates::own_point_offset(point, size);
       r = material::update(mat, F, factors, std::span<const double>(states_.start_of(e) + at, size),
                            std::span<double>(states_.step_of(e) + at, size));
     } else { // a lane of an interleaved group: through copies (the packed law's fallback)
@@ -618,10 +618,7 @@ std::optional<std::string> ElementSet::element_force(std::size_t e, double mater
     divergence += v[a].dot(g.b[a]);
   }
   divergence /= g.volume_mm3;
-  double bb = 0.0;
-  for (const Vec3& b : g.b) {
-    bb += b.squaredNorm();
-  }
+  const double bb = gradient_squares(g);
   const double wave = r.wave_speed_mm_per_ms;
   const bool compressing = compressing_beyond_rest(divergence, wave, g.volume_mm3, bb);
   const double length = compressing ? characteristic_length(x, g.volume_mm3) : 0.0;

@@ -64,7 +64,7 @@ public:
   [[nodiscard]] const std::optional<std::string>& failure() const { return failure_; }
   /// The material states of the elements the last forces() updated become their next
   /// step's start.
-  void swap_states();
+  void advance_states();
   /// The nodal internal forces: each node's element forces summed in element order.
   void gather(std::vector<tensor::Vec3>& force) const;
   /// The step's hourglass and bulk viscosity powers (W), summed in element order; books each

@@ -66,8 +66,7 @@ void ElementStates::advance(std::size_t item) {
 void ElementStates::get(const double* group, std::size_t e, int point,
                         std::span<double> out) const {
   if (storage_[e] == Storage::own) {
-    std::copy_n(group + static_cast<std::size_t>(std::max(point, 0)) * out.size(), out.size(),
-                out.begin());
+    std::copy_n(group + own_point_offset(point, out.size()), out.size(), out.begin());
   } else {
     material::lane_state_get(
         group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],
@@ -77,8 +76,7 @@ void ElementStates::get(const double* group, std::size_t e, int point,
 
 void ElementStates::set(double* group, std::size_t e, int point, std::span<const double> in) const {
   if (storage_[e] == Storage::own) {
-    std::copy(in.begin(), in.end(),
-              group + static_cast<std::size_t>(std::max(point, 0)) * in.size());
+    std::copy(in.begin(), in.end(), group + own_point_offset(point, in.size()));
   } else {
     material::lane_state_set(
         group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],

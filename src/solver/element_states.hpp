@@ -56,6 +56,11 @@ public:
   [[nodiscard]] const double* step_of(std::size_t e) const {
     return copies_[current_[e] ^ 1U].data() + offset_[e];
   }
+  /// Where point `point` (-1: the one point) of an own-storage element's state of `size`
+  /// doubles per point starts in its group.
+  [[nodiscard]] static std::size_t own_point_offset(int point, std::size_t size) {
+    return static_cast<std::size_t>(point < 0 ? 0 : point) * size;
+  }
   /// Point `point` (-1: the one point) of element e's state in its group at `group` (start_of
   /// or step_of), out and in.
   void get(const double* group, std::size_t e, int point, std::span<double> out) const;

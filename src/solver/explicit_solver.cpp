@@ -127,7 +127,7 @@ double ExplicitSolver::element_forces(double step_ms, double slot_ms, int phase)
     failure_ = elements_.failure();
     return 0.0;
   }
-  elements_.swap_states();
+  elements_.advance_states();
   elements_.gather(force_);
   return stable;
 }
