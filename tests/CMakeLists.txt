@@ -9,7 +9,7 @@ add_executable(dermadyn_tests
   data_test.cpp fit_test.cpp sam_test.cpp study_test.cpp validate_test.cpp size_limit_test.cpp
   field_writer_test.cpp through_thickness_test.cpp lsdyna_deck_test.cpp risk_test.cpp
   lsdyna_import_test.cpp setup_keys_test.cpp reduce_test.cpp thin_test.cpp
-  uncertainty_test.cpp record_errors_test.cpp subcycling_test.cpp)
+  uncertainty_test.cpp record_errors_test.cpp subcycling_test.cpp element_states_test.cpp)
 target_include_directories(dermadyn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dermadyn_tests PRIVATE dermadyn_cases dermadyn_calibrate dermadyn_io dermadyn_solver dermadyn_data dermadyn_fit dermadyn_study dermadyn_validate
   GTest::gtest_main)

@@ -514,14 +514,18 @@ bool ElementSet::packed_forces(std::size_t first, const PackedLanes& run, std::s
 }
 
 void ElementSet::prefetch_batch(std::size_t next, std::size_t material) const {
-  // The next batch's state, forces and stresses, streams the hardware prefetcher loses among
-  // the dozen the element loop walks: asked for a batch ahead.
+  // The next batch's state, forces, stresses, hourglass stresses, energies and densities,
+  // streams the hardware prefetcher loses among the dozen the element loop walks: asked for a
+  // batch ahead (the density and energy loads were the packed element's two largest stalls).
   if (next + kLanes <= elements_.size()) {
     const std::size_t size = material::state_layout(materials_[material]).size();
     prefetch_lines(states_.start_of(next), kLanes * size * sizeof(double), false);
     prefetch_lines(states_.step_of(next), kLanes * size * sizeof(double), true);
     prefetch_lines(&element_force_[next], kLanes * sizeof(element_force_[0]), true);
     prefetch_lines(&stress_[next], kLanes * sizeof(Mat3), true);
+    prefetch_lines(&hourglass_stress_[next], kLanes * sizeof(hourglass_stress_[0]), true);
+    prefetch_lines(&element_energy_[next], kLanes * sizeof(double), true);
+    prefetch_lines(&density_[next], kLanes * sizeof(double), false);
   }
 }
 

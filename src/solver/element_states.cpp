@@ -9,14 +9,6 @@ namespace dermadyn::solver {
 
 ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
   const std::size_t ne = elements.size();
-  std::size_t offset = 0;
-  for (const Element& e : elements) {
-    offset_.push_back(offset);
-    offset += e.state_size * static_cast<std::size_t>(e.points);
-  }
-  copies_[0].resize(offset);
-  copies_[1].resize(offset);
-  current_.assign(ne, 0);
   // Packed batches: kLanes one-point elements of one block in a row whose law has a packed
   // kernel (their states then sit one after the other); the rest one by one.
   const auto packable = [&](std::size_t e) {
@@ -45,7 +37,6 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
     for (std::size_t l = 0; item.packed && l < tensor::kLanes; ++l) {
       storage_[item.first + l] = Storage::batch_lane;
       lane_[item.first + l] = static_cast<std::uint8_t>(l);
-      offset_[item.first + l] = offset_[item.first];
     }
   }
   for (std::size_t e = 0; e < ne; ++e) {
@@ -53,6 +44,22 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
       storage_[e] = Storage::point_lanes;
     }
   }
+  // Each group's offset; an interleaved one rounded up to a multiple of kLanes doubles, so
+  // that in the cache-aligned copies its packed loads and stores each fill one line.
+  offset_.assign(ne, 0);
+  std::size_t offset = 0;
+  for (const WorkItem& item : work_) {
+    const Element& first = elements[item.first];
+    if (storage_[item.first] != Storage::own) {
+      offset = (offset + tensor::kLanes - 1) / tensor::kLanes * tensor::kLanes;
+    }
+    const std::size_t count = item.packed ? tensor::kLanes : 1;
+    std::fill_n(offset_.begin() + static_cast<std::ptrdiff_t>(item.first), count, offset);
+    offset += first.state_size * static_cast<std::size_t>(first.points) * count;
+  }
+  copies_[0].resize(offset);
+  copies_[1].resize(offset);
+  current_.assign(ne, 0);
 }
 
 void ElementStates::advance(std::size_t item) {
@@ -85,7 +92,7 @@ void ElementStates::set(double* group, std::size_t e, int point, std::span<const
 }
 
 void ElementStates::initialise(std::size_t e, int point, std::span<const double> in) {
-  for (std::vector<double>& copy : copies_) {
+  for (auto& copy : copies_) {
     set(copy.data() + offset_[e], e, point, in);
   }
 }

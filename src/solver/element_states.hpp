@@ -10,6 +10,8 @@
 /// element's work item (advance), so an item that a cycle does not update (time-step
 /// subcycling) costs nothing.
 
+#include "tensor/cache_aligned.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -85,7 +87,9 @@ private:
   std::vector<std::size_t> offset_;
   std::vector<Storage> storage_;
   std::vector<std::uint8_t> lane_; ///< the batch lane of a batch_lane element
-  std::array<std::vector<double>, 2> copies_;
+  /// The two copies; an interleaved group (a batch's, a selective element's points) starts a
+  /// cache line.
+  std::array<std::vector<double, tensor::CacheAligned<double>>, 2> copies_;
   std::vector<std::uint8_t> current_; ///< each element's copy at the start of its step
   std::vector<WorkItem> work_;
   std::vector<long> work_cost_start_; ///< cumulative cost, one more entry than work_
