@@ -7,6 +7,7 @@
 #include "material/law_lanes.hpp"
 #include "solver/element_physics.hpp"
 #include "solver/element_set.hpp"
+#include "tensor/cache_aligned.hpp"
 #include "tensor/fast_math.hpp"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ constexpr tensor::LaneMatrix kIdentityLanes = [] {
 /// Asks for the cache lines of [begin, begin + bytes), to read or to write.
 void prefetch_lines(const void* begin, std::size_t bytes, bool write) {
   const auto* p = static_cast<const char*>(begin);
-  for (std::size_t at = 0; at < bytes; at += 64) {
+  for (std::size_t at = 0; at < bytes; at += tensor::kCacheLineBytes) {
     if (write) {
       __builtin_prefetch(p + at, 1);
     } else {

@@ -46,6 +46,7 @@ ElementStates::ElementStates(std::span<const Element> elements, bool packed) {
   }
   // Each group's offset; an interleaved one rounded up to a multiple of kLanes doubles, so
   // that in the cache-aligned copies its packed loads and stores each fill one line.
+  static_assert(tensor::kLanes * sizeof(double) == tensor::kCacheLineBytes);
   offset_.assign(ne, 0);
   std::size_t offset = 0;
   for (const WorkItem& item : work_) {

@@ -10,7 +10,9 @@
 
 namespace dermadyn::tensor {
 
-inline constexpr std::size_t kCacheLine = 64;
+inline constexpr std::size_t kCacheLineBytes = 64;
+
+/// std::allocator for T, its blocks aligned to kCacheLineBytes.
 
 template <class T> struct CacheAligned {
   using value_type = T;
@@ -19,10 +21,10 @@ template <class T> struct CacheAligned {
   template <class U> constexpr explicit CacheAligned(const CacheAligned<U>& /*other*/) noexcept {}
 
   [[nodiscard]] T* allocate(std::size_t n) {
-    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kCacheLine}));
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kCacheLineBytes}));
   }
   void deallocate(T* p, std::size_t /*n*/) noexcept {
-    ::operator delete(p, std::align_val_t{kCacheLine});
+    ::operator delete (p, std::align_val_t{kCacheLineBytes});
   }
   template <class U> bool operator==(const CacheAligned<U>& /*other*/) const noexcept {
     return true;
