@@ -76,9 +76,7 @@ void ElementStates::get(const double* group, std::size_t e, int point,
   if (storage_[e] == Storage::own) {
     std::copy_n(group + own_point_offset(point, out.size()), out.size(), out.begin());
   } else {
-    material::lane_state_get(
-        group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],
-        out);
+    material::lane_state_get(group, lane_of(e, point), out);
   }
 }
 
@@ -86,9 +84,7 @@ void ElementStates::set(double* group, std::size_t e, int point, std::span<const
   if (storage_[e] == Storage::own) {
     std::copy(in.begin(), in.end(), group + own_point_offset(point, in.size()));
   } else {
-    material::lane_state_set(
-        group, storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e],
-        in);
+    material::lane_state_set(group, lane_of(e, point), in);
   }
 }
 

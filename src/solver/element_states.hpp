@@ -84,6 +84,12 @@ public:
   }
 
 private:
+  /// The lane of element e's point `point` in its interleaved group: the point for a
+  /// point_lanes element, the element's batch lane for a batch_lane one.
+  [[nodiscard]] std::size_t lane_of(std::size_t e, int point) const {
+    return storage_[e] == Storage::point_lanes ? static_cast<std::size_t>(point) : lane_[e];
+  }
+
   std::vector<std::size_t> offset_;
   std::vector<Storage> storage_;
   std::vector<std::uint8_t> lane_; ///< the batch lane of a batch_lane element

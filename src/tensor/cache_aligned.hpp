@@ -12,8 +12,7 @@ namespace dermadyn::tensor {
 
 inline constexpr std::size_t kCacheLineBytes = 64;
 
-/// std::allocator for T, its blocks aligned to kCacheLineBytes.
-
+/// A std::vector<T> allocator whose every block starts a kCacheLineBytes line.
 template <class T> struct CacheAligned {
   using value_type = T;
 
